@@ -1,0 +1,285 @@
+//! Common-subexpression elimination for the emitted code.
+//!
+//! Expressions live in an arena, children before parents, hash-consed so that equal
+//! subexpressions are one node (the egg layout). Every output of a method is built into one
+//! arena; the method body is then one `let` per reachable node, in arena order: straight-line
+//! code in which every product, every shared factor and every sin/cos is computed once.
+//!
+//! Polynomials enter through a Horner-style factorisation (pull out the atom shared by most
+//! terms, recursively), which both saves multiplications and makes shared factors such as
+//! the PUMA's `a2*c2 + a3*c23 - d4*s23` come out as the same node wherever they appear.
+
+use crate::symbolic::poly::{Angle, Atom, Monomial, Poly, TrigFn};
+use crate::symbolic::rational::Rational;
+use std::collections::HashMap;
+
+pub type Id = usize;
+
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+pub enum Node {
+    /// An exact constant, converted to T in the emitted code.
+    Lit(Rational),
+    /// `self.<param>`.
+    Param(u16),
+    /// `q[j]`.
+    Joint(u16),
+    /// sin or cos of a base angle: both come from one `sin_cos` call in the prologue.
+    Trig(u16, TrigFn),
+    /// A value supplied by the caller (a task velocity or wrench component).
+    Input(u16, u16),
+    Add(Id, Id),
+    Sub(Id, Id),
+    Mul(Id, Id),
+    Neg(Id),
+    Div(Id, Id),
+    Abs(Id),
+}
+
+/// An expression and whether it is to be negated (signs are folded into sums).
+#[derive(Clone, Copy, Debug)]
+pub struct Signed {
+    pub id: Id,
+    pub negated: bool,
+}
+
+#[derive(Default)]
+pub struct Dag {
+    pub nodes: Vec<Node>,
+    index: HashMap<Node, Id>,
+}
+
+/// What the emitted code costs, counted the way SymForce counts.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Ops {
+    pub add: usize,
+    pub mul: usize,
+    pub div: usize,
+    pub neg: usize,
+    /// `sin_cos` calls; each is one sin and one cos.
+    pub sin_cos: usize,
+}
+
+impl Ops {
+    /// Total with sin and cos counted as one op each.
+    pub fn total(&self) -> usize {
+        self.add + self.mul + self.div + self.neg + 2 * self.sin_cos
+    }
+}
+
+impl Dag {
+    pub fn add_node(&mut self, node: Node) -> Id {
+        let node = match node {
+            // Commutative operations in a canonical order, so a*b and b*a are one node.
+            Node::Add(a, b) if b < a => Node::Add(b, a),
+            Node::Mul(a, b) if b < a => Node::Mul(b, a),
+            other => other,
+        };
+        if let Some(&id) = self.index.get(&node) {
+            return id;
+        }
+        self.nodes.push(node.clone());
+        let id = self.nodes.len() - 1;
+        self.index.insert(node, id);
+        id
+    }
+
+    pub fn lit(&mut self, r: Rational) -> Id {
+        self.add_node(Node::Lit(r))
+    }
+
+    pub fn resolve(&mut self, s: Signed) -> Id {
+        if s.negated {
+            match self.nodes[s.id] {
+                Node::Neg(inner) => inner,
+                _ => self.add_node(Node::Neg(s.id)),
+            }
+        } else {
+            s.id
+        }
+    }
+
+    pub fn mul(&mut self, a: Id, b: Id) -> Id {
+        match (&self.nodes[a], &self.nodes[b]) {
+            (Node::Lit(x), _) if x.is_one() => b,
+            (_, Node::Lit(y)) if y.is_one() => a,
+            _ => self.add_node(Node::Mul(a, b)),
+        }
+    }
+
+    fn add_signed(&mut self, a: Signed, b: Signed) -> Signed {
+        match (a.negated, b.negated) {
+            (false, false) => Signed { id: self.add_node(Node::Add(a.id, b.id)), negated: false },
+            (false, true) => Signed { id: self.add_node(Node::Sub(a.id, b.id)), negated: false },
+            (true, false) => Signed { id: self.add_node(Node::Sub(b.id, a.id)), negated: false },
+            (true, true) => Signed { id: self.add_node(Node::Add(a.id, b.id)), negated: true },
+        }
+    }
+
+    /// sin/cos of any angle: base angles are prologue values; sums are built from their
+    /// parts by the addition formulas (4 multiplications and 2 additions beat a `sin_cos`).
+    pub fn trig(&mut self, angle: &Angle, f: TrigFn) -> Signed {
+        if let Some(b) = angle.as_base() {
+            return Signed { id: self.add_node(Node::Trig(b as u16, f)), negated: false };
+        }
+        let terms: Vec<(usize, i8)> = angle.terms().collect();
+        let Some(&(last, k)) = terms.last() else {
+            // sin(0) = 0, cos(0) = 1
+            let v = if f == TrigFn::Sin { Rational::ZERO } else { Rational::ONE };
+            return Signed { id: self.lit(v), negated: false };
+        };
+        // angle = rest + sign(k) * last
+        let step = if k > 0 { 1 } else { -1 };
+        let rest = remove_one(angle, last, step);
+        let (sr, cr) = (self.trig(&rest, TrigFn::Sin), self.trig(&rest, TrigFn::Cos));
+        let b = Angle::base(last);
+        let (sb, cb) = (self.trig(&b, TrigFn::Sin), self.trig(&b, TrigFn::Cos));
+        let (sr, cr, sb, cb) = (self.resolve(sr), self.resolve(cr), self.resolve(sb), self.resolve(cb));
+        let sc = Signed { id: self.mul(sr, cb), negated: false };
+        let cs = Signed { id: self.mul(cr, sb), negated: false };
+        let cc = Signed { id: self.mul(cr, cb), negated: false };
+        let ss = Signed { id: self.mul(sr, sb), negated: false };
+        match (f, step > 0) {
+            (TrigFn::Sin, true) => self.add_signed(sc, cs),
+            (TrigFn::Sin, false) => self.add_signed(sc, Signed { negated: true, ..cs }),
+            (TrigFn::Cos, true) => self.add_signed(cc, Signed { negated: true, ..ss }),
+            (TrigFn::Cos, false) => self.add_signed(cc, ss),
+        }
+    }
+
+    pub fn atom(&mut self, a: &Atom) -> Signed {
+        match a {
+            Atom::Param(i) => Signed { id: self.add_node(Node::Param(*i)), negated: false },
+            Atom::Slide(j) => Signed { id: self.add_node(Node::Joint(*j)), negated: false },
+            Atom::Trig(angle, f) => self.trig(angle, *f),
+        }
+    }
+
+    fn term(&mut self, m: &Monomial, c: Rational) -> Signed {
+        let mut acc: Option<Id> = None;
+        let mut negated = c.is_negative();
+        for (a, e) in m {
+            for _ in 0..*e {
+                let s = self.atom(a);
+                negated ^= s.negated;
+                acc = Some(match acc {
+                    None => s.id,
+                    Some(x) => self.mul(x, s.id),
+                });
+            }
+        }
+        let mag = c.abs();
+        let id = match acc {
+            None => self.lit(mag),
+            Some(x) if mag.is_one() => x,
+            Some(x) => {
+                let l = self.lit(mag);
+                self.mul(l, x)
+            }
+        };
+        Signed { id, negated }
+    }
+
+    /// A polynomial, Horner-factored.
+    pub fn poly(&mut self, p: &Poly) -> Signed {
+        let terms: Vec<(Monomial, Rational)> = p.terms().map(|(m, c)| (m.clone(), c)).collect();
+        if terms.is_empty() {
+            return Signed { id: self.lit(Rational::ZERO), negated: false };
+        }
+        self.horner(terms)
+    }
+
+    fn horner(&mut self, terms: Vec<(Monomial, Rational)>) -> Signed {
+        if terms.len() == 1 {
+            return self.term(&terms[0].0, terms[0].1);
+        }
+        let mut counts: Vec<(Atom, usize)> = Vec::new();
+        for (m, _) in &terms {
+            for (a, _) in m {
+                match counts.iter_mut().find(|(b, _)| b == a) {
+                    Some(slot) => slot.1 += 1,
+                    None => counts.push((*a, 1)),
+                }
+            }
+        }
+        let best = counts.iter().filter(|(_, n)| *n >= 2).max_by(|x, y| x.1.cmp(&y.1).then(y.0.cmp(&x.0)));
+        let Some(&(atom, _)) = best else {
+            let mut iter = terms.into_iter();
+            let Some((m, c)) = iter.next() else { return Signed { id: self.lit(Rational::ZERO), negated: false } };
+            let mut acc = self.term(&m, c);
+            for (m, c) in iter {
+                let t = self.term(&m, c);
+                acc = self.add_signed(acc, t);
+            }
+            return acc;
+        };
+        let (mut with, mut without) = (Vec::new(), Vec::new());
+        for (m, c) in terms {
+            match m.iter().position(|(a, _)| *a == atom) {
+                Some(at) => {
+                    let mut rest = m.clone();
+                    rest[at].1 -= 1;
+                    if rest[at].1 == 0 {
+                        rest.remove(at);
+                    }
+                    with.push((rest, c));
+                }
+                None => without.push((m, c)),
+            }
+        }
+        let inner = self.horner(with);
+        let a = self.atom(&atom);
+        let product = Signed { id: self.mul(inner.id, a.id), negated: inner.negated ^ a.negated };
+        if without.is_empty() {
+            return product;
+        }
+        let rest = self.horner(without);
+        self.add_signed(product, rest)
+    }
+
+    /// The nodes reachable from `roots`, in arena (dependency) order.
+    pub fn reachable(&self, roots: &[Id]) -> Vec<bool> {
+        let mut live = vec![false; self.nodes.len()];
+        let mut stack: Vec<Id> = roots.to_vec();
+        while let Some(id) = stack.pop() {
+            if live[id] {
+                continue;
+            }
+            live[id] = true;
+            match self.nodes[id] {
+                Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) | Node::Div(a, b) => stack.extend([a, b]),
+                Node::Neg(a) | Node::Abs(a) => stack.push(a),
+                _ => {}
+            }
+        }
+        live
+    }
+
+    pub fn count_ops(&self, live: &[bool]) -> Ops {
+        let mut ops = Ops::default();
+        let mut trig_bases: Vec<u16> = Vec::new();
+        for (id, node) in self.nodes.iter().enumerate() {
+            if !live[id] {
+                continue;
+            }
+            match node {
+                Node::Add(..) | Node::Sub(..) => ops.add += 1,
+                Node::Mul(..) => ops.mul += 1,
+                Node::Div(..) => ops.div += 1,
+                Node::Neg(..) | Node::Abs(..) => ops.neg += 1,
+                Node::Trig(b, _) if !trig_bases.contains(b) => trig_bases.push(*b),
+                _ => {}
+            }
+        }
+        ops.sin_cos = trig_bases.len();
+        ops
+    }
+}
+
+/// `angle - step * base`.
+fn remove_one(angle: &Angle, base: usize, step: i8) -> Angle {
+    let mut coef: Vec<(usize, i8)> = angle.terms().collect();
+    if let Some(slot) = coef.iter_mut().find(|(i, _)| *i == base) {
+        slot.1 -= step;
+    }
+    Angle::from_terms(&coef)
+}

@@ -1,0 +1,262 @@
+//! The closed forms as text: the `SYMBOLIC` description and the rustdoc of every method.
+
+use super::{present, Model, Ops};
+use crate::model::{AngleSource, Convention, Offset, TaskFrame};
+use crate::symbol::TASK_ROWS;
+use crate::symbolic::display::Names;
+use crate::symbolic::matrix::{Factored, Matrix};
+use crate::symbolic::poly::Poly;
+use crate::symbolic::trig::recombine;
+use crate::task::SquareTask;
+use proc_macro2::TokenStream;
+use quote::quote;
+
+pub fn factored_text(names: &Names, f: &Factored) -> String {
+    if f.is_zero() {
+        return "0".to_string();
+    }
+    let mut parts: Vec<String> = Vec::new();
+    let c = f.constant;
+    if !c.abs().is_one() || f.factors.is_empty() {
+        parts.push(c.abs().to_string());
+    }
+    for (p, e) in &f.factors {
+        let base = names.factor(p);
+        parts.push(if *e == 1 { base } else { format!("{base}^{e}") });
+    }
+    let sign = if c.is_negative() { "-" } else { "" };
+    format!("{sign}{}", parts.join("*"))
+}
+
+fn offset_text(names: &Names, o: &Offset) -> String {
+    let mut parts = Vec::new();
+    if !o.radians.is_zero() {
+        parts.push(o.radians.to_string());
+    }
+    if !o.pi.is_zero() {
+        parts.push(format!("{}*pi", o.pi));
+    }
+    for (p, k) in &o.params {
+        let name = names.params.get(*p).cloned().unwrap_or_default();
+        parts.push(if k.is_one() { name } else { format!("{k}*{name}") });
+    }
+    parts.join(" + ")
+}
+
+/// `s2, c2: th2 = q2` and the like, one per base angle.
+fn angle_definitions(model: &Model, names: &Names) -> Vec<String> {
+    model
+        .robot
+        .angles
+        .iter()
+        .map(|a| {
+            let label = &a.label;
+            match &a.source {
+                AngleSource::Joint { joint, sign, offset } => {
+                    let q = model.robot.joints.get(*joint).map(|j| j.name.to_string()).unwrap_or_default();
+                    let q = if *sign < 0 { format!("-{q}") } else { q };
+                    let off = if offset.is_zero() { String::new() } else { format!(" + {}", offset_text(names, offset)) };
+                    format!("s{label}, c{label} = sin, cos of th{label} = {q}{off}")
+                }
+                AngleSource::Constant(offset) => {
+                    format!("s{label}, c{label} = sin, cos of {label} = {}", offset_text(names, offset))
+                }
+            }
+        })
+        .collect()
+}
+
+fn matrix_text(names: &Names, m: &Matrix) -> Vec<Vec<String>> {
+    present(m).iter().map(|row| row.iter().map(|p| names.poly(p)).collect()).collect()
+}
+
+fn rows_tokens(rows: &[Vec<String>]) -> TokenStream {
+    let rows = rows.iter().map(|r| quote!(&[#(#r),*]));
+    quote!(&[#(#rows),*])
+}
+
+fn task_rows(model: &Model) -> Vec<&'static str> {
+    model.robot.task.as_ref().map(|t| t.rows.iter().map(|&r| TASK_ROWS[r]).collect()).unwrap_or_default()
+}
+
+/// The `Symbolic` value.
+pub fn symbolic(model: &Model) -> TokenStream {
+    let names = model.robot.names();
+    let name = model.robot.name.to_string();
+    let convention = match model.robot.convention {
+        Convention::Modified => "modified",
+        Convention::Standard => "standard",
+    };
+    let joints: Vec<String> = model.robot.joints.iter().map(|j| j.name.to_string()).collect();
+    let angles = angle_definitions(model, &names);
+    let pose = &model.derived.pose;
+    let position: Vec<String> = pose.p.iter().map(|p| names.poly(&recombine(p))).collect();
+    let rotation: Vec<TokenStream> = pose
+        .r
+        .iter()
+        .map(|row| {
+            let row: Vec<String> = row.iter().map(|p| names.poly(&recombine(p))).collect();
+            quote!([#(#row),*])
+        })
+        .collect();
+    let jacobian = rows_tokens(&matrix_text(&names, &model.derived.jacobian));
+    let jacobian_tool = rows_tokens(&matrix_text(&names, &model.derived.jacobian_tool));
+    let task = match (&model.task, &model.robot.task) {
+        (Some(t), Some(decl)) => {
+            let rows = task_rows(model);
+            let frame = match decl.frame {
+                TaskFrame::Base => "base",
+                TaskFrame::Tool => "tool",
+            };
+            let jac = rows_tokens(&matrix_text(&names, &t.jacobian));
+            let (det, adj, method, sing) = match &t.square {
+                Some(sq) => {
+                    let det = factored_text(&names, &sq.det);
+                    let adj = match &sq.adjugate {
+                        Some(a) => {
+                            let r = rows_tokens(&a.iter().map(|row| row.iter().map(|p| names.poly(p)).collect()).collect::<Vec<_>>());
+                            quote!(Some(#r))
+                        }
+                        None => quote!(None),
+                    };
+                    let method = inverse_method_text(sq);
+                    let sing = sq.singular.iter().map(|s| {
+                        let (f, c) = (&s.text, &s.condition);
+                        quote!(::jacobian::__private::SymbolicSingularity { factor: #f, condition: #c })
+                    });
+                    (quote!(Some(#det)), adj, method, quote!(&[#(#sing),*]))
+                }
+                None => (quote!(None), quote!(None), "none: the task is not square; use jacobian::redundancy for the pseudo-inverse".to_string(), quote!(&[])),
+            };
+            quote!(Some(::jacobian::__private::SymbolicTask {
+                rows: &[#(#rows),*], frame: #frame, jacobian: #jac, det: #det, adjugate: #adj,
+                inverse_method: #method, singularities: #sing,
+            }))
+        }
+        _ => quote!(None),
+    };
+    quote!(::jacobian::__private::Symbolic {
+        name: #name, convention: #convention, joints: &[#(#joints),*], angles: &[#(#angles),*],
+        position: [#(#position),*], rotation: [#(#rotation),*],
+        jacobian: #jacobian, jacobian_tool: #jacobian_tool, task: #task,
+    })
+}
+
+fn inverse_method_text(sq: &SquareTask) -> String {
+    match sq.adjugate {
+        Some(_) => "closed form: adjugate / det".to_string(),
+        None => "LU decomposition with partial pivoting (fixed size, no allocation), after the closed-form det check".to_string(),
+    }
+}
+
+fn ops_text(ops: Ops) -> String {
+    format!(
+        "Cost: {} additions, {} multiplications, {} divisions, {} negations/abs, {} `sin_cos` ({} ops counting sin and cos as one op each, as SymForce does).",
+        ops.add, ops.mul, ops.div, ops.neg, ops.sin_cos, ops.total()
+    )
+}
+
+fn angles_text(model: &Model) -> String {
+    let names = model.robot.names();
+    let defs = angle_definitions(model, &names);
+    format!("Notation: {}.", defs.join("; "))
+}
+
+fn code_block(lines: &[String]) -> String {
+    format!("```text\n{}\n```", lines.join("\n"))
+}
+
+pub fn forward_doc(model: &Model, ops: Ops) -> String {
+    let names = model.robot.names();
+    let pose = &model.derived.pose;
+    let mut lines = Vec::new();
+    for (axis, p) in ["px", "py", "pz"].iter().zip(&pose.p) {
+        lines.push(format!("{axis} = {}", names.poly(&recombine(p))));
+    }
+    for (i, row) in pose.r.iter().enumerate() {
+        let row: Vec<String> = row.iter().map(|p| names.poly(&recombine(p))).collect();
+        lines.push(format!("R[{i}] = [{}]", row.join(", ")));
+    }
+    format!(
+        "The pose of the tool frame {{T}} in the base frame {{B}} at joint positions `q` (radians for revolute joints, the table's length unit for prismatic ones).\n\n{}\n\n{}\n\n{}",
+        code_block(&lines),
+        angles_text(model),
+        ops_text(ops)
+    )
+}
+
+pub fn jacobian_doc(model: &Model, name: &str, m: &Matrix, frame: &str, ops: Ops) -> String {
+    let names = model.robot.names();
+    let text = matrix_text(&names, m);
+    let row_names: Vec<&str> = if frame == "task" { task_rows(model) } else { TASK_ROWS.to_vec() };
+    let lines: Vec<String> = row_names.iter().zip(&text).map(|(r, row)| format!("{r}: [{}]", row.join(", "))).collect();
+    let what = match frame {
+        "base" => "The geometric Jacobian in the base frame {B} (Craig's 0J): rows [vx, vy, vz, wx, wy, wz], the linear velocity of the tool frame's origin and the angular velocity of the tool, per unit joint rate.".to_string(),
+        "tool" => "The geometric Jacobian expressed in the tool frame {T} (Craig's NJ, Robotics Toolbox's jacobe): rows [vx, vy, vz, wx, wy, wz] of the tool origin's velocity.".to_string(),
+        _ => {
+            let frame = model.robot.task.as_ref().map(|t| if t.frame == TaskFrame::Tool { "tool frame {T}" } else { "base frame {B}" }).unwrap_or("base frame {B}");
+            format!("The task Jacobian: rows [{}] of the tool origin's velocity, in the {frame}.", row_names.join(", "))
+        }
+    };
+    let _ = name;
+    format!("{what}\n\n{}\n\n{}\n\n{}", code_block(&lines), angles_text(model), ops_text(ops))
+}
+
+pub fn det_doc(model: &Model, sq: &SquareTask, ops: Ops) -> String {
+    let names = model.robot.names();
+    format!(
+        "The determinant of the task Jacobian, in closed form and factored:\n\n{}\n\nIt was {}.\n\n{}\n\n{}",
+        code_block(&[format!("det = {}", factored_text(&names, &sq.det))]),
+        sq.det_where,
+        angles_text(model),
+        ops_text(ops)
+    )
+}
+
+fn tolerance_text() -> &'static str {
+    "Returns `None` when the configuration is singular: |det| <= tol * scale, where tol = sqrt(epsilon) of T (1.5e-8 for f64, 3.5e-4 for f32) and scale is the product over det's factors of the sum of their terms' magnitudes with every sine and cosine replaced by 1 (for the 2R arm, |l1|*|l2|): a tolerance relative to the robot's own link lengths. Never returns inf or NaN."
+}
+
+pub fn inverse_doc(model: &Model, sq: &SquareTask, ops: Option<Ops>, method: &str) -> String {
+    let names = model.robot.names();
+    let how = match &sq.adjugate {
+        Some(adj) => {
+            let lines: Vec<String> = adj.iter().map(|row| format!("[{}]", row.iter().map(|p| names.poly(p)).collect::<Vec<_>>().join(", "))).collect();
+            format!("Closed form: the adjugate over the factored determinant, inverse = adj / ({}):\n\n{}", factored_text(&names, &sq.det), code_block(&lines))
+        }
+        None => format!("Computed by {method}: {} (the task is too large for a closed-form adjugate; the determinant check is closed-form).", inverse_method_text(sq)),
+    };
+    let cost = ops.map(ops_text).unwrap_or_default();
+    format!("The inverse of the task Jacobian.\n\n{how}\n\n{}\n\n{cost}", tolerance_text())
+}
+
+pub fn joint_rates_doc(model: &Model, sq: &SquareTask, ops: Option<Ops>, method: &str) -> String {
+    let _ = model;
+    let how = match &sq.adjugate {
+        Some(_) => "Closed form: adj(J) v / det, straight-line.".to_string(),
+        None => format!("Solved by {method} ({}).", inverse_method_text(sq)),
+    };
+    let cost = ops.map(ops_text).unwrap_or_default();
+    format!("The joint rates that produce the task velocity `v` (in the task's rows and frame): J(q)^-1 v.\n\n{how}\n\n{}\n\n{cost}", tolerance_text())
+}
+
+pub fn singularity_doc(model: &Model, sq: &SquareTask) -> String {
+    let _ = model;
+    let lines: Vec<String> = sq.singular.iter().map(|s| s.condition.clone()).collect();
+    let list = if lines.is_empty() { "det has no factor that depends on the configuration: the task is never singular.".to_string() } else { code_block(&lines) };
+    format!(
+        "Which factor of det J vanishes at `q`, if any: the first factor f with |f| <= tol * scale(f), where scale(f) is the sum of its terms' magnitudes with sines and cosines replaced by 1. The singular conditions, derived from the factored determinant:\n\n{list}"
+    )
+}
+
+pub fn new_doc(model: &Model) -> String {
+    let params: Vec<String> = model.robot.params.iter().map(|p| format!("`{p}`")).collect();
+    if params.is_empty() {
+        "Creates the robot (its table has no symbolic parameters).".to_string()
+    } else {
+        format!("Creates the robot from its link parameters {}, in the order declared.", params.join(", "))
+    }
+}
+
+#[allow(dead_code)]
+fn unused(_: &Poly) {}

@@ -1,0 +1,167 @@
+//! An arena of expressions -> straight-line Rust: one `sin_cos` per base angle used, then one
+//! `let` per live node, in dependency order.
+
+use super::dag::{Dag, Id, Node, Ops};
+use crate::model::{AngleSource, Offset, Robot};
+use crate::symbolic::poly::TrigFn;
+use crate::symbolic::rational::Rational;
+use proc_macro2::{Ident, Literal, Span, TokenStream};
+use quote::{format_ident, quote};
+
+pub struct Body {
+    /// The `let` statements.
+    pub statements: TokenStream,
+    /// One expression per root.
+    pub outputs: Vec<TokenStream>,
+    pub ops: Ops,
+}
+
+pub fn lit_tokens(r: Rational) -> TokenStream {
+    let value = Literal::f64_unsuffixed(r.to_f64());
+    quote!(::jacobian::__private::lit::<T>(#value))
+}
+
+fn trig_ident(robot: &Robot, base: u16, f: TrigFn) -> Ident {
+    let label = robot.angles.get(base as usize).map(|a| a.label.clone()).unwrap_or_default();
+    match f {
+        TrigFn::Sin => format_ident!("s{}", label),
+        TrigFn::Cos => format_ident!("c{}", label),
+    }
+}
+
+fn param_ident(robot: &Robot, i: u16) -> Ident {
+    robot.params.get(i as usize).cloned().unwrap_or_else(|| Ident::new("_", Span::call_site()))
+}
+
+fn offset_tokens(robot: &Robot, offset: &Offset) -> TokenStream {
+    let constant = offset.radians.to_f64() + offset.pi.to_f64() * std::f64::consts::PI;
+    let mut out = if constant != 0.0 {
+        let c = Literal::f64_unsuffixed(constant);
+        quote!(+ ::jacobian::__private::lit::<T>(#c))
+    } else {
+        TokenStream::new()
+    };
+    for &(p, coef) in &offset.params {
+        let name = param_ident(robot, p as u16);
+        let k = lit_tokens(coef);
+        out.extend(quote!(+ #k * self.#name));
+    }
+    out
+}
+
+/// The run-time value of a base angle.
+fn angle_tokens(robot: &Robot, base: usize) -> TokenStream {
+    match robot.angles.get(base).map(|a| &a.source) {
+        Some(AngleSource::Joint { joint, sign, offset }) => {
+            let j = Literal::usize_unsuffixed(*joint);
+            let q = if *sign < 0 { quote!(-q[#j]) } else { quote!(q[#j]) };
+            let off = offset_tokens(robot, offset);
+            quote!(#q #off)
+        }
+        Some(AngleSource::Constant(offset)) => {
+            let off = offset_tokens(robot, offset);
+            quote!(::jacobian::__private::lit::<T>(0.0) #off)
+        }
+        None => quote!(::jacobian::__private::lit::<T>(0.0)),
+    }
+}
+
+/// The prologue line computing (s, c) of one base angle.
+pub fn sin_cos_statement(robot: &Robot, base: u16) -> TokenStream {
+    let s = trig_ident(robot, base, TrigFn::Sin);
+    let c = trig_ident(robot, base, TrigFn::Cos);
+    let angle = angle_tokens(robot, base as usize);
+    quote!(let (#s, #c) = ::jacobian::__private::sin_cos::<T>(#angle);)
+}
+
+fn operand(robot: &Robot, dag: &Dag, id: Id, inputs: &[Ident]) -> TokenStream {
+    match &dag.nodes[id] {
+        Node::Lit(r) => lit_tokens(*r),
+        Node::Param(i) => {
+            let p = param_ident(robot, *i);
+            quote!(self.#p)
+        }
+        Node::Joint(j) => {
+            let j = Literal::usize_unsuffixed(*j as usize);
+            quote!(q[#j])
+        }
+        Node::Trig(b, f) => {
+            let name = trig_ident(robot, *b, *f);
+            quote!(#name)
+        }
+        Node::Input(k, i) => {
+            let name = inputs.get(*k as usize).cloned().unwrap_or_else(|| format_ident!("input"));
+            let i = Literal::usize_unsuffixed(*i as usize);
+            quote!(#name[#i])
+        }
+        _ => {
+            let x = format_ident!("x{}", id);
+            quote!(#x)
+        }
+    }
+}
+
+/// Emits the nodes reachable from `roots` (trig bases whose sin_cos the caller already has
+/// are listed in `given_trig` and skipped in the prologue).
+pub fn body(robot: &Robot, dag: &Dag, roots: &[Id], inputs: &[Ident], given_trig: bool) -> Body {
+    let live = dag.reachable(roots);
+    let mut statements = TokenStream::new();
+    let mut bases: Vec<u16> = dag
+        .nodes
+        .iter()
+        .enumerate()
+        .filter(|(id, _)| live[*id])
+        .filter_map(|(_, n)| match n {
+            Node::Trig(b, _) => Some(*b),
+            _ => None,
+        })
+        .collect();
+    bases.sort_unstable();
+    bases.dedup();
+    if !given_trig {
+        for &b in &bases {
+            statements.extend(sin_cos_statement(robot, b));
+        }
+    }
+    for (id, node) in dag.nodes.iter().enumerate() {
+        if !live[id] {
+            continue;
+        }
+        let op = |x: Id| operand(robot, dag, x, inputs);
+        let value = match node {
+            Node::Add(a, b) => {
+                let (a, b) = (op(*a), op(*b));
+                quote!(#a + #b)
+            }
+            Node::Sub(a, b) => {
+                let (a, b) = (op(*a), op(*b));
+                quote!(#a - #b)
+            }
+            Node::Mul(a, b) => {
+                let (a, b) = (op(*a), op(*b));
+                quote!(#a * #b)
+            }
+            Node::Div(a, b) => {
+                let (a, b) = (op(*a), op(*b));
+                quote!(#a / #b)
+            }
+            Node::Neg(a) => {
+                let a = op(*a);
+                quote!(-#a)
+            }
+            Node::Abs(a) => {
+                let a = op(*a);
+                quote!(::jacobian::__private::abs::<T>(#a))
+            }
+            _ => continue,
+        };
+        let x = format_ident!("x{}", id);
+        statements.extend(quote!(let #x: T = #value;));
+    }
+    let outputs = roots.iter().map(|&r| operand(robot, dag, r, inputs)).collect();
+    let mut ops = dag.count_ops(&live);
+    if given_trig {
+        ops.sin_cos = 0;
+    }
+    Body { statements, outputs, ops }
+}

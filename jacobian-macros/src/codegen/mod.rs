@@ -1,0 +1,404 @@
+//! Checked robot + derived expressions -> the generated struct, its methods and its
+//! symbolic description.
+
+mod dag;
+mod describe;
+mod emit;
+
+use crate::kinematics::Derived;
+use crate::model::Robot;
+use crate::symbolic::matrix::{Factored, Matrix};
+use crate::symbolic::poly::{Atom, Poly};
+use crate::symbolic::rational::Rational;
+use crate::symbolic::trig::recombine;
+use crate::task::{SquareTask, TaskAnalysis};
+pub use dag::Ops;
+use dag::{Dag, Id, Node, Signed};
+use emit::{body, lit_tokens};
+use proc_macro2::{Literal, TokenStream};
+use quote::{format_ident, quote};
+
+/// Everything the generated code is made from.
+pub struct Model<'a> {
+    pub robot: &'a Robot,
+    pub derived: Derived,
+    pub task: Option<TaskAnalysis>,
+}
+
+impl<'a> Model<'a> {
+    pub fn new(robot: &'a Robot) -> Model<'a> {
+        let derived = Derived::new(robot);
+        let task = TaskAnalysis::new(robot, &derived);
+        Model { robot, derived, task }
+    }
+}
+
+fn present(m: &Matrix) -> Matrix {
+    m.iter().map(|row| row.iter().map(recombine).collect()).collect()
+}
+
+/// `SMatrix::from_array_storage(ArrayStorage([[col 0], [col 1], ...]))` from row-major outputs.
+fn matrix_tokens(outputs: &[TokenStream], rows: usize, cols: usize) -> TokenStream {
+    let columns = (0..cols).map(|c| {
+        let entries = (0..rows).map(|r| &outputs[r * cols + c]);
+        quote!([#(#entries),*])
+    });
+    quote!(::jacobian::__private::SMatrix::from_array_storage(::jacobian::__private::ArrayStorage([#(#columns),*])))
+}
+
+fn roots_of(dag: &mut Dag, polys: &[Poly]) -> Vec<Id> {
+    polys
+        .iter()
+        .map(|p| {
+            let s = dag.poly(p);
+            dag.resolve(s)
+        })
+        .collect()
+}
+
+/// Nodes for a factored determinant: constant * product of factors.
+fn factored_node(dag: &mut Dag, f: &Factored) -> Id {
+    let mut acc: Option<Signed> = None;
+    for (p, e) in &f.factors {
+        for _ in 0..*e {
+            let s = dag.poly(p);
+            acc = Some(match acc {
+                None => s,
+                Some(a) => Signed { id: dag.mul(a.id, s.id), negated: a.negated ^ s.negated },
+            });
+        }
+    }
+    let c = f.constant;
+    let acc = match acc {
+        None => Signed { id: dag.lit(c.abs()), negated: c.is_negative() },
+        Some(a) if c.abs().is_one() => Signed { id: a.id, negated: a.negated ^ c.is_negative() },
+        Some(a) => {
+            let l = dag.lit(c.abs());
+            Signed { id: dag.mul(l, a.id), negated: a.negated ^ c.is_negative() }
+        }
+    };
+    dag.resolve(acc)
+}
+
+/// The magnitude a polynomial's value is measured against: sum over terms of
+/// |coefficient| * product of |parameter| and |prismatic variable| (sines and cosines count as
+/// 1). It scales singularity tolerances to the robot's own link lengths.
+fn scale_node(dag: &mut Dag, p: &Poly) -> Id {
+    let mut sum: Option<Id> = None;
+    for (m, c) in p.terms() {
+        let mut term = dag.lit(c.abs());
+        for (a, e) in m {
+            let leaf = match a {
+                Atom::Param(i) => dag.add_node(Node::Param(*i)),
+                Atom::Slide(j) => dag.add_node(Node::Joint(*j)),
+                Atom::Trig(..) => continue,
+            };
+            let abs = dag.add_node(Node::Abs(leaf));
+            for _ in 0..*e {
+                term = dag.mul(term, abs);
+            }
+        }
+        sum = Some(match sum {
+            None => term,
+            Some(s) => dag.add_node(Node::Add(s, term)),
+        });
+    }
+    sum.unwrap_or_else(|| dag.lit(Rational::ONE))
+}
+
+fn factored_scale(dag: &mut Dag, f: &Factored) -> Id {
+    let mut acc = dag.lit(f.constant.abs());
+    for (p, e) in &f.factors {
+        let s = scale_node(dag, p);
+        for _ in 0..*e {
+            acc = dag.mul(acc, s);
+        }
+    }
+    acc
+}
+
+struct Method {
+    doc: String,
+    tokens: TokenStream,
+}
+
+impl Model<'_> {
+    fn n_lit(&self) -> Literal {
+        Literal::usize_unsuffixed(self.robot.dof())
+    }
+
+    fn forward(&self) -> Method {
+        let mut dag = Dag::default();
+        let pose = &self.derived.pose;
+        let mut polys: Vec<Poly> = pose.p.iter().map(recombine).collect();
+        polys.extend(pose.r.iter().flatten().map(recombine));
+        let roots = roots_of(&mut dag, &polys);
+        let b = body(self.robot, &dag, &roots, &[], false);
+        let (stmts, o) = (b.statements, &b.outputs);
+        let n = self.n_lit();
+        let (px, py, pz) = (&o[0], &o[1], &o[2]);
+        let r = &o[3..12];
+        let tokens = quote! {
+            pub fn forward(&self, q: &[T; #n]) -> ::jacobian::__private::IsometryMatrix3<T> {
+                #stmts
+                ::jacobian::__private::IsometryMatrix3::from_parts(
+                    ::jacobian::__private::Translation3::new(#px, #py, #pz),
+                    ::jacobian::__private::Rotation3::from_matrix_unchecked(
+                        ::jacobian::__private::Matrix3::new(#(#r),*)),
+                )
+            }
+        };
+        Method { doc: describe::forward_doc(self, b.ops), tokens }
+    }
+
+    fn jacobian_method(&self, name: &str, m: &Matrix, frame: &str) -> Method {
+        let mut dag = Dag::default();
+        let polys: Vec<Poly> = present(m).into_iter().flatten().collect();
+        let roots = roots_of(&mut dag, &polys);
+        let b = body(self.robot, &dag, &roots, &[], false);
+        let stmts = b.statements;
+        let n = self.n_lit();
+        let rows = m.len();
+        let rows_lit = Literal::usize_unsuffixed(rows);
+        let value = matrix_tokens(&b.outputs, rows, self.robot.dof());
+        let ident = format_ident!("{}", name);
+        let tokens = quote! {
+            pub fn #ident(&self, q: &[T; #n]) -> ::jacobian::__private::SMatrix<T, #rows_lit, #n> {
+                #stmts
+                #value
+            }
+        };
+        Method { doc: describe::jacobian_doc(self, name, m, frame, b.ops), tokens }
+    }
+
+    fn det_method(&self, sq: &SquareTask) -> Method {
+        let mut dag = Dag::default();
+        let root = factored_node(&mut dag, &sq.det);
+        let b = body(self.robot, &dag, &[root], &[], false);
+        let (stmts, out) = (b.statements, &b.outputs[0]);
+        let n = self.n_lit();
+        let tokens = quote! {
+            pub fn det(&self, q: &[T; #n]) -> T {
+                #stmts
+                #out
+            }
+        };
+        Method { doc: describe::det_doc(self, sq, b.ops), tokens }
+    }
+
+    /// inverse and joint_rates: the adjugate over det for small tasks, LU otherwise; `None`
+    /// when |det| is below the relative tolerance.
+    fn inverse_methods(&self, sq: &SquareTask) -> Vec<Method> {
+        let n = self.n_lit();
+        let dof = self.robot.dof();
+        let mut dag = Dag::default();
+        let det = factored_node(&mut dag, &sq.det);
+        let scale = factored_scale(&mut dag, &sq.det);
+        let guard_roots = [det, scale];
+        let Some(adj) = &sq.adjugate else {
+            let b = body(self.robot, &dag, &guard_roots, &[], false);
+            let (stmts, d, s) = (b.statements, &b.outputs[0], &b.outputs[1]);
+            let guard = quote! {
+                #stmts
+                if ::jacobian::__private::is_negligible(#d, #s, ::jacobian::__private::default_tolerance::<T>()) {
+                    return None;
+                }
+            };
+            return vec![
+                Method {
+                    doc: describe::inverse_doc(self, sq, None, "LU"),
+                    tokens: quote! {
+                        pub fn inverse(&self, q: &[T; #n]) -> Option<::jacobian::__private::SMatrix<T, #n, #n>> {
+                            #guard
+                            ::jacobian::__private::lu_inverse(self.task_jacobian(q))
+                        }
+                    },
+                },
+                Method {
+                    doc: describe::joint_rates_doc(self, sq, None, "LU"),
+                    tokens: quote! {
+                        pub fn joint_rates(&self, q: &[T; #n], v: &::jacobian::__private::SVector<T, #n>) -> Option<::jacobian::__private::SVector<T, #n>> {
+                            #guard
+                            ::jacobian::__private::lu_solve(self.task_jacobian(q), v)
+                        }
+                    },
+                },
+            ];
+        };
+        // Closed form: entries adj[i][j] / det.
+        let adj_polys: Vec<Poly> = adj.iter().flatten().cloned().collect();
+        let adj_roots = roots_of(&mut dag, &adj_polys);
+        let one = dag.lit(Rational::ONE);
+        let inv_det = dag.add_node(Node::Div(one, det));
+        let inv_roots: Vec<Id> = adj_roots.iter().map(|&a| dag.mul(a, inv_det)).collect();
+        let mut rate_roots = Vec::new();
+        for i in 0..dof {
+            let mut acc: Option<Id> = None;
+            for j in 0..dof {
+                let v = dag.add_node(Node::Input(0, j as u16));
+                let t = dag.mul(adj_roots[i * dof + j], v);
+                acc = Some(match acc {
+                    None => t,
+                    Some(a) => dag.add_node(Node::Add(a, t)),
+                });
+            }
+            let sum = acc.unwrap_or(one);
+            rate_roots.push(dag.mul(sum, inv_det));
+        }
+        let guarded = |roots: &[Id], dag: &Dag| {
+            let mut all = guard_roots.to_vec();
+            all.extend_from_slice(roots);
+            body(self.robot, dag, &all, &[format_ident!("v")], false)
+        };
+        let bi = guarded(&inv_roots, &dag);
+        let (stmts, d, s) = (&bi.statements, &bi.outputs[0], &bi.outputs[1]);
+        let value = matrix_tokens(&bi.outputs[2..], dof, dof);
+        let inverse = quote! {
+            pub fn inverse(&self, q: &[T; #n]) -> Option<::jacobian::__private::SMatrix<T, #n, #n>> {
+                #stmts
+                if ::jacobian::__private::is_negligible(#d, #s, ::jacobian::__private::default_tolerance::<T>()) {
+                    return None;
+                }
+                Some(#value)
+            }
+        };
+        let br = guarded(&rate_roots, &dag);
+        let (stmts, d, s) = (&br.statements, &br.outputs[0], &br.outputs[1]);
+        let rates = &br.outputs[2..];
+        let joint_rates = quote! {
+            pub fn joint_rates(&self, q: &[T; #n], v: &::jacobian::__private::SVector<T, #n>) -> Option<::jacobian::__private::SVector<T, #n>> {
+                #stmts
+                if ::jacobian::__private::is_negligible(#d, #s, ::jacobian::__private::default_tolerance::<T>()) {
+                    return None;
+                }
+                Some(::jacobian::__private::SVector::from_array_storage(::jacobian::__private::ArrayStorage([[#(#rates),*]])))
+            }
+        };
+        vec![
+            Method { doc: describe::inverse_doc(self, sq, Some(bi.ops), "adjugate"), tokens: inverse },
+            Method { doc: describe::joint_rates_doc(self, sq, Some(br.ops), "adjugate"), tokens: joint_rates },
+        ]
+    }
+
+    fn singularity_method(&self, sq: &SquareTask) -> Method {
+        let n = self.n_lit();
+        let mut dag = Dag::default();
+        let mut roots = Vec::new();
+        for f in &sq.singular {
+            let s = dag.poly(&f.factor);
+            roots.push(dag.resolve(s));
+            roots.push(scale_node(&mut dag, &f.factor));
+        }
+        let b = body(self.robot, &dag, &roots, &[], false);
+        let stmts = b.statements;
+        let checks = sq.singular.iter().enumerate().map(|(i, f)| {
+            let (v, s) = (&b.outputs[2 * i], &b.outputs[2 * i + 1]);
+            let idx = Literal::usize_unsuffixed(i);
+            let (text, cond) = (&f.text, &f.condition);
+            quote! {
+                if ::jacobian::__private::is_negligible(#v, #s, tol) {
+                    return Some(::jacobian::__private::Singularity { index: #idx, factor: #text, condition: #cond, relative_value: #v / #s });
+                }
+            }
+        });
+        let tokens = quote! {
+            pub fn singularity(&self, q: &[T; #n], tol: T) -> Option<::jacobian::__private::Singularity<T>> {
+                #stmts
+                #(#checks)*
+                None
+            }
+        };
+        Method { doc: describe::singularity_doc(self, sq), tokens }
+    }
+
+    fn methods(&self) -> Vec<Method> {
+        let mut out = vec![
+            self.forward(),
+            self.jacobian_method("jacobian", &self.derived.jacobian, "base"),
+            self.jacobian_method("jacobian_tool", &self.derived.jacobian_tool, "tool"),
+        ];
+        if let Some(task) = &self.task {
+            out.push(self.jacobian_method("task_jacobian", &task.jacobian, "task"));
+            if let Some(sq) = &task.square {
+                out.push(self.det_method(sq));
+                out.extend(self.inverse_methods(sq));
+                out.push(self.singularity_method(sq));
+            }
+        }
+        out
+    }
+}
+
+/// The whole expansion for a checked robot.
+pub fn generate(robot: &Robot) -> TokenStream {
+    let model = Model::new(robot);
+    let name = &robot.name;
+    let vis = &robot.vis;
+    let attrs = &robot.attrs;
+    let n = model.n_lit();
+    let params = &robot.params;
+    let fields = if params.is_empty() {
+        quote!({ _scalar: ::core::marker::PhantomData<T> })
+    } else {
+        let docs = params.iter().map(|p| format!("The link parameter `{p}` of the DH table (the table's length unit, or radians in an angle column)."));
+        quote!({ #( #[doc = #docs] pub #params: T, )* })
+    };
+    let constructor_body = if params.is_empty() {
+        quote!(Self { _scalar: ::core::marker::PhantomData })
+    } else {
+        quote!(Self { #(#params),* })
+    };
+    let methods = model.methods();
+    let method_tokens = methods.iter().map(|m| {
+        let doc = &m.doc;
+        let t = &m.tokens;
+        quote!(#[doc = #doc] #[inline] #t)
+    });
+    let symbolic = describe::symbolic(&model);
+    let default_impl = params.is_empty().then(|| {
+        quote! {
+            impl<T: ::jacobian::Real> ::core::default::Default for #name<T> {
+                fn default() -> Self { Self::new() }
+            }
+        }
+    });
+    let new_doc = describe::new_doc(&model);
+    let dof_doc = format!("The number of joints: {}.", robot.dof());
+    let _ = lit_tokens;
+    quote! {
+        #(#attrs)*
+        #[derive(Clone, Copy, Debug, PartialEq)]
+        #vis struct #name<T = f64> #fields
+
+        impl<T: ::jacobian::Real> #name<T> {
+            #[doc = #dof_doc]
+            pub const DOF: usize = #n;
+
+            #[doc = #new_doc]
+            pub const fn new(#(#params: T),*) -> Self {
+                #constructor_body
+            }
+
+            #(#method_tokens)*
+        }
+
+        impl #name<f64> {
+            /// The closed forms derived from the table, as text (`Display` prints them all).
+            pub const SYMBOLIC: ::jacobian::__private::Symbolic = #symbolic;
+        }
+
+        impl<T: ::jacobian::Real> ::jacobian::__private::Kinematics<T, #n> for #name<T> {
+            fn forward(&self, q: &[T; #n]) -> ::jacobian::__private::IsometryMatrix3<T> {
+                #name::forward(self, q)
+            }
+            fn jacobian(&self, q: &[T; #n]) -> ::jacobian::__private::SMatrix<T, 6, #n> {
+                #name::jacobian(self, q)
+            }
+            fn jacobian_tool(&self, q: &[T; #n]) -> ::jacobian::__private::SMatrix<T, 6, #n> {
+                #name::jacobian_tool(self, q)
+            }
+        }
+
+        #default_impl
+    }
+}

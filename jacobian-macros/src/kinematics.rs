@@ -1,0 +1,267 @@
+//! DH transforms, forward kinematics and Jacobians of a checked robot, all exact.
+//!
+//! Frames are numbered as in the DH table: {0} is the table's base, {i} is attached to link
+//! i, {T} is the tool. The user's `base:` row, if any, places {0} in the base frame {B}.
+
+use crate::model::{Convention, JointKind, Link, Robot, TaskFrame};
+use crate::symbolic::matrix::{det_factored, Factored, Matrix};
+use crate::symbolic::poly::Poly;
+use crate::symbolic::rational::Rational;
+
+pub type Vec3 = [Poly; 3];
+
+/// A rigid transform with exact entries.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Frame {
+    pub r: [[Poly; 3]; 3],
+    pub p: Vec3,
+}
+
+fn zero3() -> Vec3 {
+    [Poly::zero(), Poly::zero(), Poly::zero()]
+}
+
+impl Frame {
+    pub fn identity() -> Frame {
+        let one = || Poly::int(1);
+        Frame {
+            r: [[one(), Poly::zero(), Poly::zero()], [Poly::zero(), one(), Poly::zero()], [Poly::zero(), Poly::zero(), one()]],
+            p: zero3(),
+        }
+    }
+
+    fn rot_x(s: Poly, c: Poly) -> Frame {
+        let mut f = Frame::identity();
+        f.r[1][1] = c.clone();
+        f.r[1][2] = -&s;
+        f.r[2][1] = s;
+        f.r[2][2] = c;
+        f
+    }
+
+    fn rot_z(s: Poly, c: Poly) -> Frame {
+        let mut f = Frame::identity();
+        f.r[0][0] = c.clone();
+        f.r[0][1] = -&s;
+        f.r[1][0] = s;
+        f.r[1][1] = c;
+        f
+    }
+
+    fn trans(axis: usize, amount: Poly) -> Frame {
+        let mut f = Frame::identity();
+        f.p[axis] = amount;
+        f
+    }
+
+    pub fn compose(&self, o: &Frame) -> Frame {
+        let r = std::array::from_fn(|i| std::array::from_fn(|j| dot3(&self.r[i], &column(&o.r, j))));
+        let p = std::array::from_fn(|i| &dot3(&self.r[i], &o.p) + &self.p[i]);
+        Frame { r, p }
+    }
+
+    pub fn inverse(&self) -> Frame {
+        let r: [[Poly; 3]; 3] = std::array::from_fn(|i| std::array::from_fn(|j| self.r[j][i].clone()));
+        let p = std::array::from_fn(|i| -&dot3(&r[i], &self.p));
+        Frame { r, p }
+    }
+
+    pub fn z_axis(&self) -> Vec3 {
+        column(&self.r, 2)
+    }
+
+    /// R^T v: a base-frame vector in this frame's coordinates.
+    pub fn rotate_inverse(&self, v: &Vec3) -> Vec3 {
+        std::array::from_fn(|i| dot3(&column(&self.r, i), v))
+    }
+}
+
+pub fn column(r: &[[Poly; 3]; 3], j: usize) -> Vec3 {
+    [r[0][j].clone(), r[1][j].clone(), r[2][j].clone()]
+}
+
+pub fn dot3(a: &Vec3, b: &Vec3) -> Poly {
+    let mut out = Poly::zero();
+    for i in 0..3 {
+        if !a[i].is_zero() && !b[i].is_zero() {
+            out = &out + &(&a[i] * &b[i]);
+        }
+    }
+    out
+}
+
+pub fn cross(a: &Vec3, b: &Vec3) -> Vec3 {
+    let term = |i: usize, j: usize| &(&a[i] * &b[j]) - &(&a[j] * &b[i]);
+    [term(1, 2), term(2, 0), term(0, 1)]
+}
+
+fn sub3(a: &Vec3, b: &Vec3) -> Vec3 {
+    std::array::from_fn(|i| &a[i] - &b[i])
+}
+
+/// One row's transform T_{i-1,i} in the robot's convention.
+pub fn link_transform(convention: Convention, link: &Link) -> Frame {
+    let (sa, ca) = link.alpha.sin_cos();
+    let (st, ct) = link.theta.sin_cos();
+    let parts = match convention {
+        Convention::Modified => [Frame::rot_x(sa, ca), Frame::trans(0, link.a.clone()), Frame::rot_z(st, ct), Frame::trans(2, link.d.clone())],
+        Convention::Standard => [Frame::rot_z(st, ct), Frame::trans(2, link.d.clone()), Frame::trans(0, link.a.clone()), Frame::rot_x(sa, ca)],
+    };
+    parts.iter().skip(1).fold(parts[0].clone(), |acc, f| acc.compose(f))
+}
+
+/// Everything derived from the table, exact and in normal form.
+pub struct Derived {
+    /// T_{0,i} for i = 0..=N (T_{0,0} = identity), without the user's base frame.
+    pub frames: Vec<Frame>,
+    pub links: Vec<Frame>,
+    /// {0} in {B}.
+    pub base: Frame,
+    /// {T} in {N}.
+    pub tool_offset: Frame,
+    /// {T} in {B}: the pose `forward` returns.
+    pub pose: Frame,
+    /// 6 x N, rows [vx, vy, vz, wx, wy, wz], in {B}, velocity of {T}'s origin.
+    pub jacobian: Matrix,
+    /// The same in {T}.
+    pub jacobian_tool: Matrix,
+}
+
+impl Derived {
+    pub fn new(robot: &Robot) -> Derived {
+        let links: Vec<Frame> = robot.links.iter().map(|l| link_transform(robot.convention, l)).collect();
+        let mut frames = vec![Frame::identity()];
+        for l in &links {
+            let next = frames.last().map(|f| f.compose(l)).unwrap_or_else(Frame::identity);
+            frames.push(next);
+        }
+        let base = robot.base.as_ref().map(|l| link_transform(robot.convention, l)).unwrap_or_else(Frame::identity);
+        let tool_offset = robot.tool.as_ref().map(|l| link_transform(robot.convention, l)).unwrap_or_else(Frame::identity);
+        let last = frames.last().cloned().unwrap_or_else(Frame::identity);
+        let pose = base.compose(&last.compose(&tool_offset));
+        let jacobian = base_jacobian(robot, &frames, &base, &pose);
+        let jacobian_tool = in_frame(&jacobian, &pose);
+        Derived { frames, links, base, tool_offset, pose, jacobian, jacobian_tool }
+    }
+
+    /// The frame whose z axis is joint i's axis: {i} (modified) or {i-1} (standard), 0-based i.
+    pub fn axis_frame(robot: &Robot, joint: usize) -> usize {
+        match robot.convention {
+            Convention::Modified => joint + 1,
+            Convention::Standard => joint,
+        }
+    }
+
+    /// The task's M x N Jacobian, or `None` without a task.
+    pub fn task_jacobian(&self, robot: &Robot) -> Option<Matrix> {
+        let task = robot.task.as_ref()?;
+        let source = match task.frame {
+            TaskFrame::Base => &self.jacobian,
+            TaskFrame::Tool => &self.jacobian_tool,
+        };
+        Some(task.rows.iter().map(|&r| source[r].clone()).collect())
+    }
+
+    /// T_{k,j} from the link transforms directly (small polynomials, no inverse products of
+    /// long ones); k, j in 0..=N.
+    fn relative(&self, k: usize, j: usize) -> Frame {
+        if k <= j {
+            self.links[k..j].iter().fold(Frame::identity(), |acc, l| acc.compose(l))
+        } else {
+            self.relative(j, k).inverse()
+        }
+    }
+
+    /// The 6 x N Jacobian about point `point` (a frame origin 0..=N, or N+1 for the tool
+    /// origin), expressed in frame {k}. Same determinant as the base one (both changes have
+    /// determinant 1), and often much sparser.
+    pub fn jacobian_at(&self, robot: &Robot, k: usize, point: usize) -> Matrix {
+        let n = robot.dof();
+        let p = if point <= n { self.relative(k, point).p } else { self.relative(k, n).compose(&self.tool_offset).p };
+        let mut m: Matrix = vec![vec![Poly::zero(); n]; 6];
+        for i in 0..n {
+            let axis = self.relative(k, Derived::axis_frame(robot, i));
+            let z = axis.z_axis();
+            let sign = Rational::int(i128::from(robot.joint_sign(i)));
+            let (lin, ang) = match robot.joints[i].kind {
+                JointKind::Revolute => (cross(&z, &sub3(&p, &axis.p)), z),
+                JointKind::Prismatic => (z, zero3()),
+            };
+            for r in 0..3 {
+                m[r][i] = lin[r].scale(sign);
+                m[r + 3][i] = ang[r].scale(sign);
+            }
+        }
+        m
+    }
+
+    /// The determinant of the full 6 x 6 Jacobian, computed in the frame and about the point
+    /// where the matrix is sparsest (for the PUMA 560: about the wrist centre in {3}, where it
+    /// is block-triangular), factored.
+    pub fn full_determinant(&self, robot: &Robot) -> (Factored, usize, usize) {
+        let n = robot.dof();
+        let mut candidates: Vec<(usize, usize, usize, Matrix)> = Vec::new();
+        for k in 0..=n {
+            for point in 0..=n + 1 {
+                let m = self.jacobian_at(robot, k, point);
+                let zeros = m.iter().flatten().filter(|e| e.is_zero()).count();
+                let size: usize = m.iter().flatten().map(Poly::len).sum();
+                candidates.push((zeros, size, k * (n + 2) + point, m));
+            }
+        }
+        candidates.sort_by(|a, b| b.0.cmp(&a.0).then(a.1.cmp(&b.1)).then(a.2.cmp(&b.2)));
+        let best_zeros = candidates.first().map(|c| c.0).unwrap_or(0);
+        let mut best: Option<(usize, Factored, usize, usize)> = None;
+        for (zeros, _, id, m) in candidates.into_iter().take(6) {
+            if zeros < best_zeros {
+                break;
+            }
+            let f = det_factored(&m);
+            let cost: usize = f.factors.iter().map(|(p, _)| p.len()).sum();
+            if best.as_ref().map(|b| cost < b.0).unwrap_or(true) {
+                best = Some((cost, f, id / (n + 2), id % (n + 2)));
+            }
+        }
+        match best {
+            Some((_, f, k, point)) => (f, k, point),
+            None => (det_factored(&self.jacobian), 0, n + 1),
+        }
+    }
+}
+
+/// Whitney's geometric Jacobian in {B}: linear rows by differentiating the tool position,
+/// angular rows the joint axes (revolute) or zero (prismatic).
+fn base_jacobian(robot: &Robot, frames: &[Frame], base: &Frame, pose: &Frame) -> Matrix {
+    let n = robot.dof();
+    let mut m: Matrix = vec![vec![Poly::zero(); n]; 6];
+    for i in 0..n {
+        let revolute = robot.joints[i].kind == JointKind::Revolute;
+        let sign = robot.joint_sign(i);
+        for r in 0..3 {
+            m[r][i] = pose.p[r].diff(robot.joint_angle(i).unwrap_or(i), revolute, sign);
+        }
+        if revolute {
+            let z = base.compose(&frames[Derived::axis_frame(robot, i)]).z_axis();
+            for r in 0..3 {
+                m[r + 3][i] = z[r].scale(Rational::int(i128::from(sign)));
+            }
+        }
+    }
+    m
+}
+
+/// The Jacobian expressed in the frame `pose` (blockdiag(R^T, R^T) J).
+fn in_frame(j: &Matrix, pose: &Frame) -> Matrix {
+    let n = j.first().map(Vec::len).unwrap_or(0);
+    let mut out: Matrix = vec![vec![Poly::zero(); n]; 6];
+    for c in 0..n {
+        for block in [0, 3] {
+            let v: Vec3 = std::array::from_fn(|r| j[block + r][c].clone());
+            let w = pose.rotate_inverse(&v);
+            for r in 0..3 {
+                out[block + r][c] = w[r].clone();
+            }
+        }
+    }
+    out
+}

@@ -1,0 +1,149 @@
+//! The checked robot: what `check.rs` produces and what the kinematics and code generation
+//! consume. Nothing here can be malformed: every joint has a variable, every cell a value.
+
+use crate::symbolic::poly::{Angle, Atom, Poly, TrigFn};
+use crate::symbolic::rational::Rational;
+use proc_macro2::Span;
+use syn::{Attribute, Ident, Visibility};
+
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+pub enum Convention {
+    /// Craig: Rx(alpha_{i-1}) Tx(a_{i-1}) Rz(theta_i) Tz(d_i).
+    Modified,
+    /// Rz(theta_i) Tz(d_i) Tx(a_i) Rx(alpha_i).
+    Standard,
+}
+
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+pub enum JointKind {
+    Revolute,
+    Prismatic,
+}
+
+pub struct Joint {
+    pub name: Ident,
+    pub kind: JointKind,
+}
+
+/// A constant angle offset: `radians + pi_multiple * pi + sum(coef * param)`.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Offset {
+    pub radians: Rational,
+    pub pi: Rational,
+    pub params: Vec<(usize, Rational)>,
+}
+
+impl Offset {
+    pub fn is_zero(&self) -> bool {
+        self.radians.is_zero() && self.pi.is_zero() && self.params.is_empty()
+    }
+}
+
+/// What a base angle of the algebra stands for at run time.
+pub enum AngleSource {
+    /// `sign * q_joint + offset`.
+    Joint { joint: usize, sign: i8, offset: Offset },
+    /// A constant that is not a multiple of 90 degrees (or involves a parameter).
+    Constant(Offset),
+}
+
+pub struct BaseAngle {
+    /// The short label the display uses ("2" prints as s2).
+    pub label: String,
+    pub source: AngleSource,
+}
+
+/// sin/cos of `base + quarter_turns * 90deg`, with the quarter turns exact.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TrigCell {
+    pub base: Option<usize>,
+    pub quarter_turns: u8,
+}
+
+impl TrigCell {
+    /// (sin, cos) as exact polynomials: sin(x + 90deg) = cos x, and so on.
+    pub fn sin_cos(&self) -> (Poly, Poly) {
+        let (s, c) = match self.base {
+            Some(b) => (
+                Poly::atom(Atom::Trig(Angle::base(b), TrigFn::Sin)),
+                Poly::atom(Atom::Trig(Angle::base(b), TrigFn::Cos)),
+            ),
+            None => (Poly::zero(), Poly::int(1)),
+        };
+        match self.quarter_turns % 4 {
+            0 => (s, c),
+            1 => (c, -&s),
+            2 => (-&s, -&c),
+            _ => (-&c, s),
+        }
+    }
+}
+
+/// One row of the table (or the constant tool/base frame) with every cell evaluated.
+pub struct Link {
+    pub alpha: TrigCell,
+    pub a: Poly,
+    pub d: Poly,
+    pub theta: TrigCell,
+}
+
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+pub enum TaskFrame {
+    Base,
+    Tool,
+}
+
+pub struct Task {
+    /// Indices into [vx, vy, vz, wx, wy, wz].
+    pub rows: Vec<usize>,
+    pub frame: TaskFrame,
+    pub span: Span,
+}
+
+pub struct Robot {
+    pub attrs: Vec<Attribute>,
+    pub vis: Visibility,
+    pub name: Ident,
+    pub convention: Convention,
+    pub params: Vec<Ident>,
+    pub joints: Vec<Joint>,
+    pub angles: Vec<BaseAngle>,
+    pub links: Vec<Link>,
+    pub tool: Option<Link>,
+    pub base: Option<Link>,
+    pub task: Option<Task>,
+    /// Sum of |constant lengths| in the table; with the |params| it scales tolerances.
+    pub length_constant: Rational,
+    /// Parameters that are lengths (appear in an `a` or `d` cell).
+    pub length_params: Vec<usize>,
+}
+
+impl Robot {
+    pub fn dof(&self) -> usize {
+        self.joints.len()
+    }
+
+    /// The revolute joint's dtheta/dq (+1 or -1), or 1 for a prismatic joint.
+    pub fn joint_sign(&self, joint: usize) -> i8 {
+        self.angles
+            .iter()
+            .find_map(|a| match a.source {
+                AngleSource::Joint { joint: j, sign, .. } if j == joint => Some(sign),
+                _ => None,
+            })
+            .unwrap_or(1)
+    }
+
+    /// The base angle of a revolute joint.
+    pub fn joint_angle(&self, joint: usize) -> Option<usize> {
+        self.angles.iter().position(|a| matches!(a.source, AngleSource::Joint { joint: j, .. } if j == joint))
+    }
+
+    pub fn names(&self) -> crate::symbolic::display::Names {
+        crate::symbolic::display::Names {
+            params: self.params.iter().map(|p| p.to_string()).collect(),
+            angles: self.angles.iter().map(|a| a.label.clone()).collect(),
+            joints: self.joints.iter().map(|j| j.name.to_string()).collect(),
+        }
+    }
+}

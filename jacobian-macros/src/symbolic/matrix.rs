@@ -1,0 +1,262 @@
+//! Determinants, factored determinants and adjugates of small polynomial matrices.
+//!
+//! The factored determinant uses the zero pattern: when some k rows have all their non-zero
+//! entries in k columns, det M = +-det(M[S,C]) * det(M[S',C']). Each block that does not
+//! split further is expanded by cofactors and its monomial content (constants, link lengths,
+//! single sines) pulled out, which is how the textbook forms appear: l1*l2*s2 for the 2R arm,
+//! and a2 * s5 * (elbow factor) * (shoulder factor) for the PUMA 560.
+
+use super::poly::{Atom, Poly};
+use super::rational::Rational;
+use super::trig::recombine;
+
+pub type Matrix = Vec<Vec<Poly>>;
+
+/// det M = constant * product of factors^exponent. Factors are recombined into textbook form
+/// and have no monomial content left; single atoms (l1, s2) are factors of their own.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Factored {
+    pub constant: Rational,
+    pub factors: Vec<(Poly, u32)>,
+}
+
+impl Factored {
+    fn one() -> Factored {
+        Factored { constant: Rational::ONE, factors: Vec::new() }
+    }
+
+    fn mul(mut self, other: Factored) -> Factored {
+        self.constant = self.constant * other.constant;
+        for (f, e) in other.factors {
+            self.push(f, e);
+        }
+        self
+    }
+
+    fn push(&mut self, f: Poly, e: u32) {
+        match self.factors.iter_mut().find(|(g, _)| *g == f) {
+            Some(slot) => slot.1 += e,
+            None => self.factors.push((f, e)),
+        }
+    }
+
+    /// Splits a polynomial into constant * monomial atoms * the rest.
+    pub fn of_poly(p: &Poly) -> Factored {
+        if p.is_zero() {
+            return Factored { constant: Rational::ZERO, factors: Vec::new() };
+        }
+        let (c, m) = p.content();
+        let rest = recombine(&p.divide_monomial(c, &m));
+        let mut out = Factored { constant: c, factors: Vec::new() };
+        for (atom, e) in m {
+            out.push(Poly::atom(atom), e);
+        }
+        if rest.as_constant() != Some(Rational::ONE) {
+            // Recombination may expose a sign: keep the printed leading term positive.
+            if rest.leading_is_negative() {
+                out.constant = -out.constant;
+                out.push(-&rest, 1);
+            } else {
+                out.push(rest, 1);
+            }
+        }
+        out.sort();
+        out
+    }
+
+    fn sort(&mut self) {
+        // Monomial atoms (l1, s2) first, then the longer factors; deterministic order.
+        self.factors.sort_by(|(a, _), (b, _)| (a.len(), a).cmp(&(b.len(), b)));
+    }
+
+    pub fn is_zero(&self) -> bool {
+        self.constant.is_zero()
+    }
+
+    /// The product, expanded in normal form.
+    pub fn expand(&self) -> Poly {
+        let mut out = Poly::constant(self.constant);
+        for (f, e) in &self.factors {
+            out = &out * &f.to_normal().pow(*e);
+        }
+        out
+    }
+
+    /// Factors that depend on the configuration (not only on parameters).
+    pub fn configuration_factors(&self) -> impl Iterator<Item = &Poly> {
+        self.factors
+            .iter()
+            .map(|(f, _)| f)
+            .filter(|f| f.atoms().iter().any(|a| !matches!(a, Atom::Param(_))))
+    }
+}
+
+/// Cofactor expansion along the row with the fewest non-zero entries, in normal form.
+pub fn det(m: &Matrix) -> Poly {
+    let n = m.len();
+    match n {
+        0 => return Poly::int(1),
+        1 => return m[0][0].clone(),
+        _ => {}
+    }
+    let row = (0..n).min_by_key(|&r| m[r].iter().filter(|e| !e.is_zero()).count()).unwrap_or(0);
+    let mut out = Poly::zero();
+    for col in 0..n {
+        if m[row][col].is_zero() {
+            continue;
+        }
+        let minor = det(&minor(m, row, col));
+        let term = &m[row][col] * &minor;
+        out = if (row + col) % 2 == 0 { &out + &term } else { &out - &term };
+    }
+    out
+}
+
+pub fn minor(m: &Matrix, row: usize, col: usize) -> Matrix {
+    m.iter()
+        .enumerate()
+        .filter(|&(r, _)| r != row)
+        .map(|(_, line)| line.iter().enumerate().filter(|&(c, _)| c != col).map(|(_, e)| e.clone()).collect())
+        .collect()
+}
+
+fn submatrix(m: &Matrix, rows: &[usize], cols: &[usize]) -> Matrix {
+    rows.iter().map(|&r| cols.iter().map(|&c| m[r][c].clone()).collect()).collect()
+}
+
+/// A split of the matrix: rows S whose non-zeros lie in columns C, |S| = |C|.
+fn find_split(m: &Matrix) -> Option<(Vec<usize>, Vec<usize>)> {
+    let n = m.len();
+    if n > 16 {
+        return None;
+    }
+    let mut masks: Vec<u32> = (1..(1u32 << n) - 1).collect();
+    masks.sort_by_key(|mask| mask.count_ones());
+    for mask in masks {
+        let cols: Vec<usize> = (0..n).filter(|c| mask & (1 << c) != 0).collect();
+        let rows: Vec<usize> = (0..n)
+            .filter(|&r| (0..n).all(|c| mask & (1 << c) != 0 || m[r][c].is_zero()))
+            .collect();
+        if rows.len() == cols.len() {
+            return Some((rows, cols));
+        }
+    }
+    None
+}
+
+/// The determinant as a product of factors, splitting along the zero pattern first.
+pub fn det_factored(m: &Matrix) -> Factored {
+    let n = m.len();
+    if n == 0 {
+        return Factored::one();
+    }
+    // A row or column of zeros: the determinant is exactly zero.
+    if m.iter().any(|row| row.iter().all(Poly::is_zero)) || (0..n).any(|c| m.iter().all(|row| row[c].is_zero())) {
+        return Factored::of_poly(&Poly::zero());
+    }
+    let Some((rows, cols)) = find_split(m) else {
+        return Factored::of_poly(&det(m));
+    };
+    let other_rows: Vec<usize> = (0..n).filter(|r| !rows.contains(r)).collect();
+    let other_cols: Vec<usize> = (0..n).filter(|c| !cols.contains(c)).collect();
+    let parity = rows.iter().sum::<usize>() + cols.iter().sum::<usize>();
+    let sign = if parity % 2 == 0 { Rational::ONE } else { -Rational::ONE };
+    let a = det_factored(&submatrix(m, &rows, &cols));
+    let b = det_factored(&submatrix(m, &other_rows, &other_cols));
+    let mut out = a.mul(b);
+    out.constant = out.constant * sign;
+    out.sort();
+    out
+}
+
+/// adj(M)[j][i] = (-1)^(i+j) det(minor(i, j)), so that M * adj(M) = det(M) * I.
+pub fn adjugate(m: &Matrix) -> Matrix {
+    let n = m.len();
+    if n == 1 {
+        return vec![vec![Poly::int(1)]];
+    }
+    (0..n)
+        .map(|j| {
+            (0..n)
+                .map(|i| {
+                    let d = det(&minor(m, i, j));
+                    if (i + j) % 2 == 0 {
+                        d
+                    } else {
+                        -&d
+                    }
+                })
+                .collect()
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::symbolic::poly::Angle;
+
+    fn s(i: usize) -> Poly {
+        Poly::atom(Atom::sin(Angle::base(i)))
+    }
+    fn c(i: usize) -> Poly {
+        Poly::atom(Atom::cos(Angle::base(i)))
+    }
+    fn l(i: u16) -> Poly {
+        Poly::atom(Atom::Param(i))
+    }
+
+    /// Craig's 3J of the 2R arm: [[l1 s2, 0], [l1 c2 + l2, l2]].
+    fn two_link_tool() -> Matrix {
+        vec![vec![&l(0) * &s(1), Poly::zero()], vec![&(&l(0) * &c(1)) + &l(1), l(1)]]
+    }
+
+    #[test]
+    fn det_of_2r_tool_jacobian_is_l1_l2_s2_factored() {
+        let f = det_factored(&two_link_tool());
+        assert_eq!(f.constant, Rational::ONE);
+        let factors: Vec<Poly> = f.factors.iter().map(|(p, _)| p.clone()).collect();
+        assert_eq!(factors, vec![l(0), l(1), s(1)]);
+        assert_eq!(f.expand(), &(&l(0) * &l(1)) * &s(1));
+    }
+
+    #[test]
+    fn adjugate_times_matrix_is_det_times_identity() {
+        let m = vec![
+            vec![c(0), -&s(0), l(0)],
+            vec![s(0), c(0), l(1)],
+            vec![Poly::zero(), &l(0) * &s(1), Poly::int(1)],
+        ];
+        let adj = adjugate(&m);
+        let d = det(&m);
+        for i in 0..3 {
+            for j in 0..3 {
+                let mut e = Poly::zero();
+                for k in 0..3 {
+                    e = &e + &(&m[i][k] * &adj[k][j]);
+                }
+                let expected = if i == j { d.clone() } else { Poly::zero() };
+                assert_eq!(e, expected, "entry ({i},{j})");
+            }
+        }
+    }
+
+    #[test]
+    fn block_split_and_full_expansion_agree() {
+        // [[A, 0], [B, C]] with 1x1 and 2x2 blocks, rows permuted.
+        let m = vec![
+            vec![l(0), &c(0) * &l(1), s(2)],
+            vec![&l(1) * &s(1), Poly::zero(), Poly::zero()],
+            vec![c(1), s(0), &c(2) * &l(0)],
+        ];
+        let f = det_factored(&m);
+        assert_eq!(f.expand(), det(&m));
+        assert!(f.factors.len() >= 3, "split into factors: {f:?}");
+    }
+
+    #[test]
+    fn singular_pattern_gives_zero() {
+        let m = vec![vec![l(0), l(1)], vec![Poly::zero(), Poly::zero()]];
+        assert!(det_factored(&m).is_zero());
+    }
+}

@@ -1,0 +1,13 @@
+//! The symbolic engine: exact polynomials over link parameters and sin/cos of joint angles.
+//!
+//! - `rational`: exact coefficients (0.4318 is 4318/10000, not a float);
+//! - `poly`: polynomials in normal form (s^2 -> 1 - c^2), derivatives, evaluation;
+//! - `trig`: recombination into angle sums (c12, c123) for presentation;
+//! - `matrix`: determinants (factored along the zero pattern) and adjugates;
+//! - `display`: printing in the textbook's notation.
+
+pub mod display;
+pub mod matrix;
+pub mod poly;
+pub mod rational;
+pub mod trig;
