@@ -214,8 +214,6 @@ struct Builder<'a> {
     params: &'a [Ident],
     joints: Vec<Joint>,
     angles: Vec<BaseAngle>,
-    length_constant: Rational,
-    length_params: Vec<usize>,
 }
 
 impl Builder<'_> {
@@ -240,15 +238,9 @@ impl Builder<'_> {
             cx.error(span, "`pi` in a length column: lengths are numbers or parameters");
         }
         let mut p = Poly::constant(lin.constant);
-        self.length_constant = self.length_constant + lin.constant.abs();
         for (name, (coef, _)) in &lin.symbols {
             let atom = match self.param_index(name) {
-                Some(i) => {
-                    if !self.length_params.contains(&i) {
-                        self.length_params.push(i);
-                    }
-                    Atom::Param(i as u16)
-                }
+                Some(i) => Atom::Param(i as u16),
                 None => match joint {
                     Some(j) => Atom::Slide(j as u16),
                     None => continue, // reported by the caller as an unknown name
@@ -393,7 +385,7 @@ fn check_task(task: &TaskInput, cx: &mut Ctxt) -> Option<Task> {
             TaskFrame::Base
         }
     };
-    Some(Task { rows, frame, span: task.key_span })
+    Some(Task { rows, frame })
 }
 
 /// Checks the whole input and builds the robot, reporting every independent mistake.
@@ -414,7 +406,7 @@ pub fn check(input: &RobotInput) -> syn::Result<Robot> {
     if table.rows.len() > symbol::MAX_JOINTS {
         cx.error(table.bracket_span, format!("{} joints: the macro supports at most {}", table.rows.len(), symbol::MAX_JOINTS));
     }
-    let mut b = Builder { params: &params, joints: Vec::new(), angles: Vec::new(), length_constant: Rational::ZERO, length_params: Vec::new() };
+    let mut b = Builder { params: &params, joints: Vec::new(), angles: Vec::new() };
     let mut links = Vec::new();
     let mut frames = BTreeMap::new();
     if let Some(order) = order {
@@ -449,8 +441,6 @@ pub fn check(input: &RobotInput) -> syn::Result<Robot> {
         tool: frames.remove("tool"),
         base: frames.remove("base"),
         task,
-        length_constant: b.length_constant,
-        length_params: b.length_params,
     })
 }
 

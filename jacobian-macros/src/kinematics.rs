@@ -112,11 +112,8 @@ pub fn link_transform(convention: Convention, link: &Link) -> Frame {
 
 /// Everything derived from the table, exact and in normal form.
 pub struct Derived {
-    /// T_{0,i} for i = 0..=N (T_{0,0} = identity), without the user's base frame.
-    pub frames: Vec<Frame>,
+    /// The link transforms T_{i-1,i}.
     pub links: Vec<Frame>,
-    /// {0} in {B}.
-    pub base: Frame,
     /// {T} in {N}.
     pub tool_offset: Frame,
     /// {T} in {B}: the pose `forward` returns.
@@ -141,7 +138,7 @@ impl Derived {
         let pose = base.compose(&last.compose(&tool_offset));
         let jacobian = base_jacobian(robot, &frames, &base, &pose);
         let jacobian_tool = in_frame(&jacobian, &pose);
-        Derived { frames, links, base, tool_offset, pose, jacobian, jacobian_tool }
+        Derived { links, tool_offset, pose, jacobian, jacobian_tool }
     }
 
     /// The frame whose z axis is joint i's axis: {i} (modified) or {i-1} (standard), 0-based i.

@@ -3,7 +3,6 @@
 
 use crate::symbolic::poly::{Angle, Atom, Poly, TrigFn};
 use crate::symbolic::rational::Rational;
-use proc_macro2::Span;
 use syn::{Attribute, Ident, Visibility};
 
 #[derive(Clone, Copy, PartialEq, Eq, Debug)]
@@ -97,7 +96,6 @@ pub struct Task {
     /// Indices into [vx, vy, vz, wx, wy, wz].
     pub rows: Vec<usize>,
     pub frame: TaskFrame,
-    pub span: Span,
 }
 
 pub struct Robot {
@@ -112,10 +110,6 @@ pub struct Robot {
     pub tool: Option<Link>,
     pub base: Option<Link>,
     pub task: Option<Task>,
-    /// Sum of |constant lengths| in the table; with the |params| it scales tolerances.
-    pub length_constant: Rational,
-    /// Parameters that are lengths (appear in an `a` or `d` cell).
-    pub length_params: Vec<usize>,
 }
 
 impl Robot {

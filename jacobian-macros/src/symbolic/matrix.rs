@@ -45,8 +45,15 @@ impl Factored {
         if p.is_zero() {
             return Factored { constant: Rational::ZERO, factors: Vec::new() };
         }
-        let (c, m) = p.content();
-        let rest = recombine(&p.divide_monomial(c, &m));
+        let (mut c, m) = p.content();
+        let mut rest = recombine(&p.divide_monomial(c, &m));
+        if !c.is_integer() && rest.as_constant().is_none() {
+            // A table of decimals (0.4318): the gcd leaves integers such as 4318; shift them
+            // back to the table's scale so that the factor reads 0.4318*c2 + ...
+            let shift = decimal_shift(&rest);
+            rest = rest.scale(Rational::ONE / shift);
+            c = c * shift;
+        }
         let mut out = Factored { constant: c, factors: Vec::new() };
         for (atom, e) in m {
             out.push(Poly::atom(atom), e);
@@ -74,6 +81,7 @@ impl Factored {
     }
 
     /// The product, expanded in normal form.
+    #[cfg(test)]
     pub fn expand(&self) -> Poly {
         let mut out = Poly::constant(self.constant);
         for (f, e) in &self.factors {
@@ -89,6 +97,17 @@ impl Factored {
             .map(|(f, _)| f)
             .filter(|f| f.atoms().iter().any(|a| !matches!(a, Atom::Param(_))))
     }
+}
+
+/// The power of ten just above the largest coefficient magnitude (1 if all are below 1).
+fn decimal_shift(p: &Poly) -> Rational {
+    let max = p.terms().map(|(_, c)| c.abs()).max().unwrap_or(Rational::ONE);
+    let mut shift = Rational::ONE;
+    let ten = Rational::int(10);
+    while max >= shift && shift < Rational::int(1_000_000_000_000) {
+        shift = shift * ten;
+    }
+    shift
 }
 
 /// Cofactor expansion along the row with the fewest non-zero entries, in normal form.

@@ -112,6 +112,7 @@ fn recombine_once(p: &Poly, mode: Mode) -> Option<Poly> {
             let Some((angle, f, coef)) = rule(ax, fx, ay, fy, k, kp, mode) else {
                 continue;
             };
+            let (angle, coef) = leading_positive(angle, f, coef);
             let mut rest: Monomial = m
                 .iter()
                 .enumerate()
@@ -128,6 +129,18 @@ fn recombine_once(p: &Poly, mode: Mode) -> Option<Poly> {
         }
     }
     None
+}
+
+/// sin(-A) = -sin(A), cos(-A) = cos(A): angles are kept with a positive first coefficient,
+/// so that differences print as sin(th1 - th2), never sin(-th1 + th2).
+fn leading_positive(angle: Angle, f: TrigFn, coef: Rational) -> (Angle, Rational) {
+    let negative = angle.terms().next().map(|(_, k)| k < 0).unwrap_or(false);
+    if !negative {
+        return (angle, coef);
+    }
+    let flipped: Vec<(usize, i8)> = angle.terms().map(|(i, k)| (i, -k)).collect();
+    let coef = if f == TrigFn::Sin { -coef } else { coef };
+    (Angle::from_terms(&flipped), coef)
 }
 
 /// Which rule applies to `k * fx(X) fy(Y)` and its partner `kp * fx'(X) fy'(Y)`.

@@ -1,0 +1,90 @@
+//! Items the generated code names as `::jacobian::__private::...`. Not a public API: they
+//! may change with the macro in any release.
+
+pub use crate::chain::{Convention, DhChain, DhLink, Joint};
+pub use crate::symbolic::{Singularity, Symbolic, SymbolicSingularity, SymbolicTask};
+pub use crate::{Kinematics, Real};
+pub use nalgebra::{ArrayStorage, IsometryMatrix3, Matrix3, Rotation3, SMatrix, SVector, Translation3};
+
+/// An `f64` literal from the table, as T.
+#[inline(always)]
+pub fn lit<T: Real>(x: f64) -> T {
+    T::lit(x)
+}
+
+/// (sin x, cos x) through nalgebra: std or libm.
+#[inline(always)]
+pub fn sin_cos<T: Real>(x: T) -> (T, T) {
+    x.sin_cos()
+}
+
+#[inline(always)]
+pub fn abs<T: Real>(x: T) -> T {
+    x.abs()
+}
+
+/// The relative tolerance below which a determinant counts as singular: sqrt(epsilon)
+/// (1.5e-8 for f64, 3.5e-4 for f32).
+#[inline(always)]
+pub fn default_tolerance<T: Real>() -> T {
+    T::default_epsilon().sqrt()
+}
+
+/// Whether `|value| <= tol * scale`, also true for NaN (never divide by it).
+#[inline(always)]
+#[allow(clippy::neg_cmp_op_on_partial_ord)] // `!(a > b)` is deliberate: NaN counts as negligible
+pub fn is_negligible<T: Real>(value: T, scale: T, tol: T) -> bool {
+    !(value.abs() > tol * scale)
+}
+
+/// Solves J x = v by Gaussian elimination with partial pivoting, for tasks too large for a
+/// closed-form adjugate. Fixed size and allocation-free; `None` if a pivot vanishes.
+///
+/// Written by hand because nalgebra's LU needs `DimMin` bounds that a `const N` cannot
+/// satisfy generically.
+#[inline]
+pub fn lu_solve<T: Real, const N: usize>(j: SMatrix<T, N, N>, v: &SVector<T, N>) -> Option<SVector<T, N>> {
+    let mut a = j;
+    let mut x = *v;
+    let scale = a.amax();
+    for k in 0..N {
+        let (pivot, value) = (k..N)
+            .map(|r| (r, a[(r, k)].abs()))
+            .fold((k, T::zero()), |best, c| if c.1 > best.1 { c } else { best });
+        if !(value > T::default_epsilon() * scale) {
+            return None;
+        }
+        a.swap_rows(k, pivot);
+        x.swap_rows(k, pivot);
+        for r in k + 1..N {
+            let f = a[(r, k)] / a[(k, k)];
+            for c in k..N {
+                let akc = a[(k, c)];
+                a[(r, c)] -= f * akc;
+            }
+            let xk = x[k];
+            x[r] -= f * xk;
+        }
+    }
+    for k in (0..N).rev() {
+        let mut sum = x[k];
+        for c in k + 1..N {
+            sum -= a[(k, c)] * x[c];
+        }
+        x[k] = sum / a[(k, k)];
+    }
+    x.iter().all(|e| e.is_finite()).then_some(x)
+}
+
+/// J^-1, column by column with [`lu_solve`].
+#[inline]
+pub fn lu_inverse<T: Real, const N: usize>(j: SMatrix<T, N, N>) -> Option<SMatrix<T, N, N>> {
+    let mut inv = SMatrix::<T, N, N>::zeros();
+    for c in 0..N {
+        let mut e = SVector::<T, N>::zeros();
+        e[c] = T::one();
+        let col = lu_solve(j, &e)?;
+        inv.set_column(c, &col);
+    }
+    Some(inv)
+}

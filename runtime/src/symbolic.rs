@@ -1,0 +1,155 @@
+//! The closed forms a `robot!` derived, as text: what `cargo doc` shows and what users
+//! snapshot-test with insta. Every entry is an expression in the textbook's notation:
+//! `s1`, `c12` are sin(theta1), cos(theta1 + theta2); parameters and joint variables go by
+//! the names written in the table.
+
+use core::fmt;
+
+/// A matrix of expressions, row by row.
+pub type Rows = &'static [&'static [&'static str]];
+
+/// Everything the macro derived for one robot.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Symbolic {
+    /// The struct's name.
+    pub name: &'static str,
+    /// `modified` (Craig) or `standard`.
+    pub convention: &'static str,
+    /// The joint variables, in order.
+    pub joints: &'static [&'static str],
+    /// What each angle symbol stands for, e.g. `th2 = q2 - pi/2`.
+    pub angles: &'static [&'static str],
+    /// The tool origin in the base frame: px, py, pz.
+    pub position: [&'static str; 3],
+    /// The tool orientation in the base frame, row by row.
+    pub rotation: [[&'static str; 3]; 3],
+    /// The geometric Jacobian in the base frame (Craig's 0J), rows vx, vy, vz, wx, wy, wz.
+    pub jacobian: Rows,
+    /// The same expressed in the tool frame (Craig's NJ).
+    pub jacobian_tool: Rows,
+    /// The declared task, if any.
+    pub task: Option<SymbolicTask>,
+}
+
+/// The task Jacobian and, when it is square, its determinant, inverse and singularities.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct SymbolicTask {
+    /// The task rows, e.g. `["vx", "vy"]`.
+    pub rows: &'static [&'static str],
+    /// `base` or `tool`.
+    pub frame: &'static str,
+    /// The M x N task Jacobian.
+    pub jacobian: Rows,
+    /// The determinant as a product of factors (square tasks).
+    pub det: Option<&'static str>,
+    /// The adjugate: inverse = adjugate / det (square tasks up to 3 x 3).
+    pub adjugate: Option<Rows>,
+    /// How `inverse` and `joint_rates` are computed.
+    pub inverse_method: &'static str,
+    /// One entry per factor of det that can vanish.
+    pub singularities: &'static [SymbolicSingularity],
+}
+
+/// One singular condition: a factor of det J and when it vanishes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct SymbolicSingularity {
+    /// The factor, e.g. `s2` or `a2*c2 + a3*c23 - d4*s23`.
+    pub factor: &'static str,
+    /// The condition in words, e.g. `s2 = 0: th2 = 0 or pi`.
+    pub condition: &'static str,
+}
+
+/// `a, b, c` without allocating (the crate is no_std).
+fn write_joined(f: &mut fmt::Formatter<'_>, items: &[&str], separator: &str) -> fmt::Result {
+    for (i, item) in items.iter().enumerate() {
+        if i > 0 {
+            f.write_str(separator)?;
+        }
+        f.write_str(item)?;
+    }
+    Ok(())
+}
+
+/// `{indent}{label}[a, b, c]` and a newline.
+fn write_row(f: &mut fmt::Formatter<'_>, indent: &str, label: &str, row: &[&str]) -> fmt::Result {
+    write!(f, "{indent}{label}[")?;
+    write_joined(f, row, ", ")?;
+    writeln!(f, "]")
+}
+
+fn write_rows(f: &mut fmt::Formatter<'_>, names: &[&str], rows: Rows) -> fmt::Result {
+    for (name, row) in names.iter().zip(rows.iter()) {
+        write!(f, "  {name}: ")?;
+        write_row(f, "", "", row)?;
+    }
+    Ok(())
+}
+
+const SIX: [&str; 6] = ["vx", "vy", "vz", "wx", "wy", "wz"];
+
+impl fmt::Display for Symbolic {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{} ({} DH, joints ", self.name, self.convention)?;
+        write_joined(f, self.joints, ", ")?;
+        writeln!(f, ")")?;
+        write!(f, "angles: ")?;
+        write_joined(f, self.angles, "; ")?;
+        writeln!(f)?;
+        writeln!(f, "position (base frame):")?;
+        for (axis, e) in ["px", "py", "pz"].iter().zip(self.position) {
+            writeln!(f, "  {axis} = {e}")?;
+        }
+        writeln!(f, "rotation (base frame):")?;
+        for row in self.rotation {
+            write_row(f, "  ", "", &row)?;
+        }
+        writeln!(f, "jacobian (base frame):")?;
+        write_rows(f, &SIX, self.jacobian)?;
+        writeln!(f, "jacobian_tool (tool frame):")?;
+        write_rows(f, &SIX, self.jacobian_tool)?;
+        if let Some(task) = &self.task {
+            write!(f, "{task}")?;
+        }
+        Ok(())
+    }
+}
+
+impl fmt::Display for SymbolicTask {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "task [")?;
+        write_joined(f, self.rows, ", ")?;
+        writeln!(f, "] in {}:", self.frame)?;
+        write_rows(f, self.rows, self.jacobian)?;
+        if let Some(det) = self.det {
+            writeln!(f, "  det = {det}")?;
+        }
+        if let Some(adj) = self.adjugate {
+            writeln!(f, "  inverse = adjugate / det, adjugate:")?;
+            for row in adj {
+                write_row(f, "    ", "", row)?;
+            }
+        }
+        writeln!(f, "  inverse: {}", self.inverse_method)?;
+        if !self.singularities.is_empty() {
+            writeln!(f, "  singular when:")?;
+            for s in self.singularities {
+                writeln!(f, "    {}", s.condition)?;
+            }
+        }
+        Ok(())
+    }
+}
+
+/// The singular factor found by a generated `singularity` method.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Singularity<T> {
+    /// Index into the task's `singularities`.
+    pub index: usize,
+    /// The factor that vanishes, as text.
+    pub factor: &'static str,
+    /// The condition, as text.
+    pub condition: &'static str,
+    /// The factor's value divided by its scale (the sum of its terms' magnitudes), so 0 at
+    /// the singularity and at most 1 in magnitude.
+    pub relative_value: T,
+}

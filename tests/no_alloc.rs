@@ -1,0 +1,74 @@
+//! Zero allocations, checked: a counting global allocator around every generated method of
+//! every gallery robot. The test binary has one test so that nothing else allocates
+//! concurrently while the counter is read.
+
+use jacobian::nalgebra::SVector;
+use jacobian_suite::*;
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::hint::black_box;
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+struct Counting;
+
+static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        unsafe { System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        unsafe { System.dealloc(ptr, layout) }
+    }
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        unsafe { System.realloc(ptr, layout, new_size) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+/// Calls every method the macro generated for a robot with a square task.
+macro_rules! exercise_square {
+    ($robot:expr, $n:literal) => {{
+        let r = black_box($robot);
+        let q: [f64; $n] = black_box(std::array::from_fn(|i| 0.3 + 0.2 * i as f64));
+        black_box(r.forward(&q));
+        black_box(r.jacobian(&q));
+        black_box(r.jacobian_tool(&q));
+        black_box(r.task_jacobian(&q));
+        black_box(r.det(&q));
+        black_box(r.inverse(&q));
+        black_box(r.joint_rates(&q, &SVector::<f64, $n>::repeat(0.1)));
+        black_box(r.singularity(&q, 1e-9));
+        // A singular configuration takes the `None` paths.
+        let zero = [0.0; $n];
+        black_box(r.inverse(&zero));
+        black_box(r.joint_rates(&zero, &SVector::<f64, $n>::repeat(0.1)));
+        black_box(r.singularity(&zero, 1e-9));
+    }};
+}
+
+#[test]
+fn generated_methods_never_allocate() {
+    let before = ALLOCATIONS.load(Ordering::SeqCst);
+    exercise_square!(TwoLink::new(1.0, 0.5), 2);
+    exercise_square!(ThreeLink::new(0.5, 0.4, 0.2), 3);
+    exercise_square!(Puma560::new(0.4318, 0.0203, 0.15005, 0.4318), 6);
+    exercise_square!(Puma560Numeric::new(), 6);
+    exercise_square!(Stanford::new(0.412, 0.154, 0.263), 6);
+    exercise_square!(Scara::new(0.35, 0.3, 0.4, 0.1), 4);
+    exercise_square!(Ur5::new(), 6);
+    let panda = black_box(Panda::new());
+    let q = black_box([0.1, -0.3, 0.2, -1.8, 0.1, 1.6, 0.4]);
+    black_box(panda.forward(&q));
+    black_box(panda.jacobian(&q));
+    black_box(panda.jacobian_tool(&q));
+    let after = ALLOCATIONS.load(Ordering::SeqCst);
+    assert_eq!(after - before, 0, "the generated code allocated {} times", after - before);
+
+    // The counter works: a Vec allocates.
+    black_box(vec![1u8; 16]);
+    assert!(ALLOCATIONS.load(Ordering::SeqCst) > after);
+}
