@@ -441,6 +441,7 @@ pub fn check(input: &RobotInput) -> syn::Result<Robot> {
         tool: frames.remove("tool"),
         base: frames.remove("base"),
         task,
+        outputs: Outputs::ALL,
     })
 }
 

@@ -98,6 +98,20 @@ pub struct Task {
     pub frame: TaskFrame,
 }
 
+/// Which optional methods to generate. Without a `generate:` entry, everything that applies
+/// to the task (square tasks get det, inverse, joint rates and singularity checks).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Outputs {
+    pub det: bool,
+    pub inverse: bool,
+    pub joint_rates: bool,
+    pub singularity: bool,
+}
+
+impl Outputs {
+    pub const ALL: Outputs = Outputs { det: true, inverse: true, joint_rates: true, singularity: true };
+}
+
 pub struct Robot {
     pub attrs: Vec<Attribute>,
     pub vis: Visibility,
@@ -110,6 +124,7 @@ pub struct Robot {
     pub tool: Option<Link>,
     pub base: Option<Link>,
     pub task: Option<Task>,
+    pub outputs: Outputs,
 }
 
 impl Robot {

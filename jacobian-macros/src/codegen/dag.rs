@@ -236,6 +236,28 @@ impl Dag {
         self.add_signed(product, rest)
     }
 
+    /// Evaluates node `id` in f64, exactly as the emitted code computes it (the property
+    /// tests compare this with the polynomial it was built from).
+    #[cfg(test)]
+    pub fn eval(&self, id: Id, leaf: &dyn Fn(&Node) -> f64) -> f64 {
+        let mut values: Vec<f64> = Vec::with_capacity(id + 1);
+        for node in &self.nodes[..=id.min(self.nodes.len().saturating_sub(1))] {
+            let v = |x: &Id| values.get(*x).copied().unwrap_or(f64::NAN);
+            let value = match node {
+                Node::Lit(r) => r.to_f64(),
+                Node::Add(a, b) => v(a) + v(b),
+                Node::Sub(a, b) => v(a) - v(b),
+                Node::Mul(a, b) => v(a) * v(b),
+                Node::Div(a, b) => v(a) / v(b),
+                Node::Neg(a) => -v(a),
+                Node::Abs(a) => v(a).abs(),
+                leafnode => leaf(leafnode),
+            };
+            values.push(value);
+        }
+        values.get(id).copied().unwrap_or(f64::NAN)
+    }
+
     /// The nodes reachable from `roots`, in arena (dependency) order.
     pub fn reachable(&self, roots: &[Id]) -> Vec<bool> {
         let mut live = vec![false; self.nodes.len()];
@@ -282,4 +304,58 @@ fn remove_one(angle: &Angle, base: usize, step: i8) -> Angle {
         slot.1 -= step;
     }
     Angle::from_terms(&coef)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::symbolic::poly::trig_of_sum;
+
+    fn leaf(node: &Node) -> f64 {
+        match node {
+            Node::Param(i) => 0.3 + 0.7 * f64::from(*i),
+            Node::Joint(j) => 0.2 - 0.5 * f64::from(*j),
+            Node::Trig(b, TrigFn::Sin) => (0.4 + f64::from(*b)).sin(),
+            Node::Trig(b, TrigFn::Cos) => (0.4 + f64::from(*b)).cos(),
+            _ => f64::NAN,
+        }
+    }
+
+    fn atom_value(a: Atom) -> f64 {
+        match a {
+            Atom::Param(i) => leaf(&Node::Param(i)),
+            Atom::Slide(j) => leaf(&Node::Joint(j)),
+            Atom::Trig(angle, f) => {
+                let x: f64 = angle.terms().map(|(b, k)| f64::from(k) * (0.4 + b as f64)).sum();
+                if f == TrigFn::Sin { x.sin() } else { x.cos() }
+            }
+        }
+    }
+
+    #[test]
+    fn horner_and_angle_sums_keep_the_value() {
+        let a = |i| Poly::atom(Atom::Param(i));
+        let s = |b| Poly::atom(Atom::sin(Angle::base(b)));
+        let c = |b| Poly::atom(Atom::cos(Angle::base(b)));
+        let a123 = Angle::from_terms(&[(0, 1), (1, 1), (2, -1)]);
+        let p = &(&(&a(0) * &c(0)) * &s(1)) + &(&(&a(0) * &s(1)) * &a(1));
+        let p = &(&p - &(&a(1) * &Poly::atom(Atom::sin(a123)))) + &Poly::atom(Atom::Slide(2)).scale(Rational::int(3));
+        let mut dag = Dag::default();
+        let root = dag.poly(&p);
+        let id = dag.resolve(root);
+        let expected = p.eval(&atom_value);
+        assert!((dag.eval(id, &leaf) - expected).abs() < 1e-12);
+        // The same through the normal form (angle sums expanded).
+        assert!((p.to_normal().eval(&atom_value) - expected).abs() < 1e-12);
+        let _ = trig_of_sum;
+    }
+
+    #[test]
+    fn shared_subexpressions_are_one_node() {
+        let p = &Poly::atom(Atom::Param(0)) * &Poly::atom(Atom::cos(Angle::base(1)));
+        let mut dag = Dag::default();
+        let x = dag.poly(&p);
+        let y = dag.poly(&p);
+        assert_eq!(x.id, y.id);
+    }
 }

@@ -188,7 +188,7 @@ impl Model<'_> {
 
     /// inverse and joint_rates: the adjugate over det for small tasks, LU otherwise; `None`
     /// when |det| is below the relative tolerance.
-    fn inverse_methods(&self, sq: &SquareTask) -> Vec<Method> {
+    fn inverse_methods(&self, sq: &SquareTask) -> [Method; 2] {
         let n = self.n_lit();
         let dof = self.robot.dof();
         let mut dag = Dag::default();
@@ -204,7 +204,7 @@ impl Model<'_> {
                     return None;
                 }
             };
-            return vec![
+            return [
                 Method {
                     doc: describe::inverse_doc(self, sq, None, "LU"),
                     tokens: quote! {
@@ -274,7 +274,7 @@ impl Model<'_> {
                 Some(::jacobian::__private::SVector::from_array_storage(::jacobian::__private::ArrayStorage([[#(#rates),*]])))
             }
         };
-        vec![
+        [
             Method { doc: describe::inverse_doc(self, sq, Some(bi.ops), "adjugate"), tokens: inverse },
             Method { doc: describe::joint_rates_doc(self, sq, Some(br.ops), "adjugate"), tokens: joint_rates },
         ]
@@ -320,9 +320,20 @@ impl Model<'_> {
         if let Some(task) = &self.task {
             out.push(self.jacobian_method("task_jacobian", &task.jacobian, "task"));
             if let Some(sq) = &task.square {
-                out.push(self.det_method(sq));
-                out.extend(self.inverse_methods(sq));
-                out.push(self.singularity_method(sq));
+                let wanted = self.robot.outputs;
+                if wanted.det {
+                    out.push(self.det_method(sq));
+                }
+                let [inverse, joint_rates] = self.inverse_methods(sq);
+                if wanted.inverse {
+                    out.push(inverse);
+                }
+                if wanted.joint_rates {
+                    out.push(joint_rates);
+                }
+                if wanted.singularity {
+                    out.push(self.singularity_method(sq));
+                }
             }
         }
         out
