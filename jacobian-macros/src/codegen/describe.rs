@@ -249,6 +249,15 @@ pub fn singularity_doc(model: &Model, sq: &SquareTask) -> String {
     )
 }
 
+pub fn singular_factors_doc(model: &Model, sq: &SquareTask) -> String {
+    let _ = model;
+    let lines: Vec<String> = sq.singular.iter().enumerate().map(|(i, s)| format!("[{i}] {}", s.text)).collect();
+    format!(
+        "The value of each configuration-dependent factor of det J at `q`, divided by its scale (the sum of its terms' magnitudes with sines and cosines replaced by 1), so in [-1, 1] and 0 exactly on that singular locus. The scale of a factor with no parameter or prismatic variable is a constant; the values are finite whenever the robot's lengths are not all zero.\n\n{}",
+        code_block(&lines)
+    )
+}
+
 pub fn new_doc(model: &Model) -> String {
     let params: Vec<String> = model.robot.params.iter().map(|p| format!("`{p}`")).collect();
     if params.is_empty() {

@@ -280,7 +280,7 @@ impl Model<'_> {
         ]
     }
 
-    fn singularity_method(&self, sq: &SquareTask) -> Method {
+    fn singularity_methods(&self, sq: &SquareTask) -> [Method; 2] {
         let n = self.n_lit();
         let mut dag = Dag::default();
         let mut roots = Vec::new();
@@ -301,6 +301,11 @@ impl Model<'_> {
                 }
             }
         });
+        let values = (0..sq.singular.len()).map(|i| {
+            let (v, s) = (&b.outputs[2 * i], &b.outputs[2 * i + 1]);
+            quote!(#v / #s)
+        });
+        let k = Literal::usize_unsuffixed(sq.singular.len());
         let tokens = quote! {
             pub fn singularity(&self, q: &[T; #n], tol: T) -> Option<::jacobian::__private::Singularity<T>> {
                 #stmts
@@ -308,7 +313,16 @@ impl Model<'_> {
                 None
             }
         };
-        Method { doc: describe::singularity_doc(self, sq), tokens }
+        let factors = quote! {
+            pub fn singular_factors(&self, q: &[T; #n]) -> [T; #k] {
+                #stmts
+                [#(#values),*]
+            }
+        };
+        [
+            Method { doc: describe::singularity_doc(self, sq), tokens },
+            Method { doc: describe::singular_factors_doc(self, sq), tokens: factors },
+        ]
     }
 
     fn methods(&self) -> Vec<Method> {
@@ -332,7 +346,7 @@ impl Model<'_> {
                     out.push(joint_rates);
                 }
                 if wanted.singularity {
-                    out.push(self.singularity_method(sq));
+                    out.extend(self.singularity_methods(sq));
                 }
             }
         }
