@@ -42,6 +42,11 @@ macro_rules! exercise_square {
         black_box(r.inverse(&q));
         black_box(r.joint_rates(&q, &SVector::<f64, $n>::repeat(0.1)));
         black_box(r.singularity(&q, 1e-9));
+        black_box(r.singular_factors(&q));
+        black_box(r.forward_jacobian_det(&q));
+        black_box(r.jacobian_sin_cos(&q, &q.map(f64::sin_cos)));
+        black_box(r.joint_torques(&q, &SVector::<f64, 6>::repeat(1.0)));
+        black_box(r.joint_torques_tool(&q, &SVector::<f64, 6>::repeat(1.0)));
         // A singular configuration takes the `None` paths.
         let zero = [0.0; $n];
         black_box(r.inverse(&zero));
@@ -65,6 +70,10 @@ fn generated_methods_never_allocate() {
     black_box(panda.forward(&q));
     black_box(panda.jacobian(&q));
     black_box(panda.jacobian_tool(&q));
+    black_box(panda.forward_and_jacobian(&q));
+    black_box(panda.jacobian_sin_cos(&q, &q.map(f64::sin_cos)));
+    black_box(panda.joint_torques(&q, &SVector::<f64, 6>::repeat(1.0)));
+    black_box(panda.joint_torques_tool(&q, &SVector::<f64, 6>::repeat(1.0)));
     let after = ALLOCATIONS.load(Ordering::SeqCst);
     assert_eq!(after - before, 0, "the generated code allocated {} times", after - before);
 

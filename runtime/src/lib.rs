@@ -19,7 +19,7 @@ pub mod symbolic;
 pub mod transform;
 
 pub use real::Real;
-pub use symbolic::{Singularity, Symbolic, SymbolicSingularity, SymbolicTask};
+pub use symbolic::{Cost, Singularity, Symbolic, SymbolicSingularity, SymbolicTask};
 
 #[doc(hidden)]
 #[path = "private.rs"]

@@ -2,7 +2,7 @@
 //! may change with the macro in any release.
 
 pub use crate::chain::{Convention, DhChain, DhLink, Joint};
-pub use crate::symbolic::{Singularity, Symbolic, SymbolicSingularity, SymbolicTask};
+pub use crate::symbolic::{Cost, Singularity, Symbolic, SymbolicSingularity, SymbolicTask};
 pub use crate::{Kinematics, Real};
 pub use nalgebra::{ArrayStorage, IsometryMatrix3, Matrix3, Rotation3, SMatrix, SVector, Translation3};
 

@@ -27,8 +27,46 @@ pub struct Symbolic {
     pub jacobian: Rows,
     /// The same expressed in the tool frame (Craig's NJ).
     pub jacobian_tool: Rows,
+    /// Static joint torques tau = J^T F for a wrench [fx, fy, fz, nx, ny, nz] at the tool
+    /// origin in the base frame, one entry per joint.
+    pub joint_torques: &'static [&'static str],
+    /// The same for a wrench expressed in the tool frame (Craig's ^N F).
+    pub joint_torques_tool: &'static [&'static str],
     /// The declared task, if any.
     pub task: Option<SymbolicTask>,
+    /// What each generated closed-form method costs per call.
+    pub costs: &'static [Cost],
+}
+
+impl Symbolic {
+    /// The cost of the generated method `method`, if it is closed-form.
+    pub fn cost(&self, method: &str) -> Option<Cost> {
+        self.costs.iter().copied().find(|c| c.method == method)
+    }
+}
+
+/// Operation counts of one generated method, counted as SymForce counts them.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Cost {
+    /// The method's name.
+    pub method: &'static str,
+    /// Additions and subtractions.
+    pub add: usize,
+    /// Multiplications.
+    pub mul: usize,
+    /// Divisions.
+    pub div: usize,
+    /// Negations and absolute values.
+    pub neg: usize,
+    /// `sin_cos` calls (one sine and one cosine each).
+    pub sin_cos: usize,
+}
+
+impl Cost {
+    /// All operations, with a sine and a cosine counted as one op each (SymForce's count).
+    pub fn total(&self) -> usize {
+        self.add + self.mul + self.div + self.neg + 2 * self.sin_cos
+    }
 }
 
 /// The task Jacobian and, when it is square, its determinant, inverse and singularities.
@@ -107,6 +145,12 @@ impl fmt::Display for Symbolic {
         write_rows(f, &SIX, self.jacobian)?;
         writeln!(f, "jacobian_tool (tool frame):")?;
         write_rows(f, &SIX, self.jacobian_tool)?;
+        for (title, torques) in [("base", self.joint_torques), ("tool", self.joint_torques_tool)] {
+            writeln!(f, "joint_torques (wrench [fx, fy, fz, nx, ny, nz] in the {title} frame):")?;
+            for (i, t) in torques.iter().enumerate() {
+                writeln!(f, "  tau{} = {t}", i + 1)?;
+            }
+        }
         if let Some(task) = &self.task {
             write!(f, "{task}")?;
         }

@@ -106,7 +106,7 @@ impl Dag {
         }
     }
 
-    fn add_signed(&mut self, a: Signed, b: Signed) -> Signed {
+    pub fn add_signed(&mut self, a: Signed, b: Signed) -> Signed {
         match (a.negated, b.negated) {
             (false, false) => Signed { id: self.add_node(Node::Add(a.id, b.id)), negated: false },
             (false, true) => Signed { id: self.add_node(Node::Sub(a.id, b.id)), negated: false },

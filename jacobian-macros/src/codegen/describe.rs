@@ -80,7 +80,11 @@ fn task_rows(model: &Model) -> Vec<&'static str> {
 }
 
 /// The `Symbolic` value.
-pub fn symbolic(model: &Model) -> TokenStream {
+pub fn symbolic(model: &Model, costs: &[(String, Ops)]) -> TokenStream {
+    let costs = costs.iter().map(|(name, o)| {
+        let (add, mul, div, neg, sc) = (o.add, o.mul, o.div, o.neg, o.sin_cos);
+        quote!(::jacobian::__private::Cost { method: #name, add: #add, mul: #mul, div: #div, neg: #neg, sin_cos: #sc })
+    });
     let names = model.robot.names();
     let name = model.robot.name.to_string();
     let convention = match model.robot.convention {
@@ -101,6 +105,8 @@ pub fn symbolic(model: &Model) -> TokenStream {
         .collect();
     let jacobian = rows_tokens(&matrix_text(&names, &model.derived.jacobian));
     let jacobian_tool = rows_tokens(&matrix_text(&names, &model.derived.jacobian_tool));
+    let torques = torques_text(&names, &model.derived.jacobian);
+    let torques_tool = torques_text(&names, &model.derived.jacobian_tool);
     let task = match (&model.task, &model.robot.task) {
         (Some(t), Some(decl)) => {
             let rows = task_rows(model);
@@ -138,7 +144,9 @@ pub fn symbolic(model: &Model) -> TokenStream {
     quote!(::jacobian::__private::Symbolic {
         name: #name, convention: #convention, joints: &[#(#joints),*], angles: &[#(#angles),*],
         position: [#(#position),*], rotation: [#(#rotation),*],
-        jacobian: #jacobian, jacobian_tool: #jacobian_tool, task: #task,
+        jacobian: #jacobian, jacobian_tool: #jacobian_tool,
+        joint_torques: &[#(#torques),*], joint_torques_tool: &[#(#torques_tool),*], task: #task,
+        costs: &[#(#costs),*],
     })
 }
 
@@ -200,6 +208,65 @@ pub fn jacobian_doc(model: &Model, name: &str, m: &Matrix, frame: &str, ops: Ops
     };
     let _ = name;
     format!("{what}\n\n{}\n\n{}\n\n{}", code_block(&lines), angles_text(model), ops_text(ops))
+}
+
+const WRENCH: [&str; 6] = ["fx", "fy", "fz", "nx", "ny", "nz"];
+
+/// tau_i = sum_r J[r][i] * F_r, as text: `l1*s2*fx + (l1*c2 + l2)*fy`.
+pub fn torques_text(names: &Names, m: &Matrix) -> Vec<String> {
+    let p = present(m);
+    let n = p.first().map(Vec::len).unwrap_or(0);
+    (0..n)
+        .map(|c| {
+            let mut out = String::new();
+            for (r, row) in p.iter().enumerate() {
+                let e = &row[c];
+                if e.is_zero() {
+                    continue;
+                }
+                let (negative, body) = match (e.len(), e.leading_is_negative()) {
+                    (1, true) => (true, names.poly(&-e)),
+                    (1, false) => (false, names.poly(e)),
+                    _ => (false, format!("({})", names.poly(e))),
+                };
+                let term = if body == "1" { WRENCH[r].to_string() } else { format!("{body}*{}", WRENCH[r]) };
+                match (out.is_empty(), negative) {
+                    (true, false) => out.push_str(&term),
+                    (true, true) => out.push_str(&format!("-{term}")),
+                    (false, false) => out.push_str(&format!(" + {term}")),
+                    (false, true) => out.push_str(&format!(" - {term}")),
+                }
+            }
+            if out.is_empty() {
+                "0".to_string()
+            } else {
+                out
+            }
+        })
+        .collect()
+}
+
+pub fn torques_doc(model: &Model, m: &Matrix, frame: &str, ops: Ops) -> String {
+    let names = model.robot.names();
+    let lines: Vec<String> = torques_text(&names, m).iter().enumerate().map(|(i, t)| format!("tau{} = {t}", i + 1)).collect();
+    let frame = if frame == "tool" { "the tool frame {T}" } else { "the base frame {B}" };
+    format!(
+        "The static joint torques (forces, for prismatic joints) that balance a wrench `[fx, fy, fz, nx, ny, nz]` exerted by the tool on its environment at the tool origin, expressed in {frame}: tau = J^T F (principle of virtual work).\n\n{}\n\n{}\n\n{}",
+        code_block(&lines),
+        angles_text(model),
+        ops_text(ops)
+    )
+}
+
+pub fn combined_doc(model: &Model, with_det: bool, ops: Ops) -> String {
+    let _ = model;
+    let what = if with_det { "the pose, the base-frame Jacobian and the task's det" } else { "the pose and the base-frame Jacobian" };
+    format!("Computes {what} together, paying for each sine and cosine once: the same values as `forward`, `jacobian`{} called separately.\n\n{}", if with_det { " and `det`" } else { "" }, ops_text(ops))
+}
+
+pub fn jacobian_sin_cos_doc(model: &Model, ops: Ops) -> String {
+    let _ = model;
+    format!("`jacobian` for control loops that already have each joint's sine and cosine: `sin_cos[i]` must be `q[i].sin_cos()` for every revolute joint (it is ignored for prismatic joints, whose `q[i]` is used). Constant offsets in the table are folded in by the addition formulas.\n\n{}", ops_text(ops))
 }
 
 pub fn det_doc(model: &Model, sq: &SquareTask, ops: Ops) -> String {

@@ -165,3 +165,44 @@ pub fn body(robot: &Robot, dag: &Dag, roots: &[Id], inputs: &[Ident], given_trig
     }
     Body { statements, outputs, ops }
 }
+
+/// The prologue of a `*_sin_cos` method: each joint angle's (s, c) from the caller's
+/// `sin_cos[joint]`, with a constant offset folded in by the addition formulas; constant
+/// angles are computed as usual.
+pub fn given_sin_cos_statements(robot: &Robot, dag: &Dag, roots: &[Id]) -> TokenStream {
+    let live = dag.reachable(roots);
+    let mut bases: Vec<u16> = dag
+        .nodes
+        .iter()
+        .enumerate()
+        .filter(|(id, _)| live[*id])
+        .filter_map(|(_, n)| match n {
+            Node::Trig(b, _) => Some(*b),
+            _ => None,
+        })
+        .collect();
+    bases.sort_unstable();
+    bases.dedup();
+    let mut out = TokenStream::new();
+    for b in bases {
+        let s = trig_ident(robot, b, TrigFn::Sin);
+        let c = trig_ident(robot, b, TrigFn::Cos);
+        match robot.angles.get(b as usize).map(|a| &a.source) {
+            Some(AngleSource::Joint { joint, sign, offset }) => {
+                let j = Literal::usize_unsuffixed(*joint);
+                let sq = if *sign < 0 { quote!(-sin_cos[#j].0) } else { quote!(sin_cos[#j].0) };
+                if offset.is_zero() {
+                    out.extend(quote!(let (#s, #c) = (#sq, sin_cos[#j].1);));
+                } else {
+                    let off = offset_tokens(robot, offset);
+                    out.extend(quote! {
+                        let (so, co) = ::jacobian::__private::sin_cos::<T>(::jacobian::__private::lit::<T>(0.0) #off);
+                        let (#s, #c) = (#sq * co + sin_cos[#j].1 * so, sin_cos[#j].1 * co - #sq * so);
+                    });
+                }
+            }
+            _ => out.extend(sin_cos_statement(robot, b)),
+        }
+    }
+    out
+}

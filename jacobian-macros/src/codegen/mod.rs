@@ -118,8 +118,11 @@ fn factored_scale(dag: &mut Dag, f: &Factored) -> Id {
 }
 
 struct Method {
+    name: String,
     doc: String,
     tokens: TokenStream,
+    /// What the body costs, when it is straight-line closed-form code.
+    ops: Option<Ops>,
 }
 
 impl Model<'_> {
@@ -148,7 +151,7 @@ impl Model<'_> {
                 )
             }
         };
-        Method { doc: describe::forward_doc(self, b.ops), tokens }
+        Method { name: "forward".into(), doc: describe::forward_doc(self, b.ops), tokens, ops: Some(b.ops) }
     }
 
     fn jacobian_method(&self, name: &str, m: &Matrix, frame: &str) -> Method {
@@ -168,7 +171,110 @@ impl Model<'_> {
                 #value
             }
         };
-        Method { doc: describe::jacobian_doc(self, name, m, frame, b.ops), tokens }
+        Method { name: name.into(), doc: describe::jacobian_doc(self, name, m, frame, b.ops), tokens, ops: Some(b.ops) }
+    }
+
+    /// tau = J^T F for a wrench F = [f; n] at the tool origin, in the frame of `m`.
+    fn torques_method(&self, name: &str, m: &Matrix, frame: &str) -> Method {
+        let mut dag = Dag::default();
+        let dof = self.robot.dof();
+        let present = present(m);
+        let mut roots = Vec::new();
+        for c in 0..dof {
+            let mut acc: Option<Signed> = None;
+            for (r, row) in present.iter().enumerate() {
+                if row[c].is_zero() {
+                    continue;
+                }
+                let e = dag.poly(&row[c]);
+                let w = dag.add_node(Node::Input(0, r as u16));
+                let t = Signed { id: dag.mul(e.id, w), negated: e.negated };
+                acc = Some(match acc {
+                    None => t,
+                    Some(a) => dag.add_signed(a, t),
+                });
+            }
+            let s = acc.unwrap_or(Signed { id: dag.lit(Rational::ZERO), negated: false });
+            roots.push(dag.resolve(s));
+        }
+        let b = body(self.robot, &dag, &roots, &[format_ident!("wrench")], false);
+        let (stmts, outs) = (b.statements, &b.outputs);
+        let n = self.n_lit();
+        let ident = format_ident!("{}", name);
+        let tokens = quote! {
+            pub fn #ident(&self, q: &[T; #n], wrench: &::jacobian::__private::SVector<T, 6>) -> ::jacobian::__private::SVector<T, #n> {
+                #stmts
+                ::jacobian::__private::SVector::from_array_storage(::jacobian::__private::ArrayStorage([[#(#outs),*]]))
+            }
+        };
+        Method { name: name.into(), doc: describe::torques_doc(self, m, frame, b.ops), tokens, ops: Some(b.ops) }
+    }
+
+    /// The pose and the base Jacobian (and, for a square task, det) from one set of sines and
+    /// cosines: cheaper than the separate calls, which each compute them.
+    fn combined_method(&self) -> Method {
+        let mut dag = Dag::default();
+        let pose = &self.derived.pose;
+        let mut polys: Vec<Poly> = pose.p.iter().map(recombine).collect();
+        polys.extend(pose.r.iter().flatten().map(recombine));
+        polys.extend(present(&self.derived.jacobian).into_iter().flatten());
+        let mut roots = roots_of(&mut dag, &polys);
+        let square = self.task.as_ref().and_then(|t| t.square.as_ref());
+        if let Some(sq) = square {
+            roots.push(factored_node(&mut dag, &sq.det));
+        }
+        let b = body(self.robot, &dag, &roots, &[], false);
+        let (stmts, o) = (b.statements, &b.outputs);
+        let n = self.n_lit();
+        let (px, py, pz) = (&o[0], &o[1], &o[2]);
+        let r = &o[3..12];
+        let jac = matrix_tokens(&o[12..12 + 6 * self.robot.dof()], 6, self.robot.dof());
+        let pose_tokens = quote! {
+            ::jacobian::__private::IsometryMatrix3::from_parts(
+                ::jacobian::__private::Translation3::new(#px, #py, #pz),
+                ::jacobian::__private::Rotation3::from_matrix_unchecked(::jacobian::__private::Matrix3::new(#(#r),*)),
+            )
+        };
+        let tokens = match square {
+            Some(_) => {
+                let det = &o[12 + 6 * self.robot.dof()];
+                quote! {
+                    pub fn forward_jacobian_det(&self, q: &[T; #n]) -> (::jacobian::__private::IsometryMatrix3<T>, ::jacobian::__private::SMatrix<T, 6, #n>, T) {
+                        #stmts
+                        (#pose_tokens, #jac, #det)
+                    }
+                }
+            }
+            None => quote! {
+                pub fn forward_and_jacobian(&self, q: &[T; #n]) -> (::jacobian::__private::IsometryMatrix3<T>, ::jacobian::__private::SMatrix<T, 6, #n>) {
+                    #stmts
+                    (#pose_tokens, #jac)
+                }
+            },
+        };
+        let name = if square.is_some() { "forward_jacobian_det" } else { "forward_and_jacobian" };
+        Method { name: name.into(), doc: describe::combined_doc(self, square.is_some(), b.ops), tokens, ops: Some(b.ops) }
+    }
+
+    /// The base Jacobian from sines and cosines the caller already has: `sin_cos[i]` is
+    /// (sin q_i, cos q_i) for each revolute joint (ignored for prismatic ones).
+    fn jacobian_sin_cos_method(&self) -> Method {
+        let mut dag = Dag::default();
+        let polys: Vec<Poly> = present(&self.derived.jacobian).into_iter().flatten().collect();
+        let roots = roots_of(&mut dag, &polys);
+        let b = body(self.robot, &dag, &roots, &[], true);
+        let prologue = emit::given_sin_cos_statements(self.robot, &dag, &roots);
+        let stmts = b.statements;
+        let n = self.n_lit();
+        let value = matrix_tokens(&b.outputs, 6, self.robot.dof());
+        let tokens = quote! {
+            pub fn jacobian_sin_cos(&self, q: &[T; #n], sin_cos: &[(T, T); #n]) -> ::jacobian::__private::SMatrix<T, 6, #n> {
+                #prologue
+                #stmts
+                #value
+            }
+        };
+        Method { name: "jacobian_sin_cos".into(), doc: describe::jacobian_sin_cos_doc(self, b.ops), tokens, ops: Some(b.ops) }
     }
 
     fn det_method(&self, sq: &SquareTask) -> Method {
@@ -183,7 +289,7 @@ impl Model<'_> {
                 #out
             }
         };
-        Method { doc: describe::det_doc(self, sq, b.ops), tokens }
+        Method { name: "det".into(), doc: describe::det_doc(self, sq, b.ops), tokens, ops: Some(b.ops) }
     }
 
     /// inverse and joint_rates: the adjugate over det for small tasks, LU otherwise; `None`
@@ -206,6 +312,8 @@ impl Model<'_> {
             };
             return [
                 Method {
+                    name: "inverse".into(),
+                    ops: None,
                     doc: describe::inverse_doc(self, sq, None, "LU"),
                     tokens: quote! {
                         pub fn inverse(&self, q: &[T; #n]) -> Option<::jacobian::__private::SMatrix<T, #n, #n>> {
@@ -215,6 +323,8 @@ impl Model<'_> {
                     },
                 },
                 Method {
+                    name: "joint_rates".into(),
+                    ops: None,
                     doc: describe::joint_rates_doc(self, sq, None, "LU"),
                     tokens: quote! {
                         pub fn joint_rates(&self, q: &[T; #n], v: &::jacobian::__private::SVector<T, #n>) -> Option<::jacobian::__private::SVector<T, #n>> {
@@ -275,8 +385,8 @@ impl Model<'_> {
             }
         };
         [
-            Method { doc: describe::inverse_doc(self, sq, Some(bi.ops), "adjugate"), tokens: inverse },
-            Method { doc: describe::joint_rates_doc(self, sq, Some(br.ops), "adjugate"), tokens: joint_rates },
+            Method { name: "inverse".into(), doc: describe::inverse_doc(self, sq, Some(bi.ops), "adjugate"), tokens: inverse, ops: Some(bi.ops) },
+            Method { name: "joint_rates".into(), doc: describe::joint_rates_doc(self, sq, Some(br.ops), "adjugate"), tokens: joint_rates, ops: Some(br.ops) },
         ]
     }
 
@@ -320,8 +430,8 @@ impl Model<'_> {
             }
         };
         [
-            Method { doc: describe::singularity_doc(self, sq), tokens },
-            Method { doc: describe::singular_factors_doc(self, sq), tokens: factors },
+            Method { name: "singularity".into(), doc: describe::singularity_doc(self, sq), tokens, ops: Some(b.ops) },
+            Method { name: "singular_factors".into(), doc: describe::singular_factors_doc(self, sq), tokens: factors, ops: Some(b.ops) },
         ]
     }
 
@@ -330,6 +440,10 @@ impl Model<'_> {
             self.forward(),
             self.jacobian_method("jacobian", &self.derived.jacobian, "base"),
             self.jacobian_method("jacobian_tool", &self.derived.jacobian_tool, "tool"),
+            self.combined_method(),
+            self.jacobian_sin_cos_method(),
+            self.torques_method("joint_torques", &self.derived.jacobian, "base"),
+            self.torques_method("joint_torques_tool", &self.derived.jacobian_tool, "tool"),
         ];
         if let Some(task) = &self.task {
             out.push(self.jacobian_method("task_jacobian", &task.jacobian, "task"));
@@ -379,7 +493,8 @@ pub fn generate(robot: &Robot) -> TokenStream {
         let t = &m.tokens;
         quote!(#[doc = #doc] #[inline] #t)
     });
-    let symbolic = describe::symbolic(&model);
+    let costs: Vec<(String, Ops)> = methods.iter().filter_map(|m| m.ops.map(|o| (m.name.clone(), o))).collect();
+    let symbolic = describe::symbolic(&model, &costs);
     let default_impl = params.is_empty().then(|| {
         quote! {
             impl<T: ::jacobian::Real> ::core::default::Default for #name<T> {
@@ -427,3 +542,4 @@ pub fn generate(robot: &Robot) -> TokenStream {
         #default_impl
     }
 }
+
