@@ -129,3 +129,38 @@ jacobian::robot! {
     ];
     task: [vx, vy, vz, wx, wy, wz] in base;
 }
+
+jacobian::robot! {
+    /// The PUMA 560 with an analytic task: position and roll-pitch-yaw rates,
+    /// R = Rz(yaw) Ry(pitch) Rx(roll).
+    pub struct Puma560Rpy;
+    convention: modified;
+    params: a2, a3, d3, d4;
+    links: [
+        (alpha,  a,  d,  theta),
+        (0,      0,  0,  q1),
+        (-90deg, 0,  0,  q2),
+        (0,      a2, d3, q3),
+        (-90deg, a3, d4, q4),
+        (90deg,  0,  0,  q5),
+        (-90deg, 0,  0,  q6),
+    ];
+    task: [vx, vy, vz, roll, pitch, yaw] in base;
+}
+
+jacobian::robot! {
+    /// The PUMA 560 with position and ZYZ Euler-angle rates, R = Rz(phi) Ry(theta) Rz(psi).
+    pub struct Puma560Zyz;
+    convention: modified;
+    params: a2, a3, d3, d4;
+    links: [
+        (alpha,  a,  d,  theta),
+        (0,      0,  0,  q1),
+        (-90deg, 0,  0,  q2),
+        (0,      a2, d3, q3),
+        (-90deg, a3, d4, q4),
+        (90deg,  0,  0,  q5),
+        (-90deg, 0,  0,  q6),
+    ];
+    task: [vx, vy, vz, phi, theta, psi] in base;
+}

@@ -368,13 +368,18 @@ fn check_task(task: &TaskInput, cx: &mut Ctxt) -> Option<Task> {
             Some(i) => rows.push(i),
             None => {
                 let hint = nearest(&name, symbol::TASK_ROWS).map(|k| format!("; did you mean `{k}`?")).unwrap_or_default();
-                cx.error(r.span(), format!("unknown task row `{name}`: the rows are `vx`, `vy`, `vz` (linear velocity) and `wx`, `wy`, `wz` (angular velocity){hint}"));
+                cx.error(r.span(), format!("unknown task row `{name}`: the rows are `vx`, `vy`, `vz` (linear velocity), `wx`, `wy`, `wz` (angular velocity), and Euler-angle rates `roll`, `pitch`, `yaw` or `phi`, `theta`, `psi` (ZYZ){hint}"));
             }
         }
     }
     if task.rows.is_empty() {
         cx.error(task.key_span, "the task names no rows: list some of `vx, vy, vz, wx, wy, wz`");
     }
+    let sets: Vec<usize> = rows.iter().filter(|&&r| r >= 6).map(|&r| (r - 6) / 3).collect();
+    if sets.windows(2).any(|w| w[0] != w[1]) {
+        cx.error(task.key_span, "the task mixes roll-pitch-yaw rates (`roll, pitch, yaw`) with ZYZ rates (`phi, theta, psi`): use one set of Euler angles");
+    }
+    let euler = !sets.is_empty();
     let frame = match task.frame.as_ref().map(|f| f.to_string()) {
         None => TaskFrame::Base,
         Some(f) if f == symbol::FRAME_BASE => TaskFrame::Base,
@@ -385,6 +390,10 @@ fn check_task(task: &TaskInput, cx: &mut Ctxt) -> Option<Task> {
             TaskFrame::Base
         }
     };
+    if euler && frame == TaskFrame::Tool {
+        let span = task.frame.as_ref().map(|i| i.span()).unwrap_or(task.key_span);
+        cx.error(span, "Euler-angle rates describe the tool's orientation in the base frame: write the task `in base`");
+    }
     Some(Task { rows, frame })
 }
 

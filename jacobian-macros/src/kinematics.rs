@@ -3,7 +3,7 @@
 //! Frames are numbered as in the DH table: {0} is the table's base, {i} is attached to link
 //! i, {T} is the tool. The user's `base:` row, if any, places {0} in the base frame {B}.
 
-use crate::model::{Convention, JointKind, Link, Robot, TaskFrame};
+use crate::model::{Convention, JointKind, Link, Robot};
 use crate::symbolic::matrix::{det_factored, Factored, Matrix};
 use crate::symbolic::poly::Poly;
 use crate::symbolic::rational::Rational;
@@ -147,16 +147,6 @@ impl Derived {
             Convention::Modified => joint + 1,
             Convention::Standard => joint,
         }
-    }
-
-    /// The task's M x N Jacobian, or `None` without a task.
-    pub fn task_jacobian(&self, robot: &Robot) -> Option<Matrix> {
-        let task = robot.task.as_ref()?;
-        let source = match task.frame {
-            TaskFrame::Base => &self.jacobian,
-            TaskFrame::Tool => &self.jacobian_tool,
-        };
-        Some(task.rows.iter().map(|&r| source[r].clone()).collect())
     }
 
     /// T_{k,j} from the link transforms directly (small polynomials, no inverse products of

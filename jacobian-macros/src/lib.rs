@@ -9,6 +9,7 @@ mod ast;
 mod cell;
 mod check;
 mod codegen;
+mod euler;
 mod kinematics;
 mod model;
 mod parse;

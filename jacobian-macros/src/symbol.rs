@@ -21,7 +21,10 @@ pub const PI: &str = "pi";
 pub const DEG: &str = "deg";
 pub const RAD: &str = "rad";
 
-pub const TASK_ROWS: [&str; 6] = ["vx", "vy", "vz", "wx", "wy", "wz"];
+/// Task rows: the geometric Jacobian's six, then the rates of two Euler-angle sets of the
+/// tool's orientation in the base frame (analytic Jacobians): roll-pitch-yaw
+/// (R = Rz(yaw) Ry(pitch) Rx(roll)) and ZYZ (R = Rz(phi) Ry(theta) Rz(psi)).
+pub const TASK_ROWS: [&str; 12] = ["vx", "vy", "vz", "wx", "wy", "wz", "roll", "pitch", "yaw", "phi", "theta", "psi"];
 pub const FRAME_BASE: &str = "base";
 pub const FRAME_TOOL: &str = "tool";
 

@@ -1,20 +1,34 @@
 //! The declared task: its Jacobian, and for square tasks the factored determinant, the
 //! adjugate and the singular conditions.
 
+use crate::euler::{euler_set, Denom, EulerSet};
 use crate::kinematics::Derived;
 use crate::model::{AngleSource, Robot};
 use crate::symbolic::display::Names;
 use crate::symbolic::matrix::{adjugate, det_factored, Factored, Matrix};
 use crate::symbolic::poly::{Atom, Poly, TrigFn};
+use crate::symbolic::rational::Rational;
 use crate::symbolic::trig::recombine;
 
 /// Tasks up to this size get a closed-form adjugate; larger ones an LU solve.
 pub const MAX_ADJUGATE: usize = 3;
 
 pub struct TaskAnalysis {
-    /// M x N, normal form.
+    /// M x N, normal form; for Euler-rate rows, the numerators.
     pub jacobian: Matrix,
+    /// What each row is divided by (always `One` without Euler rows).
+    pub denoms: Vec<Denom>,
+    /// The Euler set the task's angle rows use, if any.
+    pub euler: Option<EulerSet>,
     pub square: Option<SquareTask>,
+}
+
+impl TaskAnalysis {
+    /// Whether any row has a denominator (then task_jacobian, det and friends can fail at the
+    /// representation's singularity and return `Option`).
+    pub fn is_rational(&self) -> bool {
+        self.denoms.iter().any(|d| *d != Denom::One)
+    }
 }
 
 pub struct SquareTask {
@@ -34,16 +48,43 @@ pub struct SingularFactor {
 
 impl TaskAnalysis {
     pub fn new(robot: &Robot, derived: &Derived) -> Option<TaskAnalysis> {
-        let jacobian = derived.task_jacobian(robot)?;
-        let m = jacobian.len();
-        let square = (m == robot.dof()).then(|| square_task(robot, derived, &jacobian));
-        Some(TaskAnalysis { jacobian, square })
+        let task = robot.task.as_ref()?;
+        let source = match task.frame {
+            crate::model::TaskFrame::Base => &derived.jacobian,
+            crate::model::TaskFrame::Tool => &derived.jacobian_tool,
+        };
+        let euler = task
+            .rows
+            .iter()
+            .find(|&&r| r >= 6)
+            .map(|&r| euler_set(derived, if r < 9 { "rpy" } else { "zyz" }));
+        let mut jacobian = Vec::new();
+        let mut denoms = Vec::new();
+        for &r in &task.rows {
+            match (&euler, r) {
+                (Some(set), 6..) => {
+                    let (numer, denom) = &set.rows[(r - 6) % 3];
+                    jacobian.push(numer.clone());
+                    denoms.push(*denom);
+                }
+                _ => {
+                    jacobian.push(source[r].clone());
+                    denoms.push(Denom::One);
+                }
+            }
+        }
+        let geometric = euler.is_none();
+        let square = (jacobian.len() == robot.dof()).then(|| square_task(robot, derived, &jacobian, geometric, euler.as_ref(), &denoms));
+        Some(TaskAnalysis { jacobian, denoms, euler, square })
     }
 }
 
-fn square_task(robot: &Robot, derived: &Derived, jacobian: &Matrix) -> SquareTask {
+fn square_task(robot: &Robot, derived: &Derived, jacobian: &Matrix, geometric: bool, euler: Option<&EulerSet>, denoms: &[Denom]) -> SquareTask {
     let n = robot.dof();
-    let (det, det_where) = if jacobian.len() == 6 {
+    let split = euler.and_then(|set| euler_block_det(robot, derived, set));
+    let (det, det_where) = if let Some(f) = split {
+        (f, "computed as det(E^-1 block) * det(geometric J), the latter in the frame and about the point where J is sparsest".to_string())
+    } else if jacobian.len() == 6 && geometric {
         // All six rows: det is the same in every frame and about every point.
         let (f, k, point) = derived.full_determinant(robot);
         let at = if point <= n { format!("the origin of frame {{{point}}}") } else { "the tool origin".to_string() };
@@ -54,7 +95,15 @@ fn square_task(robot: &Robot, derived: &Derived, jacobian: &Matrix) -> SquareTas
     let adjugate = (jacobian.len() <= MAX_ADJUGATE)
         .then(|| adjugate(jacobian).iter().map(|row| row.iter().map(recombine).collect()).collect());
     let names = robot.names();
-    let singular = det.configuration_factors().map(|f| singular_factor(robot, &names, f)).collect();
+    let rational = euler.filter(|_| denoms.iter().any(|d| *d != Denom::One));
+    let is_d = |f: &Poly| rational.map(|set| f.to_normal() == set.d).unwrap_or(false);
+    let mut singular: Vec<SingularFactor> =
+        det.configuration_factors().filter(|f| !is_d(f)).map(|f| singular_factor(robot, &names, f)).collect();
+    if let Some(set) = rational {
+        let d = recombine(&set.d);
+        let text = set.d_text.to_string();
+        singular.push(SingularFactor { condition: format!("D = {text} = 0: the {} angles' own singularity, {}", set.name, set.singular_when), text, factor: d });
+    }
     SquareTask { det, det_where, adjugate, singular }
 }
 
@@ -81,4 +130,45 @@ fn angle_meaning(robot: &Robot, base: usize) -> String {
         Some(AngleSource::Joint { joint, .. }) => format!("th{}", joint + 1),
         _ => robot.angles.get(base).map(|a| a.label.clone()).unwrap_or_default(),
     }
+}
+
+/// det of a task made of vx, vy, vz and all three rates of one Euler set, as
+/// det(M) * det(J): M is the 3 x 3 block mapping (wx, wy, wz) to the rates' numerators, and
+/// J the geometric Jacobian (factored in its sparsest frame). `None` for other tasks.
+fn euler_block_det(robot: &Robot, derived: &Derived, set: &EulerSet) -> Option<Factored> {
+    let task = robot.task.as_ref()?;
+    if task.rows.len() != 6 || robot.dof() != 6 {
+        return None;
+    }
+    let linear: Vec<usize> = task.rows.iter().copied().filter(|&r| r < 3).collect();
+    let euler: Vec<usize> = task.rows.iter().copied().filter(|&r| r >= 6).collect();
+    if linear.len() != 3 || euler.len() != 3 {
+        return None;
+    }
+    // G: the task with its Euler rows replaced by wx, wy, wz in order; N = B G.
+    let mut w = 3..6;
+    let g_rows: Vec<usize> = task.rows.iter().map(|&r| if r >= 6 { w.next().unwrap_or(5) } else { r }).collect();
+    let m: Matrix = euler.iter().map(|&r| set.coefficients[(r - 6) % 3].to_vec()).collect();
+    let det_m = crate::symbolic::matrix::det(&m);
+    let mut block = match (1..=3).find(|&k| det_m == set.d.pow(k) || det_m == -&set.d.pow(k)) {
+        Some(k) => Factored { constant: if det_m == set.d.pow(k) { Rational::ONE } else { -Rational::ONE }, factors: vec![(recombine(&set.d), k)] },
+        None => Factored::of_poly(&det_m),
+    };
+    let (geo, _, _) = derived.full_determinant(robot);
+    block.constant = block.constant * geo.constant * Rational::int(permutation_sign(&g_rows));
+    block.factors.extend(geo.factors);
+    Some(block)
+}
+
+/// The sign of the permutation taking `rows` to sorted order.
+fn permutation_sign(rows: &[usize]) -> i128 {
+    let mut inversions = 0;
+    for i in 0..rows.len() {
+        for j in i + 1..rows.len() {
+            if rows[i] > rows[j] {
+                inversions += 1;
+            }
+        }
+    }
+    if inversions % 2 == 0 { 1 } else { -1 }
 }

@@ -23,6 +23,11 @@ pub fn abs<T: Real>(x: T) -> T {
     x.abs()
 }
 
+#[inline(always)]
+pub fn sqrt<T: Real>(x: T) -> T {
+    x.sqrt()
+}
+
 /// The relative tolerance below which a determinant counts as singular: sqrt(epsilon)
 /// (1.5e-8 for f64, 3.5e-4 for f32).
 #[inline(always)]

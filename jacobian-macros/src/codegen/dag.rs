@@ -33,6 +33,7 @@ pub enum Node {
     Neg(Id),
     Div(Id, Id),
     Abs(Id),
+    Sqrt(Id),
 }
 
 /// An expression and whether it is to be negated (signs are folded into sums).
@@ -251,6 +252,7 @@ impl Dag {
                 Node::Div(a, b) => v(a) / v(b),
                 Node::Neg(a) => -v(a),
                 Node::Abs(a) => v(a).abs(),
+                Node::Sqrt(a) => v(a).sqrt(),
                 leafnode => leaf(leafnode),
             };
             values.push(value);
@@ -269,7 +271,7 @@ impl Dag {
             live[id] = true;
             match self.nodes[id] {
                 Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) | Node::Div(a, b) => stack.extend([a, b]),
-                Node::Neg(a) | Node::Abs(a) => stack.push(a),
+                Node::Neg(a) | Node::Abs(a) | Node::Sqrt(a) => stack.push(a),
                 _ => {}
             }
         }
@@ -286,7 +288,7 @@ impl Dag {
             match node {
                 Node::Add(..) | Node::Sub(..) => ops.add += 1,
                 Node::Mul(..) => ops.mul += 1,
-                Node::Div(..) => ops.div += 1,
+                Node::Div(..) | Node::Sqrt(..) => ops.div += 1,
                 Node::Neg(..) | Node::Abs(..) => ops.neg += 1,
                 Node::Trig(b, _) if !trig_bases.contains(b) => trig_bases.push(*b),
                 _ => {}

@@ -7,6 +7,7 @@ use crate::symbolic::display::Names;
 use crate::symbolic::matrix::{Factored, Matrix};
 use crate::symbolic::poly::Poly;
 use crate::symbolic::trig::recombine;
+use crate::euler::Denom;
 use crate::task::SquareTask;
 use proc_macro2::TokenStream;
 use quote::quote;
@@ -70,6 +71,61 @@ fn matrix_text(names: &Names, m: &Matrix) -> Vec<Vec<String>> {
     present(m).iter().map(|row| row.iter().map(|p| names.poly(p)).collect()).collect()
 }
 
+/// The task's rows as text, Euler rows over their denominator: `(r11*wx + ...)/D`.
+fn task_text(names: &Names, task: &crate::task::TaskAnalysis) -> Vec<Vec<String>> {
+    matrix_text(names, &task.jacobian)
+        .into_iter()
+        .zip(&task.denoms)
+        .map(|(row, denom)| {
+            row.into_iter()
+                .map(|e| match (denom, e.as_str()) {
+                    (_, "0") | (Denom::One, _) => e,
+                    (Denom::Square, _) => format!("({e})/D"),
+                    (Denom::Root, _) => format!("({e})/sqrt(D)"),
+                })
+                .collect()
+        })
+        .collect()
+}
+
+/// det of a task; with Euler rows, det(numerators) over the rows' denominators, with the
+/// powers of D cancelled and D printed by name.
+fn task_det_text(names: &Names, task: &crate::task::TaskAnalysis, sq: &SquareTask) -> String {
+    let Some(set) = task.euler.as_ref().filter(|_| task.is_rational()) else {
+        return factored_text(names, &sq.det);
+    };
+    // Net power of D, in halves: the numerator's factor D^e over D^squares * sqrt(D)^roots.
+    let mut rest = sq.det.clone();
+    let mut halves: i64 = 0;
+    rest.factors.retain(|(f, e)| {
+        let is_d = f.to_normal() == set.d;
+        if is_d {
+            halves += 2 * i64::from(*e);
+        }
+        !is_d
+    });
+    for d in &task.denoms {
+        halves -= match d {
+            Denom::One => 0,
+            Denom::Square => 2,
+            Denom::Root => 1,
+        };
+    }
+    let body = factored_text(names, &rest);
+    let power = |h: i64| match (h / 2, h % 2) {
+        (0, 1) => "sqrt(D)".to_string(),
+        (1, 0) => "D".to_string(),
+        (k, 0) => format!("D^{k}"),
+        (k, _) => format!("D^{k}*sqrt(D)"),
+    };
+    let d_def = format!("D = {}", set.d_text);
+    match halves {
+        0 => body,
+        h if h > 0 => format!("{body}*{}   ({d_def})", power(h)),
+        h => format!("{body} / {}   ({d_def})", power(-h)),
+    }
+}
+
 fn rows_tokens(rows: &[Vec<String>]) -> TokenStream {
     let rows = rows.iter().map(|r| quote!(&[#(#r),*]));
     quote!(&[#(#rows),*])
@@ -114,10 +170,10 @@ pub fn symbolic(model: &Model, costs: &[(String, Ops)]) -> TokenStream {
                 TaskFrame::Base => "base",
                 TaskFrame::Tool => "tool",
             };
-            let jac = rows_tokens(&matrix_text(&names, &t.jacobian));
+            let jac = rows_tokens(&task_text(&names, t));
             let (det, adj, method, sing) = match &t.square {
                 Some(sq) => {
-                    let det = factored_text(&names, &sq.det);
+                    let det = task_det_text(&names, t, sq);
                     let adj = match &sq.adjugate {
                         Some(a) => {
                             let r = rows_tokens(&a.iter().map(|row| row.iter().map(|p| names.poly(p)).collect()).collect::<Vec<_>>());
@@ -195,7 +251,10 @@ pub fn forward_doc(model: &Model, ops: Ops) -> String {
 
 pub fn jacobian_doc(model: &Model, name: &str, m: &Matrix, frame: &str, ops: Ops) -> String {
     let names = model.robot.names();
-    let text = matrix_text(&names, m);
+    let text = match (&model.task, frame) {
+        (Some(t), "task") => task_text(&names, t),
+        _ => matrix_text(&names, m),
+    };
     let row_names: Vec<&str> = if frame == "task" { task_rows(model) } else { TASK_ROWS.to_vec() };
     let lines: Vec<String> = row_names.iter().zip(&text).map(|(r, row)| format!("{r}: [{}]", row.join(", "))).collect();
     let what = match frame {
@@ -273,7 +332,7 @@ pub fn det_doc(model: &Model, sq: &SquareTask, ops: Ops) -> String {
     let names = model.robot.names();
     format!(
         "The determinant of the task Jacobian, in closed form and factored:\n\n{}\n\nIt was {}.\n\n{}\n\n{}",
-        code_block(&[format!("det = {}", factored_text(&names, &sq.det))]),
+        code_block(&[format!("det = {}", model.task.as_ref().map(|t| task_det_text(&names, t, sq)).unwrap_or_else(|| factored_text(&names, &sq.det)))]),
         sq.det_where,
         angles_text(model),
         ops_text(ops)

@@ -153,6 +153,10 @@ pub fn body(robot: &Robot, dag: &Dag, roots: &[Id], inputs: &[Ident], given_trig
                 let a = op(*a);
                 quote!(::jacobian::__private::abs::<T>(#a))
             }
+            Node::Sqrt(a) => {
+                let a = op(*a);
+                quote!(::jacobian::__private::sqrt::<T>(#a))
+            }
             _ => continue,
         };
         let x = format_ident!("x{}", id);

@@ -11,6 +11,7 @@ use crate::symbolic::matrix::{Factored, Matrix};
 use crate::symbolic::poly::{Atom, Poly};
 use crate::symbolic::rational::Rational;
 use crate::symbolic::trig::recombine;
+use crate::euler::Denom;
 use crate::task::{SquareTask, TaskAnalysis};
 pub use dag::Ops;
 use dag::{Dag, Id, Node, Signed};
@@ -117,6 +118,82 @@ fn factored_scale(dag: &mut Dag, f: &Factored) -> Id {
     acc
 }
 
+/// The nodes of a task's Euler denominators: D, sqrt(D) and their reciprocals.
+struct Denoms {
+    d: Id,
+    root: Id,
+    inv_d: Id,
+    inv_root: Id,
+}
+
+impl Denoms {
+    fn new(dag: &mut Dag, task: &TaskAnalysis) -> Option<Denoms> {
+        let set = task.euler.as_ref().filter(|_| task.is_rational())?;
+        // D = u^2 + v^2 from the two rotation entries, not from its expansion.
+        let d = if set.d.as_constant().is_some() {
+            let s = dag.poly(&set.d);
+            dag.resolve(s)
+        } else {
+            let (u, v) = (dag.poly(&recombine(&set.u)), dag.poly(&recombine(&set.v)));
+            let (uu, vv) = (dag.mul(u.id, u.id), dag.mul(v.id, v.id));
+            dag.add_node(Node::Add(uu, vv))
+        };
+        let root = dag.add_node(Node::Sqrt(d));
+        let one = dag.lit(Rational::ONE);
+        let inv_d = dag.add_node(Node::Div(one, d));
+        let inv_root = dag.add_node(Node::Div(one, root));
+        Some(Denoms { d, root, inv_d, inv_root })
+    }
+
+    /// What a row's entries are multiplied by.
+    fn reciprocal(&self, denom: Denom) -> Option<Id> {
+        match denom {
+            Denom::One => None,
+            Denom::Square => Some(self.inv_d),
+            Denom::Root => Some(self.inv_root),
+        }
+    }
+
+    /// The row's denominator itself.
+    fn value(&self, denom: Denom) -> Option<Id> {
+        match denom {
+            Denom::One => None,
+            Denom::Square => Some(self.d),
+            Denom::Root => Some(self.root),
+        }
+    }
+}
+
+/// sum_i c_i * w_i, each factor built from its own (recombined) polynomial.
+fn euler_entry(dag: &mut Dag, coefficients: &[Poly; 3], w: &[&Poly]) -> Id {
+    let mut acc: Option<Signed> = None;
+    for (c, wi) in coefficients.iter().zip(w) {
+        if c.is_zero() || wi.is_zero() {
+            continue;
+        }
+        let (a, b) = (dag.poly(&recombine(c)), dag.poly(&recombine(wi)));
+        let t = Signed { id: dag.mul(a.id, b.id), negated: a.negated ^ b.negated };
+        acc = Some(match acc {
+            None => t,
+            Some(x) => dag.add_signed(x, t),
+        });
+    }
+    let s = acc.unwrap_or(Signed { id: dag.lit(Rational::ZERO), negated: false });
+    dag.resolve(s)
+}
+
+/// `if |value| <= tol * scale { return None; }` for each pair.
+fn guard_tokens(pairs: &[(&TokenStream, &TokenStream)]) -> TokenStream {
+    let checks = pairs.iter().map(|(v, s)| {
+        quote! {
+            if ::jacobian::__private::is_negligible(#v, #s, ::jacobian::__private::default_tolerance::<T>()) {
+                return None;
+            }
+        }
+    });
+    quote!(#(#checks)*)
+}
+
 struct Method {
     name: String,
     doc: String,
@@ -219,7 +296,8 @@ impl Model<'_> {
         polys.extend(pose.r.iter().flatten().map(recombine));
         polys.extend(present(&self.derived.jacobian).into_iter().flatten());
         let mut roots = roots_of(&mut dag, &polys);
-        let square = self.task.as_ref().and_then(|t| t.square.as_ref());
+        // A task with Euler rows has a det that can be undefined: it is not bundled here.
+        let square = self.task.as_ref().filter(|t| !t.is_rational()).and_then(|t| t.square.as_ref());
         if let Some(sq) = square {
             roots.push(factored_node(&mut dag, &sq.det));
         }
@@ -277,16 +355,84 @@ impl Model<'_> {
         Method { name: "jacobian_sin_cos".into(), doc: describe::jacobian_sin_cos_doc(self, b.ops), tokens, ops: Some(b.ops) }
     }
 
-    fn det_method(&self, sq: &SquareTask) -> Method {
+    /// The task Jacobian of a task with Euler-rate rows: `None` at the representation's
+    /// singularity, where those rows are infinite.
+    fn rational_task_jacobian(&self, task: &TaskAnalysis) -> Method {
         let mut dag = Dag::default();
-        let root = factored_node(&mut dag, &sq.det);
-        let b = body(self.robot, &dag, &[root], &[], false);
-        let (stmts, out) = (b.statements, &b.outputs[0]);
+        let denoms = Denoms::new(&mut dag, task);
+        let mut roots = Vec::new();
+        let rows = self.robot.task.as_ref().map(|t| t.rows.clone()).unwrap_or_default();
+        for ((row, denom), &which) in present(&task.jacobian).iter().zip(&task.denoms).zip(&rows) {
+            for (col, e) in row.iter().enumerate() {
+                let id = match (&task.euler, which) {
+                    // Euler rows are emitted as c . w from the rotation and the angular rows,
+                    // which the method computes anyway, instead of their expanded products.
+                    (Some(set), 6..) if e.as_constant().is_none() => {
+                        let w: Vec<&Poly> = (3..6).map(|r| &self.derived.jacobian[r][col]).collect();
+                        euler_entry(&mut dag, &set.coefficients[(which - 6) % 3], &w)
+                    }
+                    _ => {
+                        let s = dag.poly(e);
+                        dag.resolve(s)
+                    }
+                };
+                roots.push(match denoms.as_ref().and_then(|d| d.reciprocal(*denom)) {
+                    Some(f) => dag.mul(id, f),
+                    None => id,
+                });
+            }
+        }
+        let one = dag.lit(Rational::ONE);
+        let d = denoms.as_ref().map(|d| d.d).unwrap_or(one);
+        let mut all = vec![d, one];
+        all.extend(&roots);
+        let b = body(self.robot, &dag, &all, &[], false);
+        let guard = guard_tokens(&[(&b.outputs[0], &b.outputs[1])]);
+        let stmts = b.statements;
         let n = self.n_lit();
+        let m = task.jacobian.len();
+        let rows_lit = Literal::usize_unsuffixed(m);
+        let value = matrix_tokens(&b.outputs[2..], m, self.robot.dof());
         let tokens = quote! {
-            pub fn det(&self, q: &[T; #n]) -> T {
+            pub fn task_jacobian(&self, q: &[T; #n]) -> Option<::jacobian::__private::SMatrix<T, #rows_lit, #n>> {
                 #stmts
-                #out
+                #guard
+                Some(#value)
+            }
+        };
+        Method { name: "task_jacobian".into(), doc: describe::jacobian_doc(self, "task_jacobian", &task.jacobian, "task", b.ops), tokens, ops: Some(b.ops) }
+    }
+
+    fn det_method(&self, task: &TaskAnalysis, sq: &SquareTask) -> Method {
+        let mut dag = Dag::default();
+        let mut root = factored_node(&mut dag, &sq.det);
+        let n = self.n_lit();
+        let Some(denoms) = Denoms::new(&mut dag, task) else {
+            let b = body(self.robot, &dag, &[root], &[], false);
+            let (stmts, out) = (b.statements, &b.outputs[0]);
+            let tokens = quote! {
+                pub fn det(&self, q: &[T; #n]) -> T {
+                    #stmts
+                    #out
+                }
+            };
+            return Method { name: "det".into(), doc: describe::det_doc(self, sq, b.ops), tokens, ops: Some(b.ops) };
+        };
+        // det J_a = det(numerators) / product of the rows' denominators.
+        for denom in &task.denoms {
+            if let Some(f) = denoms.reciprocal(*denom) {
+                root = dag.mul(root, f);
+            }
+        }
+        let one = dag.lit(Rational::ONE);
+        let b = body(self.robot, &dag, &[denoms.d, one, root], &[], false);
+        let guard = guard_tokens(&[(&b.outputs[0], &b.outputs[1])]);
+        let (stmts, out) = (b.statements, &b.outputs[2]);
+        let tokens = quote! {
+            pub fn det(&self, q: &[T; #n]) -> Option<T> {
+                #stmts
+                #guard
+                Some(#out)
             }
         };
         Method { name: "det".into(), doc: describe::det_doc(self, sq, b.ops), tokens, ops: Some(b.ops) }
@@ -294,21 +440,27 @@ impl Model<'_> {
 
     /// inverse and joint_rates: the adjugate over det for small tasks, LU otherwise; `None`
     /// when |det| is below the relative tolerance.
-    fn inverse_methods(&self, sq: &SquareTask) -> [Method; 2] {
+    fn inverse_methods(&self, task: &TaskAnalysis, sq: &SquareTask) -> [Method; 2] {
         let n = self.n_lit();
         let dof = self.robot.dof();
         let mut dag = Dag::default();
         let det = factored_node(&mut dag, &sq.det);
         let scale = factored_scale(&mut dag, &sq.det);
-        let guard_roots = [det, scale];
+        let denoms = Denoms::new(&mut dag, task);
+        let one = dag.lit(Rational::ONE);
+        let d = denoms.as_ref().map(|d| d.d).unwrap_or(one);
+        // |det(numerators)| and |D| (the representation's singularity) must not vanish.
+        let guard_roots = [det, scale, d, one];
+        let n_guard = guard_roots.len();
+        let task_jacobian = if task.is_rational() { quote!(self.task_jacobian(q)?) } else { quote!(self.task_jacobian(q)) };
         let Some(adj) = &sq.adjugate else {
             let b = body(self.robot, &dag, &guard_roots, &[], false);
-            let (stmts, d, s) = (b.statements, &b.outputs[0], &b.outputs[1]);
+            let o = &b.outputs;
+            let checks = guard_tokens(&[(&o[0], &o[1]), (&o[2], &o[3])]);
+            let stmts = b.statements;
             let guard = quote! {
                 #stmts
-                if ::jacobian::__private::is_negligible(#d, #s, ::jacobian::__private::default_tolerance::<T>()) {
-                    return None;
-                }
+                #checks
             };
             return [
                 Method {
@@ -318,7 +470,7 @@ impl Model<'_> {
                     tokens: quote! {
                         pub fn inverse(&self, q: &[T; #n]) -> Option<::jacobian::__private::SMatrix<T, #n, #n>> {
                             #guard
-                            ::jacobian::__private::lu_inverse(self.task_jacobian(q))
+                            ::jacobian::__private::lu_inverse(#task_jacobian)
                         }
                     },
                 },
@@ -329,16 +481,23 @@ impl Model<'_> {
                     tokens: quote! {
                         pub fn joint_rates(&self, q: &[T; #n], v: &::jacobian::__private::SVector<T, #n>) -> Option<::jacobian::__private::SVector<T, #n>> {
                             #guard
-                            ::jacobian::__private::lu_solve(self.task_jacobian(q), v)
+                            ::jacobian::__private::lu_solve(#task_jacobian, v)
                         }
                     },
                 },
             ];
         };
-        // Closed form: entries adj[i][j] / det.
+        // Closed form: entries adj[i][j] / det, times row j's denominator for Euler rows
+        // (J_a = diag(1/den) N, so J_a^-1 = adj(N) diag(den) / det N).
         let adj_polys: Vec<Poly> = adj.iter().flatten().cloned().collect();
-        let adj_roots = roots_of(&mut dag, &adj_polys);
-        let one = dag.lit(Rational::ONE);
+        let mut adj_roots = roots_of(&mut dag, &adj_polys);
+        if let Some(den) = &denoms {
+            for (k, root) in adj_roots.iter_mut().enumerate() {
+                if let Some(v) = den.value(task.denoms[k % dof]) {
+                    *root = dag.mul(*root, v);
+                }
+            }
+        }
         let inv_det = dag.add_node(Node::Div(one, det));
         let inv_roots: Vec<Id> = adj_roots.iter().map(|&a| dag.mul(a, inv_det)).collect();
         let mut rate_roots = Vec::new();
@@ -361,26 +520,24 @@ impl Model<'_> {
             body(self.robot, dag, &all, &[format_ident!("v")], false)
         };
         let bi = guarded(&inv_roots, &dag);
-        let (stmts, d, s) = (&bi.statements, &bi.outputs[0], &bi.outputs[1]);
-        let value = matrix_tokens(&bi.outputs[2..], dof, dof);
+        let o = &bi.outputs;
+        let (stmts, checks) = (&bi.statements, guard_tokens(&[(&o[0], &o[1]), (&o[2], &o[3])]));
+        let value = matrix_tokens(&bi.outputs[n_guard..], dof, dof);
         let inverse = quote! {
             pub fn inverse(&self, q: &[T; #n]) -> Option<::jacobian::__private::SMatrix<T, #n, #n>> {
                 #stmts
-                if ::jacobian::__private::is_negligible(#d, #s, ::jacobian::__private::default_tolerance::<T>()) {
-                    return None;
-                }
+                #checks
                 Some(#value)
             }
         };
         let br = guarded(&rate_roots, &dag);
-        let (stmts, d, s) = (&br.statements, &br.outputs[0], &br.outputs[1]);
-        let rates = &br.outputs[2..];
+        let o = &br.outputs;
+        let (stmts, checks) = (&br.statements, guard_tokens(&[(&o[0], &o[1]), (&o[2], &o[3])]));
+        let rates = &br.outputs[n_guard..];
         let joint_rates = quote! {
             pub fn joint_rates(&self, q: &[T; #n], v: &::jacobian::__private::SVector<T, #n>) -> Option<::jacobian::__private::SVector<T, #n>> {
                 #stmts
-                if ::jacobian::__private::is_negligible(#d, #s, ::jacobian::__private::default_tolerance::<T>()) {
-                    return None;
-                }
+                #checks
                 Some(::jacobian::__private::SVector::from_array_storage(::jacobian::__private::ArrayStorage([[#(#rates),*]])))
             }
         };
@@ -446,13 +603,17 @@ impl Model<'_> {
             self.torques_method("joint_torques_tool", &self.derived.jacobian_tool, "tool"),
         ];
         if let Some(task) = &self.task {
-            out.push(self.jacobian_method("task_jacobian", &task.jacobian, "task"));
+            if task.is_rational() {
+                out.push(self.rational_task_jacobian(task));
+            } else {
+                out.push(self.jacobian_method("task_jacobian", &task.jacobian, "task"));
+            }
             if let Some(sq) = &task.square {
                 let wanted = self.robot.outputs;
                 if wanted.det {
-                    out.push(self.det_method(sq));
+                    out.push(self.det_method(task, sq));
                 }
-                let [inverse, joint_rates] = self.inverse_methods(sq);
+                let [inverse, joint_rates] = self.inverse_methods(task, sq);
                 if wanted.inverse {
                     out.push(inverse);
                 }
