@@ -114,6 +114,8 @@ pub fn link_transform(convention: Convention, link: &Link) -> Frame {
 pub struct Derived {
     /// The link transforms T_{i-1,i}.
     pub links: Vec<Frame>,
+    /// T_{B,i} for i = 0..=N: each link frame in the base frame, {0} at the user's base.
+    pub frames_in_base: Vec<Frame>,
     /// {T} in {N}.
     pub tool_offset: Frame,
     /// {T} in {B}: the pose `forward` returns.
@@ -138,7 +140,8 @@ impl Derived {
         let pose = base.compose(&last.compose(&tool_offset));
         let jacobian = base_jacobian(robot, &frames, &base, &pose);
         let jacobian_tool = in_frame(&jacobian, &pose);
-        Derived { links, tool_offset, pose, jacobian, jacobian_tool }
+        let frames_in_base = frames.iter().map(|f| base.compose(f)).collect();
+        Derived { links, frames_in_base, tool_offset, pose, jacobian, jacobian_tool }
     }
 
     /// The frame whose z axis is joint i's axis: {i} (modified) or {i-1} (standard), 0-based i.

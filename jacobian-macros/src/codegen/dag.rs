@@ -92,6 +92,14 @@ impl Dag {
         if s.negated {
             match self.nodes[s.id] {
                 Node::Neg(inner) => inner,
+                Node::Lit(r) => self.lit(-r),
+                // -(k * x) is (-k) * x: a multiplication instead of one plus a negation, when
+                // k * x itself is not needed elsewhere (count_ops sees the difference).
+                Node::Mul(a, b) if matches!(self.nodes[a], Node::Lit(_)) => {
+                    let Node::Lit(r) = self.nodes[a] else { return s.id };
+                    let l = self.lit(-r);
+                    self.mul(l, b)
+                }
                 _ => self.add_node(Node::Neg(s.id)),
             }
         } else {
@@ -296,6 +304,82 @@ impl Dag {
         }
         ops.sin_cos = trig_bases.len();
         ops
+    }
+}
+
+/// Rebuilds a DAG with negations pushed down to where they are free: -(a - b) = b - a,
+/// -(k x) = (-k) x, -(-x) = x, -(a b) = (-a) b when -a is free, -(a + b) = (-a) - b when -a
+/// is free. `body` keeps whichever of the two DAGs costs less.
+pub struct NegationFolder<'a> {
+    old: &'a Dag,
+    new: Dag,
+    memo: HashMap<(Id, bool), Id>,
+}
+
+impl<'a> NegationFolder<'a> {
+    pub fn fold(old: &'a Dag, roots: &[Id]) -> (Dag, Vec<Id>) {
+        let mut f = NegationFolder { old, new: Dag::default(), memo: HashMap::new() };
+        let roots = roots.iter().map(|&r| f.build(r, false)).collect();
+        (f.new, roots)
+    }
+
+    /// Whether -node costs nothing.
+    fn free(&self, id: Id) -> bool {
+        match self.old.nodes[id] {
+            Node::Lit(_) | Node::Neg(_) | Node::Sub(..) => true,
+            Node::Mul(a, b) | Node::Add(a, b) => self.free(a) || matches!(self.old.nodes[id], Node::Mul(..)) && self.free(b),
+            _ => false,
+        }
+    }
+
+    fn build(&mut self, id: Id, negate: bool) -> Id {
+        if let Some(&x) = self.memo.get(&(id, negate)) {
+            return x;
+        }
+        let node = self.old.nodes[id].clone();
+        let out = match (node, negate) {
+            (Node::Neg(x), n) => self.build(x, !n),
+            (Node::Lit(r), true) => self.new.lit(-r),
+            (Node::Sub(a, b), true) => {
+                let (b, a) = (self.build(b, false), self.build(a, false));
+                self.new.add_node(Node::Sub(b, a))
+            }
+            (Node::Mul(a, b), true) if self.free(a) || self.free(b) => {
+                let (na, nb) = if self.free(a) { (true, false) } else { (false, true) };
+                let (a, b) = (self.build(a, na), self.build(b, nb));
+                self.new.add_node(Node::Mul(a, b))
+            }
+            (Node::Add(a, b), true) if self.free(a) || self.free(b) => {
+                // -(a + b) = (-a) - b
+                let (first, second) = if self.free(a) { (a, b) } else { (b, a) };
+                let (x, y) = (self.build(first, true), self.build(second, false));
+                self.new.add_node(Node::Sub(x, y))
+            }
+            (_, true) => {
+                let x = self.build(id, false);
+                self.new.add_node(Node::Neg(x))
+            }
+            (Node::Add(a, b), false) => self.binary(a, b, Node::Add),
+            (Node::Sub(a, b), false) => self.binary(a, b, Node::Sub),
+            (Node::Mul(a, b), false) => self.binary(a, b, Node::Mul),
+            (Node::Div(a, b), false) => self.binary(a, b, Node::Div),
+            (Node::Abs(a), false) => {
+                let a = self.build(a, false);
+                self.new.add_node(Node::Abs(a))
+            }
+            (Node::Sqrt(a), false) => {
+                let a = self.build(a, false);
+                self.new.add_node(Node::Sqrt(a))
+            }
+            (leaf, false) => self.new.add_node(leaf),
+        };
+        self.memo.insert((id, negate), out);
+        out
+    }
+
+    fn binary(&mut self, a: Id, b: Id, make: fn(Id, Id) -> Node) -> Id {
+        let (a, b) = (self.build(a, false), self.build(b, false));
+        self.new.add_node(make(a, b))
     }
 }
 

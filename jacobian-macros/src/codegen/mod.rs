@@ -4,6 +4,7 @@
 mod dag;
 mod describe;
 mod emit;
+mod staged;
 
 use crate::kinematics::Derived;
 use crate::model::Robot;
@@ -207,12 +208,54 @@ impl Model<'_> {
         Literal::usize_unsuffixed(self.robot.dof())
     }
 
-    fn forward(&self) -> Method {
+    /// The cheaper of the expanded closed forms and the staged chain (see `staged.rs`), chosen
+    /// output by output: both are built into one arena (sharing the trig and whatever else
+    /// coincides), then each output greedily takes the version that lowers the total.
+    fn cheaper(&self, expanded: impl Fn(&mut Dag) -> Vec<Id>, staged: impl Fn(&mut Dag) -> Vec<Id>, given_trig: bool) -> (Dag, Vec<Id>) {
         let mut dag = Dag::default();
+        let a = expanded(&mut dag);
+        let b = staged(&mut dag);
+        let cost = |r: &[Id]| {
+            let ops = dag.count_ops(&dag.reachable(r));
+            if given_trig { ops.total() - 2 * ops.sin_cos } else { ops.total() }
+        };
+        let mut choice = if cost(&b) < cost(&a) { b.clone() } else { a.clone() };
+        let mut best = cost(&choice);
+        for _ in 0..3 {
+            let mut improved = false;
+            for i in 0..choice.len() {
+                let other = if choice[i] == a[i] { b[i] } else { a[i] };
+                let keep = choice[i];
+                choice[i] = other;
+                let c = cost(&choice);
+                if c < best {
+                    best = c;
+                    improved = true;
+                } else {
+                    choice[i] = keep;
+                }
+            }
+            if !improved {
+                break;
+            }
+        }
+        (dag, choice)
+    }
+
+    fn pose_roots(&self, dag: &mut Dag) -> Vec<Id> {
         let pose = &self.derived.pose;
         let mut polys: Vec<Poly> = pose.p.iter().map(recombine).collect();
         polys.extend(pose.r.iter().flatten().map(recombine));
-        let roots = roots_of(&mut dag, &polys);
+        roots_of(dag, &polys)
+    }
+
+    fn jacobian_roots(&self, dag: &mut Dag) -> Vec<Id> {
+        let polys: Vec<Poly> = present(&self.derived.jacobian).into_iter().flatten().collect();
+        roots_of(dag, &polys)
+    }
+
+    fn forward(&self) -> Method {
+        let (dag, roots) = self.cheaper(|d| self.pose_roots(d), |d| staged::pose(d, self.robot, &self.derived), false);
         let b = body(self.robot, &dag, &roots, &[], false);
         let (stmts, o) = (b.statements, &b.outputs);
         let n = self.n_lit();
@@ -232,9 +275,17 @@ impl Model<'_> {
     }
 
     fn jacobian_method(&self, name: &str, m: &Matrix, frame: &str) -> Method {
-        let mut dag = Dag::default();
-        let polys: Vec<Poly> = present(m).into_iter().flatten().collect();
-        let roots = roots_of(&mut dag, &polys);
+        let expanded = |dag: &mut Dag| {
+            let polys: Vec<Poly> = present(m).into_iter().flatten().collect();
+            roots_of(dag, &polys)
+        };
+        let (dag, roots) = if name == "jacobian" {
+            self.cheaper(expanded, |d| staged::jacobian(d, self.robot, &self.derived), false)
+        } else {
+            let mut dag = Dag::default();
+            let roots = expanded(&mut dag);
+            (dag, roots)
+        };
         let b = body(self.robot, &dag, &roots, &[], false);
         let stmts = b.statements;
         let n = self.n_lit();
@@ -290,17 +341,27 @@ impl Model<'_> {
     /// The pose and the base Jacobian (and, for a square task, det) from one set of sines and
     /// cosines: cheaper than the separate calls, which each compute them.
     fn combined_method(&self) -> Method {
-        let mut dag = Dag::default();
-        let pose = &self.derived.pose;
-        let mut polys: Vec<Poly> = pose.p.iter().map(recombine).collect();
-        polys.extend(pose.r.iter().flatten().map(recombine));
-        polys.extend(present(&self.derived.jacobian).into_iter().flatten());
-        let mut roots = roots_of(&mut dag, &polys);
         // A task with Euler rows has a det that can be undefined: it is not bundled here.
         let square = self.task.as_ref().filter(|t| !t.is_rational()).and_then(|t| t.square.as_ref());
-        if let Some(sq) = square {
-            roots.push(factored_node(&mut dag, &sq.det));
-        }
+        let with_det = |dag: &mut Dag, mut roots: Vec<Id>| {
+            if let Some(sq) = square {
+                roots.push(factored_node(dag, &sq.det));
+            }
+            roots
+        };
+        let (dag, roots) = self.cheaper(
+            |d| {
+                let mut r = self.pose_roots(d);
+                r.extend(self.jacobian_roots(d));
+                with_det(d, r)
+            },
+            |d| {
+                let mut r = staged::pose(d, self.robot, &self.derived);
+                r.extend(staged::jacobian(d, self.robot, &self.derived));
+                with_det(d, r)
+            },
+            false,
+        );
         let b = body(self.robot, &dag, &roots, &[], false);
         let (stmts, o) = (b.statements, &b.outputs);
         let n = self.n_lit();
@@ -337,9 +398,7 @@ impl Model<'_> {
     /// The base Jacobian from sines and cosines the caller already has: `sin_cos[i]` is
     /// (sin q_i, cos q_i) for each revolute joint (ignored for prismatic ones).
     fn jacobian_sin_cos_method(&self) -> Method {
-        let mut dag = Dag::default();
-        let polys: Vec<Poly> = present(&self.derived.jacobian).into_iter().flatten().collect();
-        let roots = roots_of(&mut dag, &polys);
+        let (dag, roots) = self.cheaper(|d| self.jacobian_roots(d), |d| staged::jacobian(d, self.robot, &self.derived), true);
         let b = body(self.robot, &dag, &roots, &[], true);
         let prologue = emit::given_sin_cos_statements(self.robot, &dag, &roots);
         let stmts = b.statements;

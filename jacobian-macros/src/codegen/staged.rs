@@ -1,0 +1,190 @@
+//! The second way to emit the pose and the Jacobian: structurally, following the chain.
+//!
+//! The expanded closed forms are compact for arms whose axes are parallel (c12, c23), but
+//! for an arm like the Panda each entry expands into dozens of products that Horner
+//! factoring cannot fully share. Here instead the rotation R_{B,i} of every link frame is a
+//! set of nodes built from R_{B,i-1} and link i's transform, and the Jacobian's columns are
+//! Whitney's z_i x r_i with the lever r_i = p_T - o_i accumulated backwards from the tip
+//! (r_i = r_{i+1} + (o_{i+1} - o_i)), so that no difference of absolute positions that is
+//! identically zero (the PUMA's p6 - p4) is ever formed. Every quantity's exact normal form
+//! is known, so whatever is exactly 0, 1 or another constant is emitted as that constant.
+//!
+//! `codegen` builds both versions of a method and emits the one with fewer operations.
+
+use super::dag::{Dag, Signed};
+use crate::kinematics::{Derived, Frame};
+use crate::model::{JointKind, Robot};
+use crate::symbolic::poly::Poly;
+use crate::symbolic::rational::Rational;
+use crate::symbolic::trig::recombine;
+
+/// A staged scalar: `None` is exactly zero.
+type S = Option<Signed>;
+
+fn constant(dag: &mut Dag, c: Rational) -> S {
+    if c.is_zero() {
+        return None;
+    }
+    Some(Signed { id: dag.lit(c.abs()), negated: c.is_negative() })
+}
+
+/// The node of a small polynomial (a link transform's entry), or its constant.
+fn small(dag: &mut Dag, p: &Poly) -> S {
+    if let Some(c) = p.as_constant() {
+        return constant(dag, c);
+    }
+    Some(dag.poly(&recombine(p)))
+}
+
+fn mul(dag: &mut Dag, a: S, b: S) -> S {
+    let (a, b) = (a?, b?);
+    Some(Signed { id: dag.mul(a.id, b.id), negated: a.negated ^ b.negated })
+}
+
+fn add(dag: &mut Dag, a: S, b: S) -> S {
+    match (a, b) {
+        (None, x) | (x, None) => x,
+        (Some(a), Some(b)) => Some(dag.add_signed(a, b)),
+    }
+}
+
+fn neg(a: S) -> S {
+    a.map(|s| Signed { negated: !s.negated, ..s })
+}
+
+/// `exact` if the quantity's normal form is a constant, else `build()`.
+fn exact_or(dag: &mut Dag, normal: &Poly, build: impl FnOnce(&mut Dag) -> S) -> S {
+    match normal.as_constant() {
+        Some(c) => constant(dag, c),
+        None => build(dag),
+    }
+}
+
+pub struct StagedFrame {
+    pub r: [[S; 3]; 3],
+    pub p: [S; 3],
+}
+
+/// `prev * link`, entry by entry, with `normal` the product's exact normal form.
+fn compose(dag: &mut Dag, prev: &StagedFrame, link: &Frame, normal: &Frame) -> StagedFrame {
+    let mut r: [[S; 3]; 3] = Default::default();
+    for a in 0..3 {
+        for b in 0..3 {
+            r[a][b] = exact_or(dag, &normal.r[a][b], |dag| {
+                (0..3).fold(None, |acc, k| {
+                    let l = small(dag, &link.r[k][b]);
+                    let t = mul(dag, prev.r[a][k], l);
+                    add(dag, acc, t)
+                })
+            });
+        }
+    }
+    let mut p: [S; 3] = Default::default();
+    for a in 0..3 {
+        p[a] = exact_or(dag, &normal.p[a], |dag| {
+            let offset = rotate(dag, prev, a, &link.p);
+            add(dag, prev.p[a], offset)
+        });
+    }
+    StagedFrame { r, p }
+}
+
+/// Row `a` of `frame.r * v` for a small constant-structure vector `v`.
+fn rotate(dag: &mut Dag, frame: &StagedFrame, a: usize, v: &[Poly; 3]) -> S {
+    (0..3).fold(None, |acc, k| {
+        let x = small(dag, &v[k]);
+        let t = mul(dag, frame.r[a][k], x);
+        add(dag, acc, t)
+    })
+}
+
+fn from_frame(dag: &mut Dag, f: &Frame) -> StagedFrame {
+    let mut r: [[S; 3]; 3] = Default::default();
+    let mut p: [S; 3] = Default::default();
+    for a in 0..3 {
+        for b in 0..3 {
+            r[a][b] = small(dag, &f.r[a][b]);
+        }
+        p[a] = small(dag, &f.p[a]);
+    }
+    StagedFrame { r, p }
+}
+
+/// Every link frame in {B} (index 0 = the base), then the tool.
+pub fn frames(dag: &mut Dag, robot: &Robot, derived: &Derived) -> (Vec<StagedFrame>, StagedFrame) {
+    let mut out = vec![from_frame(dag, &derived.frames_in_base[0])];
+    for (i, link) in derived.links.iter().enumerate() {
+        let next = compose(dag, &out[i], link, &derived.frames_in_base[i + 1]);
+        out.push(next);
+    }
+    let n = robot.dof();
+    let tool = compose(dag, &out[n], &derived.tool_offset, &derived.pose);
+    (out, tool)
+}
+
+fn resolve(dag: &mut Dag, s: S) -> super::dag::Id {
+    match s {
+        Some(s) => dag.resolve(s),
+        None => dag.lit(Rational::ZERO),
+    }
+}
+
+/// [px, py, pz, r00 .. r22] of the tool in {B}.
+pub fn pose(dag: &mut Dag, robot: &Robot, derived: &Derived) -> Vec<super::dag::Id> {
+    let (_, tool) = frames(dag, robot, derived);
+    let mut out: Vec<S> = tool.p.to_vec();
+    out.extend(tool.r.iter().flatten().copied());
+    out.into_iter().map(|s| resolve(dag, s)).collect()
+}
+
+/// The base Jacobian, row-major 6 x N.
+pub fn jacobian(dag: &mut Dag, robot: &Robot, derived: &Derived) -> Vec<super::dag::Id> {
+    let n = robot.dof();
+    let (frames, _) = frames(dag, robot, derived);
+    // Levers r_k = p_T - o_k for k = N down to 0, accumulated from the tip.
+    let mut levers: Vec<[S; 3]> = vec![[None, None, None]; n + 1];
+    let tip: [S; 3] = std::array::from_fn(|a| {
+        let normal = &derived.pose.p[a] - &derived.frames_in_base[n].p[a];
+        exact_or(dag, &normal, |dag| rotate(dag, &frames[n], a, &derived.tool_offset.p))
+    });
+    levers[n] = tip;
+    for k in (0..n).rev() {
+        for a in 0..3 {
+            let normal = &derived.pose.p[a] - &derived.frames_in_base[k].p[a];
+            let (next, link_p) = (levers[k + 1][a], &derived.links[k].p);
+            levers[k][a] = exact_or(dag, &normal, |dag| {
+                let segment = rotate(dag, &frames[k], a, link_p);
+                add(dag, next, segment)
+            });
+        }
+    }
+    let mut m: Vec<Vec<S>> = vec![vec![None; n]; 6];
+    for i in 0..n {
+        let a = Derived::axis_frame(robot, i);
+        let z: [S; 3] = std::array::from_fn(|r| frames[a].r[r][2]);
+        let sign = robot.joint_sign(i) < 0;
+        let (lin, ang): ([S; 3], [S; 3]) = match robot.joints[i].kind {
+            JointKind::Revolute => {
+                let r = &levers[a];
+                let lin = std::array::from_fn(|row| {
+                    let (j, k) = ((row + 1) % 3, (row + 2) % 3);
+                    let normal = &derived.jacobian[row][i];
+                    exact_or(dag, normal, |dag| {
+                        let x = mul(dag, z[j], r[k]);
+                        let y = mul(dag, z[k], r[j]);
+                        let t = add(dag, x, neg(y));
+                        if sign { neg(t) } else { t }
+                    })
+                });
+                let ang = z.map(|s| if sign { neg(s) } else { s });
+                (lin, ang)
+            }
+            JointKind::Prismatic => (z, [None, None, None]),
+        };
+        for r in 0..3 {
+            m[r][i] = lin[r];
+            m[r + 3][i] = ang[r];
+        }
+    }
+    m.into_iter().flatten().map(|s| resolve(dag, s)).collect()
+}
