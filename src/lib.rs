@@ -164,3 +164,19 @@ jacobian::robot! {
     ];
     task: [vx, vy, vz, phi, theta, psi] in base;
 }
+
+jacobian::robot! {
+    /// The planar 3R arm of the chapter's third problem, where only the tip position (px, py)
+    /// matters: a 2 x 3 task, so the arm is redundant for it.
+    pub struct ThreeLinkPosition;
+    convention: modified;
+    params: l1, l2, l3;
+    links: [
+        (alpha, a,  d, theta),
+        (0,     0,  0, q1),
+        (0,     l1, 0, q2),
+        (0,     l2, 0, q3),
+    ];
+    tool: (0, l3, 0, 0);
+    task: [vx, vy] in base;
+}

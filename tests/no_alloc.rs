@@ -74,6 +74,21 @@ fn generated_methods_never_allocate() {
     black_box(panda.jacobian_sin_cos(&q, &q.map(f64::sin_cos)));
     black_box(panda.joint_torques(&q, &SVector::<f64, 6>::repeat(1.0)));
     black_box(panda.joint_torques_tool(&q, &SVector::<f64, 6>::repeat(1.0)));
+    let three = black_box(ThreeLinkPosition::new(1.0, 0.8, 0.4));
+    let q = black_box([0.3, 0.7, -0.5]);
+    black_box(three.task_jacobian(&q));
+    black_box(three.manipulability(&q));
+    black_box(three.forward_and_jacobian(&q));
+    for arm in [Puma560Rpy::new(0.4318, 0.0203, 0.15005, 0.4318)] {
+        let q = black_box([0.1, -0.3, 0.2, -1.8, 0.1, 1.6]);
+        black_box(arm.task_jacobian(&q));
+        black_box(arm.det(&q));
+        black_box(arm.inverse(&q));
+        black_box(arm.joint_rates(&q, &SVector::<f64, 6>::repeat(0.1)));
+        black_box(arm.singular_factors(&q));
+    }
+    let zyz = black_box(Puma560Zyz::new(0.4318, 0.0203, 0.15005, 0.4318));
+    black_box(zyz.task_jacobian(&[0.1, -0.3, 0.2, -1.8, 0.1, 1.6]));
     let after = ALLOCATIONS.load(Ordering::SeqCst);
     assert_eq!(after - before, 0, "the generated code allocated {} times", after - before);
 

@@ -21,6 +21,30 @@ pub struct TaskAnalysis {
     /// The Euler set the task's angle rows use, if any.
     pub euler: Option<EulerSet>,
     pub square: Option<SquareTask>,
+    /// For a redundant task (M < N, M <= 3, no Euler rows): the M x M minors of J, whose
+    /// squares sum to det(J J^T) (Cauchy-Binet); manipulability = sqrt of that sum.
+    pub minors: Option<Vec<Factored>>,
+}
+
+/// Redundant tasks up to this many rows get a closed-form manipulability.
+pub const MAX_MANIPULABILITY_ROWS: usize = 3;
+
+/// The M x M minors of an M x N matrix, over column subsets in lexicographic order.
+fn minors(jacobian: &Matrix, n: usize) -> Vec<Factored> {
+    let m = jacobian.len();
+    let mut out = Vec::new();
+    let mut cols: Vec<usize> = (0..m).collect();
+    loop {
+        let sub: Matrix = jacobian.iter().map(|row| cols.iter().map(|&c| row[c].clone()).collect()).collect();
+        out.push(det_factored(&sub));
+        // next combination
+        let Some(i) = (0..m).rev().find(|&i| cols[i] < n - m + i) else { break };
+        cols[i] += 1;
+        for j in i + 1..m {
+            cols[j] = cols[j - 1] + 1;
+        }
+    }
+    out
 }
 
 impl TaskAnalysis {
@@ -75,7 +99,9 @@ impl TaskAnalysis {
         }
         let geometric = euler.is_none();
         let square = (jacobian.len() == robot.dof()).then(|| square_task(robot, derived, &jacobian, geometric, euler.as_ref(), &denoms));
-        Some(TaskAnalysis { jacobian, denoms, euler, square })
+        let redundant = jacobian.len() < robot.dof() && jacobian.len() <= MAX_MANIPULABILITY_ROWS && geometric;
+        let minors = redundant.then(|| minors(&jacobian, robot.dof()));
+        Some(TaskAnalysis { jacobian, denoms, euler, square, minors })
     }
 }
 

@@ -86,6 +86,9 @@ pub struct SymbolicTask {
     pub inverse_method: &'static str,
     /// One entry per factor of det that can vanish.
     pub singularities: &'static [SymbolicSingularity],
+    /// Yoshikawa's manipulability sqrt(det(J J^T)) in closed form (redundant tasks of up to
+    /// three rows).
+    pub manipulability: Option<&'static str>,
 }
 
 /// One singular condition: a factor of det J and when it vanishes.
@@ -174,6 +177,9 @@ impl fmt::Display for SymbolicTask {
             }
         }
         writeln!(f, "  inverse: {}", self.inverse_method)?;
+        if let Some(m) = self.manipulability {
+            writeln!(f, "  manipulability = {m}")?;
+        }
         if !self.singularities.is_empty() {
             writeln!(f, "  singular when:")?;
             for s in self.singularities {

@@ -190,9 +190,16 @@ pub fn symbolic(model: &Model, costs: &[(String, Ops)]) -> TokenStream {
                 }
                 None => (quote!(None), quote!(None), "none: the task is not square; use jacobian::redundancy for the pseudo-inverse".to_string(), quote!(&[])),
             };
+            let manipulability = match &t.minors {
+                Some(m) => {
+                    let text = manipulability_text(&names, m);
+                    quote!(Some(#text))
+                }
+                None => quote!(None),
+            };
             quote!(Some(::jacobian::__private::SymbolicTask {
                 rows: &[#(#rows),*], frame: #frame, jacobian: #jac, det: #det, adjugate: #adj,
-                inverse_method: #method, singularities: #sing,
+                inverse_method: #method, singularities: #sing, manipulability: #manipulability,
             }))
         }
         _ => quote!(None),
@@ -381,6 +388,26 @@ pub fn singular_factors_doc(model: &Model, sq: &SquareTask) -> String {
     format!(
         "The value of each configuration-dependent factor of det J at `q`, divided by its scale (the sum of its terms' magnitudes with sines and cosines replaced by 1), so in [-1, 1] and 0 exactly on that singular locus. The scale of a factor with no parameter or prismatic variable is a constant; the values are finite whenever the robot's lengths are not all zero.\n\n{}",
         code_block(&lines)
+    )
+}
+
+/// `sqrt((l1*l2*s2)^2 + ...)`.
+pub fn manipulability_text(names: &Names, minors: &[Factored]) -> String {
+    let terms: Vec<String> = minors.iter().filter(|f| !f.is_zero()).map(|f| format!("({})^2", factored_text(names, f))).collect();
+    if terms.is_empty() {
+        "0".to_string()
+    } else {
+        format!("sqrt({})", terms.join(" + "))
+    }
+}
+
+pub fn manipulability_doc(model: &Model, minors: &[Factored], ops: Ops) -> String {
+    let names = model.robot.names();
+    format!(
+        "Yoshikawa's manipulability sqrt(det(J J^T)) of the task Jacobian, in closed form as the root of the sum of its squared maximal minors (Cauchy-Binet); zero exactly where the task loses rank. (`jacobian::redundancy` has the pseudo-inverse, damped least squares and the null-space projector for this redundant task.)\n\n{}\n\n{}\n\n{}",
+        code_block(&[format!("manipulability = {}", manipulability_text(&names, minors))]),
+        angles_text(model),
+        ops_text(ops)
     )
 }
 

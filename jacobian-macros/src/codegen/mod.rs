@@ -651,6 +651,35 @@ impl Model<'_> {
         ]
     }
 
+    /// Yoshikawa's manipulability sqrt(det(J J^T)) of a redundant task, as the root of the
+    /// sum of the squared M x M minors (Cauchy-Binet), each in factored closed form.
+    fn manipulability_method(&self, minors: &[Factored]) -> Method {
+        let mut dag = Dag::default();
+        let mut sum: Option<Id> = None;
+        for f in minors.iter().filter(|f| !f.is_zero()) {
+            let x = factored_node(&mut dag, f);
+            let sq = dag.mul(x, x);
+            sum = Some(match sum {
+                None => sq,
+                Some(acc) => dag.add_node(Node::Add(acc, sq)),
+            });
+        }
+        let root = match sum {
+            Some(s) => dag.add_node(Node::Sqrt(s)),
+            None => dag.lit(Rational::ZERO),
+        };
+        let b = body(self.robot, &dag, &[root], &[], false);
+        let (stmts, out) = (b.statements, &b.outputs[0]);
+        let n = self.n_lit();
+        let tokens = quote! {
+            pub fn manipulability(&self, q: &[T; #n]) -> T {
+                #stmts
+                #out
+            }
+        };
+        Method { name: "manipulability".into(), doc: describe::manipulability_doc(self, minors, b.ops), tokens, ops: Some(b.ops) }
+    }
+
     fn methods(&self) -> Vec<Method> {
         let mut out = vec![
             self.forward(),
@@ -666,6 +695,9 @@ impl Model<'_> {
                 out.push(self.rational_task_jacobian(task));
             } else {
                 out.push(self.jacobian_method("task_jacobian", &task.jacobian, "task"));
+            }
+            if let Some(minors) = &task.minors {
+                out.push(self.manipulability_method(minors));
             }
             if let Some(sq) = &task.square {
                 let wanted = self.robot.outputs;
