@@ -172,7 +172,7 @@ impl Derived {
         for i in 0..n {
             let axis = self.relative(k, Derived::axis_frame(robot, i));
             let z = axis.z_axis();
-            let sign = Rational::int(i128::from(robot.joint_sign(i)));
+            let sign = robot.joint_scale(i);
             let (lin, ang) = match robot.joints[i].kind {
                 JointKind::Revolute => (cross(&z, &sub3(&p, &axis.p)), z),
                 JointKind::Prismatic => (z, zero3()),

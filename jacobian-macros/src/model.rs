@@ -143,6 +143,20 @@ impl Robot {
             .unwrap_or(1)
     }
 
+    /// How the joint's motion scales with its variable: dtheta/dq for a revolute joint (+-1),
+    /// dd/dq for a prismatic one (the variable's coefficient in the `d` cell).
+    pub fn joint_scale(&self, joint: usize) -> crate::symbolic::rational::Rational {
+        use crate::symbolic::rational::Rational;
+        match self.joints.get(joint).map(|j| j.kind) {
+            Some(JointKind::Prismatic) => self
+                .links
+                .get(joint)
+                .and_then(|l| l.d.diff(joint, false, 1).as_constant())
+                .unwrap_or(Rational::ONE),
+            _ => Rational::int(i128::from(self.joint_sign(joint))),
+        }
+    }
+
     /// The base angle of a revolute joint.
     pub fn joint_angle(&self, joint: usize) -> Option<usize> {
         self.angles.iter().position(|a| matches!(a.source, AngleSource::Joint { joint: j, .. } if j == joint))

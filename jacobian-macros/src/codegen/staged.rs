@@ -179,7 +179,18 @@ pub fn jacobian(dag: &mut Dag, robot: &Robot, derived: &Derived) -> Vec<super::d
                 let ang = z.map(|s| if sign { neg(s) } else { s });
                 (lin, ang)
             }
-            JointKind::Prismatic => (z, [None, None, None]),
+            JointKind::Prismatic => {
+                // The variable's coefficient in the d cell (-1 for `-q3 + 0.5`).
+                let k = robot.joint_scale(i);
+                let lin = std::array::from_fn(|row| {
+                    let normal = &derived.jacobian[row][i];
+                    exact_or(dag, normal, |dag| {
+                        let k = constant(dag, k);
+                        mul(dag, z[row], k)
+                    })
+                });
+                (lin, [None, None, None])
+            }
         };
         for r in 0..3 {
             m[r][i] = lin[r];
