@@ -43,3 +43,13 @@ fn panda() {
 fn ur5() {
     insta::assert_snapshot!(Ur5::SYMBOLIC.to_string());
 }
+
+#[test]
+fn three_link_position() {
+    insta::assert_snapshot!(ThreeLinkPosition::SYMBOLIC.to_string());
+}
+
+#[test]
+fn puma_560_rpy() {
+    insta::assert_snapshot!(Puma560Rpy::SYMBOLIC.to_string());
+}

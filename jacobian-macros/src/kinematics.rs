@@ -219,6 +219,42 @@ impl Derived {
     }
 }
 
+impl Derived {
+    /// A frame {k} and a point (a frame origin, or N+1 for the tool origin) about which the
+    /// 6 x 6 Jacobian is block lower-triangular, [[A, 0], [B, C]] with 3 x 3 blocks: the
+    /// spherical wrist's case (PUMA 560: about the wrist centre, in {3}). The sparsest such
+    /// candidate, or `None`.
+    pub fn wrist_partition(&self, robot: &Robot) -> Option<(usize, usize, Matrix)> {
+        let n = robot.dof();
+        if n != 6 {
+            return None;
+        }
+        let mut best: Option<(usize, usize, usize, Matrix)> = None;
+        for k in 0..=n {
+            for point in 0..=n + 1 {
+                let m = self.jacobian_at(robot, k, point);
+                let split = (0..3).all(|r| (3..6).all(|c| m[r][c].is_zero()));
+                if !split {
+                    continue;
+                }
+                let size: usize = m.iter().flatten().map(Poly::len).sum();
+                if best.as_ref().map(|b| size < b.0).unwrap_or(true) {
+                    best = Some((size, k, point, m));
+                }
+            }
+        }
+        best.map(|(_, k, point, m)| (k, point, m))
+    }
+
+    /// The origin of frame `point` (or the tool origin for N+1) in {B}.
+    pub fn point_in_base(&self, point: usize) -> Vec3 {
+        match self.frames_in_base.get(point) {
+            Some(f) => f.p.clone(),
+            None => self.pose.p.clone(),
+        }
+    }
+}
+
 /// Whitney's geometric Jacobian in {B}: linear rows by differentiating the tool position,
 /// angular rows the joint axes (revolute) or zero (prismatic).
 fn base_jacobian(robot: &Robot, frames: &[Frame], base: &Frame, pose: &Frame) -> Matrix {

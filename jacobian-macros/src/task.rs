@@ -57,11 +57,76 @@ impl TaskAnalysis {
 
 pub struct SquareTask {
     pub det: Factored,
+    /// The closed-form block inverse, for 6 x 6 tasks with a spherical wrist.
+    pub block: Option<BlockInverse>,
     /// Where det was computed, for the docs.
     pub det_where: String,
     /// adj(J) in presentation form, when M <= MAX_ADJUGATE.
     pub adjugate: Option<Matrix>,
     pub singular: Vec<SingularFactor>,
+}
+
+/// The closed-form inverse of a 6 x 6 task that is block-triangular in some frame:
+/// J_task = [[I, -skew(d)], [0, I]] blockdiag(R, R) [[A, 0], [B, C]], so
+/// qd = [A^-1 u; C^-1 (w - B A^-1 u)] with [u; w] = blockdiag(R^T) [v + d x w_task; w_task].
+pub struct BlockInverse {
+    pub k: usize,
+    pub point: usize,
+    pub a: Matrix,
+    pub b: Matrix,
+    pub c: Matrix,
+    pub adj_a: Matrix,
+    pub adj_c: Matrix,
+    pub det_a: Factored,
+    pub det_c: Factored,
+    /// R: frame {k} in the task's frame.
+    pub rot: [[Poly; 3]; 3],
+    /// d: from the point to the tool origin, in the task's frame.
+    pub offset: [Poly; 3],
+}
+
+fn block(m: &Matrix, rows: std::ops::Range<usize>, cols: std::ops::Range<usize>) -> Matrix {
+    m[rows].iter().map(|r| r[cols.clone()].to_vec()).collect()
+}
+
+fn block_inverse(robot: &Robot, derived: &Derived) -> Option<BlockInverse> {
+    let task = robot.task.as_ref()?;
+    if task.rows != [0, 1, 2, 3, 4, 5] {
+        return None;
+    }
+    let (k, point, m) = derived.wrist_partition(robot)?;
+    let (a, b, c) = (block(&m, 0..3, 0..3), block(&m, 3..6, 0..3), block(&m, 3..6, 3..6));
+    let present = |x: &Matrix| -> Matrix { x.iter().map(|r| r.iter().map(recombine).collect()).collect() };
+    let frame = &derived.frames_in_base[k];
+    let d_base: [Poly; 3] = {
+        let o = derived.point_in_base(point);
+        std::array::from_fn(|i| &derived.pose.p[i] - &o[i])
+    };
+    let (rot, offset) = match task.frame {
+        crate::model::TaskFrame::Base => (frame.r.clone(), d_base),
+        crate::model::TaskFrame::Tool => {
+            // R_Tk = R_BT^T R_Bk, d_T = R_BT^T d
+            let rt = &derived.pose;
+            let rot = std::array::from_fn(|i| std::array::from_fn(|j| {
+                let col: crate::kinematics::Vec3 = std::array::from_fn(|r| frame.r[r][j].clone());
+                crate::kinematics::dot3(&crate::kinematics::column(&rt.r, i), &col)
+            }));
+            (rot, rt.rotate_inverse(&d_base))
+        }
+    };
+    Some(BlockInverse {
+        k,
+        point,
+        adj_a: present(&adjugate(&a)),
+        adj_c: present(&adjugate(&c)),
+        det_a: det_factored(&a),
+        det_c: det_factored(&c),
+        a: present(&a),
+        b: present(&b),
+        c: present(&c),
+        rot: rot.map(|r| r.map(|e| recombine(&e))),
+        offset: offset.map(|e| recombine(&e)),
+    })
 }
 
 pub struct SingularFactor {
@@ -130,7 +195,8 @@ fn square_task(robot: &Robot, derived: &Derived, jacobian: &Matrix, geometric: b
         let text = set.d_text.to_string();
         singular.push(SingularFactor { condition: format!("D = {text} = 0: the {} angles' own singularity, {}", set.name, set.singular_when), text, factor: d });
     }
-    SquareTask { det, det_where, adjugate, singular }
+    let block = if geometric && adjugate.is_none() { block_inverse(robot, derived) } else { None };
+    SquareTask { det, block, det_where, adjugate, singular }
 }
 
 fn singular_factor(robot: &Robot, names: &Names, f: &Poly) -> SingularFactor {

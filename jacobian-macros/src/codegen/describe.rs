@@ -214,6 +214,10 @@ pub fn symbolic(model: &Model, costs: &[(String, Ops)]) -> TokenStream {
 }
 
 fn inverse_method_text(sq: &SquareTask) -> String {
+    if let Some(b) = &sq.block {
+        let at = if b.point <= 6 { format!("the origin of {{{}}}", b.point) } else { "the tool origin".to_string() };
+        return format!("closed form: the Jacobian about {at} in frame {{{}}} is block-triangular [[A, 0], [B, C]]; inverse from adj(A)/det(A) and adj(C)/det(C)", b.k);
+    }
     match sq.adjugate {
         Some(_) => "closed form: adjugate / det".to_string(),
         None => "LU decomposition with partial pivoting (fixed size, no allocation), after the closed-form det check".to_string(),
@@ -371,6 +375,26 @@ pub fn joint_rates_doc(model: &Model, sq: &SquareTask, ops: Option<Ops>, method:
     };
     let cost = ops.map(ops_text).unwrap_or_default();
     format!("The joint rates that produce the task velocity `v` (in the task's rows and frame): J(q)^-1 v.\n\n{how}\n\n{}\n\n{cost}", tolerance_text())
+}
+
+pub fn block_inverse_doc(model: &Model, sq: &SquareTask, blk: &crate::task::BlockInverse, ops: Ops) -> String {
+    let names = model.robot.names();
+    let m = |x: &Matrix| x.iter().map(|r| format!("[{}]", r.iter().map(|p| names.poly(p)).collect::<Vec<_>>().join(", "))).collect::<Vec<_>>();
+    let mut lines = vec!["A =".to_string()];
+    lines.extend(m(&blk.a));
+    lines.push("B =".into());
+    lines.extend(m(&blk.b));
+    lines.push("C =".into());
+    lines.extend(m(&blk.c));
+    lines.push(format!("det A = {}", factored_text(&names, &blk.det_a)));
+    lines.push(format!("det C = {}", factored_text(&names, &blk.det_c)));
+    format!(
+        "The inverse of the task Jacobian (or, for `joint_rates`, its product with `v`), in closed form: {}. J_task = [[I, -skew(d)], [0, I]] blockdiag(R, R) [[A, 0], [B, C]] with R the frame's orientation and d the offset from the point to the tool origin, so qd = [A^-1 u; C^-1 (w - B A^-1 u)] with [u; w] = blockdiag(R^T, R^T) [v + d x w_task; w_task].\n\n{}\n\n{}\n\n{}",
+        inverse_method_text(sq),
+        code_block(&lines),
+        tolerance_text().replace("|det| <= tol * scale", "|det A| <= tol * scale(A) or |det C| <= tol * scale(C)"),
+        ops_text(ops)
+    )
 }
 
 pub fn singularity_doc(model: &Model, sq: &SquareTask) -> String {

@@ -1,6 +1,7 @@
 //! Checked robot + derived expressions -> the generated struct, its methods and its
 //! symbolic description.
 
+mod block;
 mod dag;
 mod describe;
 mod emit;
@@ -512,6 +513,9 @@ impl Model<'_> {
         let guard_roots = [det, scale, d, one];
         let n_guard = guard_roots.len();
         let task_jacobian = if task.is_rational() { quote!(self.task_jacobian(q)?) } else { quote!(self.task_jacobian(q)) };
+        if let Some(blk) = &sq.block {
+            return self.block_inverse_methods(sq, blk);
+        }
         let Some(adj) = &sq.adjugate else {
             let b = body(self.robot, &dag, &guard_roots, &[], false);
             let o = &b.outputs;
@@ -603,6 +607,53 @@ impl Model<'_> {
         [
             Method { name: "inverse".into(), doc: describe::inverse_doc(self, sq, Some(bi.ops), "adjugate"), tokens: inverse, ops: Some(bi.ops) },
             Method { name: "joint_rates".into(), doc: describe::joint_rates_doc(self, sq, Some(br.ops), "adjugate"), tokens: joint_rates, ops: Some(br.ops) },
+        ]
+    }
+
+    /// inverse and joint_rates from the block-triangular form (spherical wrists).
+    fn block_inverse_methods(&self, sq: &SquareTask, blk: &crate::task::BlockInverse) -> [Method; 2] {
+        let n = self.n_lit();
+        let build = |inputs: &dyn Fn(&mut Dag) -> Vec<[staged::S; 6]>| {
+            let mut dag = Dag::default();
+            let (da, sa) = (factored_node(&mut dag, &blk.det_a), factored_scale(&mut dag, &blk.det_a));
+            let (dc, sc) = (factored_node(&mut dag, &blk.det_c), factored_scale(&mut dag, &blk.det_c));
+            let (ia, ic) = (block::reciprocal(&mut dag, da), block::reciprocal(&mut dag, dc));
+            let mut roots = vec![da, sa, dc, sc];
+            for v in inputs(&mut dag) {
+                roots.extend(block::solve(&mut dag, blk, &v, ia, ic));
+            }
+            let b = body(self.robot, &dag, &roots, &[format_ident!("v")], false);
+            let o = &b.outputs;
+            let guard = guard_tokens(&[(&o[0], &o[1]), (&o[2], &o[3])]);
+            (b.statements, guard, b.outputs[4..].to_vec(), b.ops)
+        };
+        let (stmts, guard, rates, rops) = build(&|dag: &mut Dag| {
+            vec![std::array::from_fn(|i| Some(Signed { id: dag.add_node(Node::Input(0, i as u16)), negated: false }))]
+        });
+        let joint_rates = quote! {
+            pub fn joint_rates(&self, q: &[T; #n], v: &::jacobian::__private::SVector<T, #n>) -> Option<::jacobian::__private::SVector<T, #n>> {
+                #stmts
+                #guard
+                Some(::jacobian::__private::SVector::from_array_storage(::jacobian::__private::ArrayStorage([[#(#rates),*]])))
+            }
+        };
+        // The inverse column by column: the joint rates for each unit task velocity.
+        let (stmts, guard, columns, iops) = build(&|dag: &mut Dag| {
+            (0..6).map(|m| std::array::from_fn(|i| if i == m { staged::constant(dag, Rational::ONE) } else { None })).collect()
+        });
+        // columns is column-major (6 rates per unit vector): transpose to row-major.
+        let row_major: Vec<TokenStream> = (0..6).flat_map(|r| (0..6).map(move |c| (r, c))).map(|(r, c)| columns[c * 6 + r].clone()).collect();
+        let value = matrix_tokens(&row_major, 6, 6);
+        let inverse = quote! {
+            pub fn inverse(&self, q: &[T; #n]) -> Option<::jacobian::__private::SMatrix<T, #n, #n>> {
+                #stmts
+                #guard
+                Some(#value)
+            }
+        };
+        [
+            Method { name: "inverse".into(), doc: describe::block_inverse_doc(self, sq, blk, iops), tokens: inverse, ops: Some(iops) },
+            Method { name: "joint_rates".into(), doc: describe::block_inverse_doc(self, sq, blk, rops), tokens: joint_rates, ops: Some(rops) },
         ]
     }
 

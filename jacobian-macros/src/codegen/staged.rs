@@ -19,9 +19,9 @@ use crate::symbolic::rational::Rational;
 use crate::symbolic::trig::recombine;
 
 /// A staged scalar: `None` is exactly zero.
-type S = Option<Signed>;
+pub(super) type S = Option<Signed>;
 
-fn constant(dag: &mut Dag, c: Rational) -> S {
+pub(super) fn constant(dag: &mut Dag, c: Rational) -> S {
     if c.is_zero() {
         return None;
     }
@@ -29,26 +29,26 @@ fn constant(dag: &mut Dag, c: Rational) -> S {
 }
 
 /// The node of a small polynomial (a link transform's entry), or its constant.
-fn small(dag: &mut Dag, p: &Poly) -> S {
+pub(super) fn small(dag: &mut Dag, p: &Poly) -> S {
     if let Some(c) = p.as_constant() {
         return constant(dag, c);
     }
     Some(dag.poly(&recombine(p)))
 }
 
-fn mul(dag: &mut Dag, a: S, b: S) -> S {
+pub(super) fn mul(dag: &mut Dag, a: S, b: S) -> S {
     let (a, b) = (a?, b?);
     Some(Signed { id: dag.mul(a.id, b.id), negated: a.negated ^ b.negated })
 }
 
-fn add(dag: &mut Dag, a: S, b: S) -> S {
+pub(super) fn add(dag: &mut Dag, a: S, b: S) -> S {
     match (a, b) {
         (None, x) | (x, None) => x,
         (Some(a), Some(b)) => Some(dag.add_signed(a, b)),
     }
 }
 
-fn neg(a: S) -> S {
+pub(super) fn neg(a: S) -> S {
     a.map(|s| Signed { negated: !s.negated, ..s })
 }
 
@@ -122,7 +122,7 @@ pub fn frames(dag: &mut Dag, robot: &Robot, derived: &Derived) -> (Vec<StagedFra
     (out, tool)
 }
 
-fn resolve(dag: &mut Dag, s: S) -> super::dag::Id {
+pub(super) fn resolve(dag: &mut Dag, s: S) -> super::dag::Id {
     match s {
         Some(s) => dag.resolve(s),
         None => dag.lit(Rational::ZERO),
