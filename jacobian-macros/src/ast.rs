@@ -20,6 +20,7 @@ pub enum Entry {
     Tool(Row),
     Base(Row),
     Task(TaskInput),
+    Urdf(crate::urdf::UrdfInput),
 }
 
 impl Entry {
@@ -32,6 +33,7 @@ impl Entry {
             Entry::Tool(_) => TOOL,
             Entry::Base(_) => BASE,
             Entry::Task(_) => TASK,
+            Entry::Urdf(_) => URDF,
         }
     }
 }

@@ -73,6 +73,7 @@ struct Entries<'a> {
     tool: Option<&'a Row>,
     base: Option<&'a Row>,
     task: Option<&'a TaskInput>,
+    urdf: Option<&'a crate::urdf::UrdfInput>,
 }
 
 fn collect_entries<'a>(input: &'a RobotInput, cx: &mut Ctxt) -> Entries<'a> {
@@ -91,6 +92,7 @@ fn collect_entries<'a>(input: &'a RobotInput, cx: &mut Ctxt) -> Entries<'a> {
             Entry::Tool(r) => out.tool = Some(r),
             Entry::Base(r) => out.base = Some(r),
             Entry::Task(t) => out.task = Some(t),
+            Entry::Urdf(u) => out.urdf = Some(u),
         }
     }
     out
@@ -103,6 +105,7 @@ fn entry_span(entry: &Entry) -> Span {
         Entry::Links(t) => t.key_span,
         Entry::Tool(r) | Entry::Base(r) => r.span,
         Entry::Task(t) => t.key_span,
+        Entry::Urdf(u) => u.file.span(),
     }
 }
 
@@ -397,10 +400,51 @@ fn check_task(task: &TaskInput, cx: &mut Ctxt) -> Option<Task> {
     Some(Task { rows, frame })
 }
 
+/// Rule: a robot comes from a URDF or from a DH table, not both; with a URDF only `task`
+/// may be given besides.
+fn check_urdf(input: &RobotInput, entries: &Entries, urdf: &crate::urdf::UrdfInput, mut cx: Ctxt) -> syn::Result<Robot> {
+    let table_only = [
+        (entries.convention.map(|c| c.span()), symbol::CONVENTION),
+        (entries.links.map(|t| t.key_span), symbol::LINKS),
+        (entries.params.and_then(|p| p.first()).map(|p| p.span()), symbol::PARAMS),
+        (entries.tool.map(|r| r.span), symbol::TOOL),
+        (entries.base.map(|r| r.span), symbol::BASE),
+    ];
+    for (span, key) in table_only {
+        if let Some(span) = span {
+            cx.error(span, format!("`{key}` belongs to a DH table, but this robot comes from a URDF: remove it (the URDF gives the chain, and `tip` names the tool frame)"));
+        }
+    }
+    let task = entries.task.and_then(|t| check_task(t, &mut cx));
+    let loaded = crate::urdf::load(urdf).map_err(|e| cx.push(e)).ok();
+    cx.finish()?;
+    let Some(loaded) = loaded else {
+        return Err(syn::Error::new(urdf.file.span(), "the URDF could not be loaded"));
+    };
+    Ok(Robot {
+        attrs: input.attrs.clone(),
+        vis: input.vis.clone(),
+        name: input.name.clone(),
+        convention: Convention::Urdf,
+        params: Vec::new(),
+        joints: loaded.joints,
+        angles: loaded.angles,
+        links: Vec::new(),
+        tool: None,
+        base: None,
+        task,
+        outputs: Outputs::ALL,
+        urdf: Some(loaded.chain),
+    })
+}
+
 /// Checks the whole input and builds the robot, reporting every independent mistake.
 pub fn check(input: &RobotInput) -> syn::Result<Robot> {
     let mut cx = Ctxt::default();
     let entries = collect_entries(input, &mut cx);
+    if let Some(urdf) = entries.urdf {
+        return check_urdf(input, &entries, urdf, cx);
+    }
     let convention = check_convention(input, entries.convention, &mut cx);
     let params = check_params(entries.params.unwrap_or(&[]), &mut cx);
     let Some(table) = entries.links else {
@@ -451,6 +495,7 @@ pub fn check(input: &RobotInput) -> syn::Result<Robot> {
         base: frames.remove("base"),
         task,
         outputs: Outputs::ALL,
+        urdf: None,
     })
 }
 

@@ -3,7 +3,7 @@
 //! Frames are numbered as in the DH table: {0} is the table's base, {i} is attached to link
 //! i, {T} is the tool. The user's `base:` row, if any, places {0} in the base frame {B}.
 
-use crate::model::{Convention, JointKind, Link, Robot};
+use crate::model::{Convention, JointKind, Link, Robot, Step};
 use crate::symbolic::matrix::{det_factored, Factored, Matrix};
 use crate::symbolic::poly::Poly;
 use crate::symbolic::rational::Rational;
@@ -35,6 +35,15 @@ impl Frame {
         f.r[1][1] = c.clone();
         f.r[1][2] = -&s;
         f.r[2][1] = s;
+        f.r[2][2] = c;
+        f
+    }
+
+    fn rot_y(s: Poly, c: Poly) -> Frame {
+        let mut f = Frame::identity();
+        f.r[0][0] = c.clone();
+        f.r[0][2] = s.clone();
+        f.r[2][0] = -&s;
         f.r[2][2] = c;
         f
     }
@@ -104,10 +113,28 @@ pub fn link_transform(convention: Convention, link: &Link) -> Frame {
     let (sa, ca) = link.alpha.sin_cos();
     let (st, ct) = link.theta.sin_cos();
     let parts = match convention {
-        Convention::Modified => [Frame::rot_x(sa, ca), Frame::trans(0, link.a.clone()), Frame::rot_z(st, ct), Frame::trans(2, link.d.clone())],
+        Convention::Modified | Convention::Urdf => [Frame::rot_x(sa, ca), Frame::trans(0, link.a.clone()), Frame::rot_z(st, ct), Frame::trans(2, link.d.clone())],
         Convention::Standard => [Frame::rot_z(st, ct), Frame::trans(2, link.d.clone()), Frame::trans(0, link.a.clone()), Frame::rot_x(sa, ca)],
     };
     parts.iter().skip(1).fold(parts[0].clone(), |acc, f| acc.compose(f))
+}
+
+/// A URDF link's transform: the product of its steps.
+pub fn steps_transform(steps: &[Step]) -> Frame {
+    steps.iter().fold(Frame::identity(), |acc, step| {
+        let f = match step {
+            Step::Rot(axis, cell) => {
+                let (s, c) = cell.sin_cos();
+                match axis {
+                    0 => Frame::rot_x(s, c),
+                    1 => Frame::rot_y(s, c),
+                    _ => Frame::rot_z(s, c),
+                }
+            }
+            Step::Trans(v) => Frame { p: v.clone(), ..Frame::identity() },
+        };
+        acc.compose(&f)
+    })
 }
 
 /// Everything derived from the table, exact and in normal form.
@@ -128,14 +155,20 @@ pub struct Derived {
 
 impl Derived {
     pub fn new(robot: &Robot) -> Derived {
-        let links: Vec<Frame> = robot.links.iter().map(|l| link_transform(robot.convention, l)).collect();
+        let links: Vec<Frame> = match &robot.urdf {
+            Some(u) => u.links.iter().map(|s| steps_transform(s)).collect(),
+            None => robot.links.iter().map(|l| link_transform(robot.convention, l)).collect(),
+        };
         let mut frames = vec![Frame::identity()];
         for l in &links {
             let next = frames.last().map(|f| f.compose(l)).unwrap_or_else(Frame::identity);
             frames.push(next);
         }
         let base = robot.base.as_ref().map(|l| link_transform(robot.convention, l)).unwrap_or_else(Frame::identity);
-        let tool_offset = robot.tool.as_ref().map(|l| link_transform(robot.convention, l)).unwrap_or_else(Frame::identity);
+        let tool_offset = match &robot.urdf {
+            Some(u) => steps_transform(&u.tool),
+            None => robot.tool.as_ref().map(|l| link_transform(robot.convention, l)).unwrap_or_else(Frame::identity),
+        };
         let last = frames.last().cloned().unwrap_or_else(Frame::identity);
         let pose = base.compose(&last.compose(&tool_offset));
         let jacobian = base_jacobian(robot, &frames, &base, &pose);
@@ -147,7 +180,7 @@ impl Derived {
     /// The frame whose z axis is joint i's axis: {i} (modified) or {i-1} (standard), 0-based i.
     pub fn axis_frame(robot: &Robot, joint: usize) -> usize {
         match robot.convention {
-            Convention::Modified => joint + 1,
+            Convention::Modified | Convention::Urdf => joint + 1,
             Convention::Standard => joint,
         }
     }

@@ -16,6 +16,7 @@ mod parse;
 mod symbol;
 mod symbolic;
 mod task;
+mod urdf;
 
 use proc_macro2::TokenStream;
 

@@ -11,6 +11,27 @@ pub enum Convention {
     Modified,
     /// Rz(theta_i) Tz(d_i) Tx(a_i) Rx(alpha_i).
     Standard,
+    /// From a URDF file: each link frame {i} has joint i's axis as its z axis (see `urdf.rs`),
+    /// so the Jacobian's columns are taken as in the modified convention.
+    Urdf,
+}
+
+/// One elementary motion of a link transform read from a URDF.
+pub enum Step {
+    /// Rotation about axis 0 (x), 1 (y) or 2 (z).
+    Rot(usize, TrigCell),
+    Trans([Poly; 3]),
+}
+
+/// A chain read from a URDF: each link's transform as a product of steps.
+pub struct UrdfChain {
+    /// The file's absolute path (the generated code `include_bytes!`s it so that editing the
+    /// URDF rebuilds the crate).
+    pub file: String,
+    pub links: Vec<Vec<Step>>,
+    pub tool: Vec<Step>,
+    /// (lower, upper) position limits of each joint, when the URDF gives them.
+    pub limits: Vec<Option<(f64, f64)>>,
 }
 
 #[derive(Clone, Copy, PartialEq, Eq, Debug)]
@@ -125,6 +146,8 @@ pub struct Robot {
     pub base: Option<Link>,
     pub task: Option<Task>,
     pub outputs: Outputs,
+    /// Set when the robot comes from a URDF (then `links`, `tool` and `base` are empty).
+    pub urdf: Option<UrdfChain>,
 }
 
 impl Robot {
@@ -148,6 +171,7 @@ impl Robot {
     pub fn joint_scale(&self, joint: usize) -> crate::symbolic::rational::Rational {
         use crate::symbolic::rational::Rational;
         match self.joints.get(joint).map(|j| j.kind) {
+            Some(JointKind::Prismatic) if self.urdf.is_some() => Rational::ONE,
             Some(JointKind::Prismatic) => self
                 .links
                 .get(joint)

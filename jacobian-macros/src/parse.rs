@@ -54,12 +54,31 @@ fn parse_entry(input: ParseStream) -> syn::Result<Entry> {
         symbol::LINKS => Entry::Links(parse_table(input, &key)?),
         symbol::TOOL => Entry::Tool(parse_row(input)?),
         symbol::BASE => Entry::Base(parse_row(input)?),
+        symbol::URDF => Entry::Urdf(parse_urdf(input)?),
         _ => Entry::Task(parse_task(input, &key)?),
     };
     input.parse::<Token![;]>().map_err(|e| {
         syn::Error::new(e.span(), format!("expected `;` after the `{key}` entry"))
     })?;
     Ok(entry)
+}
+
+/// `"robots/panda.urdf", base: "panda_link0", tip: "panda_hand"`
+fn parse_urdf(input: ParseStream) -> syn::Result<crate::urdf::UrdfInput> {
+    let example = "write `urdf: \"robots/arm.urdf\", base: \"base_link\", tip: \"tool0\";` (the path relative to the crate's Cargo.toml)";
+    let file: syn::LitStr = input.parse().map_err(|e| syn::Error::new(e.span(), format!("expected the URDF file's path as a string: {example}")))?;
+    let named = |key: &str| -> syn::Result<syn::LitStr> {
+        input.parse::<Token![,]>().map_err(|e| syn::Error::new(e.span(), format!("expected `, {key}: \"...\"`: {example}")))?;
+        let k: Ident = input.call(syn::ext::IdentExt::parse_any)?;
+        if k != key {
+            return Err(syn::Error::new(k.span(), format!("expected `{key}`: {example}")));
+        }
+        input.parse::<Token![:]>()?;
+        input.parse::<syn::LitStr>().map_err(|e| syn::Error::new(e.span(), format!("expected the {key} link's name as a string: {example}")))
+    };
+    let base = named(symbol::BASE)?;
+    let tip = named(symbol::TIP)?;
+    Ok(crate::urdf::UrdfInput { file, base, tip })
 }
 
 fn parse_row(input: ParseStream) -> syn::Result<Row> {

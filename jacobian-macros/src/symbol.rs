@@ -6,7 +6,9 @@ pub const LINKS: &str = "links";
 pub const TOOL: &str = "tool";
 pub const BASE: &str = "base";
 pub const TASK: &str = "task";
-pub const KEYS: [&str; 6] = [CONVENTION, PARAMS, LINKS, TOOL, BASE, TASK];
+pub const URDF: &str = "urdf";
+pub const TIP: &str = "tip";
+pub const KEYS: [&str; 7] = [CONVENTION, PARAMS, LINKS, TOOL, BASE, TASK, URDF];
 
 pub const MODIFIED: &str = "modified";
 pub const STANDARD: &str = "standard";

@@ -146,6 +146,7 @@ pub fn symbolic(model: &Model, costs: &[(String, Ops)]) -> TokenStream {
     let convention = match model.robot.convention {
         Convention::Modified => "modified",
         Convention::Standard => "standard",
+        Convention::Urdf => "urdf",
     };
     let joints: Vec<String> = model.robot.joints.iter().map(|j| j.name.to_string()).collect();
     let angles = angle_definitions(model, &names);

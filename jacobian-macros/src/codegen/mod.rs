@@ -807,6 +807,23 @@ pub fn generate(robot: &Robot) -> TokenStream {
     });
     let new_doc = describe::new_doc(&model);
     let dof_doc = format!("The number of joints: {}.", robot.dof());
+    // A URDF robot: the file is a dependency of the build, and its joint limits are constants.
+    let urdf_items = robot.urdf.as_ref().map(|u| {
+        let file = &u.file;
+        let limits = u.limits.iter().map(|l| match l {
+            Some((lo, hi)) => quote!(Some((#lo, #hi))),
+            None => quote!(None),
+        });
+        let doc = format!("Each joint's (lower, upper) position limit from `{file}` [rad, or m for prismatic joints]; `None` for continuous joints and joints without a <limit>.");
+        (
+            quote! { const _: &[u8] = include_bytes!(#file); },
+            quote! { #[doc = #doc] pub const JOINT_LIMITS: [Option<(f64, f64)>; #n] = [#(#limits),*]; },
+        )
+    });
+    let (urdf_dependency, urdf_limits) = match urdf_items {
+        Some((a, b)) => (a, b),
+        None => (TokenStream::new(), TokenStream::new()),
+    };
     let _ = lit_tokens;
     quote! {
         #(#attrs)*
@@ -814,8 +831,6 @@ pub fn generate(robot: &Robot) -> TokenStream {
         #vis struct #name<T = f64> #fields
 
         impl<T: ::jacobian::Real> #name<T> {
-            #[doc = #dof_doc]
-            pub const DOF: usize = #n;
 
             #[doc = #new_doc]
             pub const fn new(#(#params: T),*) -> Self {
@@ -826,6 +841,11 @@ pub fn generate(robot: &Robot) -> TokenStream {
         }
 
         impl #name<f64> {
+            #[doc = #dof_doc]
+            pub const DOF: usize = #n;
+
+            #urdf_limits
+
             /// The closed forms derived from the table, as text (`Display` prints them all).
             pub const SYMBOLIC: ::jacobian::__private::Symbolic = #symbolic;
         }
@@ -843,6 +863,8 @@ pub fn generate(robot: &Robot) -> TokenStream {
         }
 
         #default_impl
+
+        #urdf_dependency
     }
 }
 

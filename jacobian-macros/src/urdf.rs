@@ -1,0 +1,250 @@
+//! A URDF file -> the same model a DH table gives: joints, base angles and, for each movable
+//! joint, its link transform as a product of elementary steps.
+//!
+//! Frames: URDF puts each joint's frame at `<origin xyz rpy>` in its parent link, and the
+//! joint moves about (or along) `<axis>` in that frame. Here link frame {i} is joint i's frame
+//! turned by a constant quarter-turn C_i so that its z axis is the joint axis (axes must be
+//! along x, y or z, which covers the URDFs of industrial arms); C_i is undone at the start of
+//! the next link. So T_{i-1,i} = C_{i-1}^-1 Trans(xyz) Rz(yaw) Ry(pitch) Rx(roll) C_i Rz(q_i)
+//! (or Tz(q_i) for a prismatic joint), and the Jacobian's columns are those of the modified
+//! convention. Fixed joints are folded into the next link (or the tool). Numbers are exact
+//! rationals of the file's digits; angles within 1e-6 rad of a multiple of 90 degrees are
+//! taken as that multiple exactly, as in a DH table.
+
+use crate::model::{AngleSource, BaseAngle, Joint, JointKind, Offset, Step, TrigCell, UrdfChain};
+use crate::symbolic::poly::{Atom, Poly, MAX_ANGLES};
+use crate::symbolic::rational::Rational;
+use proc_macro2::Span;
+use syn::LitStr;
+
+/// `urdf: "robots/panda.urdf", base: "panda_link0", tip: "panda_hand";`
+pub struct UrdfInput {
+    pub file: LitStr,
+    pub base: LitStr,
+    pub tip: LitStr,
+}
+
+/// Angles this close to a multiple of 90 degrees are taken as exactly that multiple.
+const QUARTER_TOLERANCE: f64 = 1e-6;
+
+pub struct Loaded {
+    pub joints: Vec<Joint>,
+    pub angles: Vec<BaseAngle>,
+    pub chain: UrdfChain,
+}
+
+struct RawJoint {
+    name: String,
+    kind: String,
+    parent: String,
+    child: String,
+    xyz: [Rational; 3],
+    rpy: [(f64, Rational); 3],
+    axis: [f64; 3],
+    limits: Option<(f64, f64)>,
+}
+
+fn error(span: Span, file: &str, message: impl std::fmt::Display) -> syn::Error {
+    syn::Error::new(span, format!("in URDF `{file}`: {message}"))
+}
+
+fn parse_number(text: &str) -> Option<Rational> {
+    let t = text.trim();
+    let (negative, digits) = match t.strip_prefix('-') {
+        Some(rest) => (true, rest),
+        None => (false, t.strip_prefix('+').unwrap_or(t)),
+    };
+    let r = Rational::parse_decimal(digits)?;
+    Some(if negative { -r } else { r })
+}
+
+fn parse_triple(text: Option<&str>, default: [&str; 3]) -> Result<[Rational; 3], String> {
+    let parts: Vec<&str> = match text {
+        Some(t) => t.split_whitespace().collect(),
+        None => default.to_vec(),
+    };
+    if parts.len() != 3 {
+        return Err(format!("expected three numbers, found `{}`", text.unwrap_or("")));
+    }
+    let mut out = [Rational::ZERO; 3];
+    for (slot, p) in out.iter_mut().zip(&parts) {
+        *slot = parse_number(p).ok_or_else(|| format!("malformed number `{p}`"))?;
+    }
+    Ok(out)
+}
+
+fn read_joints(doc: &roxmltree::Document, file: &str, span: Span) -> syn::Result<Vec<RawJoint>> {
+    let mut out = Vec::new();
+    for j in doc.root_element().children().filter(|n| n.has_tag_name("joint")) {
+        let name = j.attribute("name").unwrap_or("?").to_string();
+        let kind = j.attribute("type").unwrap_or("").to_string();
+        let child_attr = |tag: &str| j.children().find(|n| n.has_tag_name(tag)).and_then(|n| n.attribute("link")).map(str::to_string);
+        let (Some(parent), Some(child)) = (child_attr("parent"), child_attr("child")) else {
+            return Err(error(span, file, format!("<joint name=\"{name}\"> needs <parent link=...> and <child link=...>")));
+        };
+        let origin = j.children().find(|n| n.has_tag_name("origin"));
+        let bad = |what: &str, e: String| error(span, file, format!("<joint name=\"{name}\">: {what}: {e}"));
+        let xyz = parse_triple(origin.and_then(|o| o.attribute("xyz")), ["0", "0", "0"]).map_err(|e| bad("<origin xyz>", e))?;
+        let rpy_exact = parse_triple(origin.and_then(|o| o.attribute("rpy")), ["0", "0", "0"]).map_err(|e| bad("<origin rpy>", e))?;
+        let rpy = rpy_exact.map(|r| (r.to_f64(), r));
+        let axis_text = j.children().find(|n| n.has_tag_name("axis")).and_then(|a| a.attribute("xyz"));
+        // URDF's default axis is x.
+        let axis = parse_triple(axis_text, ["1", "0", "0"]).map_err(|e| bad("<axis xyz>", e))?.map(|r| r.to_f64());
+        let limit = j.children().find(|n| n.has_tag_name("limit"));
+        let limit_value = |attr: &str| limit.and_then(|l| l.attribute(attr)).map(|t| parse_number(t).map(|r| r.to_f64()));
+        let limits = match (limit_value("lower"), limit_value("upper")) {
+            (Some(Some(lo)), Some(Some(hi))) => Some((lo, hi)),
+            (Some(None), _) | (_, Some(None)) => return Err(bad("<limit>", "malformed lower or upper".into())),
+            _ => None,
+        };
+        out.push(RawJoint { name, kind, parent, child, xyz, rpy, axis, limits });
+    }
+    Ok(out)
+}
+
+/// The joints from `base` down to `tip`.
+fn chain<'a>(joints: &'a [RawJoint], links: &[String], input: &UrdfInput, file: &str) -> syn::Result<Vec<&'a RawJoint>> {
+    for lit in [&input.base, &input.tip] {
+        let name = lit.value();
+        if !links.contains(&name) {
+            let hint = crate::check::nearest(&name, links.iter().map(String::as_str)).map(|n| format!("; did you mean `{n}`?")).unwrap_or_default();
+            return Err(error(lit.span(), file, format!("no <link name=\"{name}\">{hint}")));
+        }
+    }
+    let (base, tip) = (input.base.value(), input.tip.value());
+    let mut out = Vec::new();
+    let mut current = tip.clone();
+    while current != base {
+        let Some(j) = joints.iter().find(|j| j.child == current) else {
+            return Err(error(input.tip.span(), file, format!("link `{tip}` is not below `{base}`: going up from it the chain ends at `{current}`, which has no parent joint")));
+        };
+        if out.len() > joints.len() {
+            return Err(error(input.tip.span(), file, "the joints form a loop"));
+        }
+        out.push(j);
+        current = j.parent.clone();
+    }
+    out.reverse();
+    Ok(out)
+}
+
+/// sin/cos cell of a constant angle: exact quarter turns, or a new constant base angle.
+fn angle_cell(angles: &mut Vec<BaseAngle>, value: f64, exact: Rational) -> TrigCell {
+    let quarters = value / std::f64::consts::FRAC_PI_2;
+    let k = quarters.round();
+    if (quarters - k).abs() * std::f64::consts::FRAC_PI_2 < QUARTER_TOLERANCE {
+        return TrigCell { base: None, quarter_turns: (k as i64).rem_euclid(4) as u8 };
+    }
+    angles.push(BaseAngle { label: format!("k{}", angles.len() + 1), source: AngleSource::Constant(Offset { radians: exact, ..Offset::default() }) });
+    TrigCell { base: Some(angles.len() - 1), quarter_turns: 0 }
+}
+
+fn quarter(axis: usize, turns: u8) -> Step {
+    Step::Rot(axis, TrigCell { base: None, quarter_turns: turns % 4 })
+}
+
+/// C, which turns z onto the joint axis, and C^-1; `None` for an axis not along x, y or z.
+fn align(axis: [f64; 3]) -> Option<(Vec<Step>, Vec<Step>)> {
+    let norm = (axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]).sqrt();
+    let unit = axis.map(|a| a / norm);
+    let close = |v: [f64; 3]| (0..3).all(|i| (unit[i] - v[i]).abs() < 1e-9);
+    let (c, inv) = if close([0.0, 0.0, 1.0]) {
+        (vec![], vec![])
+    } else if close([0.0, 0.0, -1.0]) {
+        (vec![quarter(0, 2)], vec![quarter(0, 2)])
+    } else if close([1.0, 0.0, 0.0]) {
+        (vec![quarter(1, 1)], vec![quarter(1, 3)])
+    } else if close([-1.0, 0.0, 0.0]) {
+        (vec![quarter(1, 3)], vec![quarter(1, 1)])
+    } else if close([0.0, 1.0, 0.0]) {
+        (vec![quarter(0, 3)], vec![quarter(0, 1)])
+    } else if close([0.0, -1.0, 0.0]) {
+        (vec![quarter(0, 1)], vec![quarter(0, 3)])
+    } else {
+        return None;
+    };
+    Some((c, inv))
+}
+
+/// Trans(xyz) Rz(yaw) Ry(pitch) Rx(roll), skipping identities.
+fn origin_steps(j: &RawJoint, angles: &mut Vec<BaseAngle>) -> Vec<Step> {
+    let mut steps = Vec::new();
+    if j.xyz.iter().any(|c| !c.is_zero()) {
+        steps.push(Step::Trans(j.xyz.map(Poly::constant)));
+    }
+    for (axis, index) in [(2, 2), (1, 1), (0, 0)] {
+        let (value, exact) = j.rpy[index];
+        if value != 0.0 {
+            steps.push(Step::Rot(axis, angle_cell(angles, value, exact)));
+        }
+    }
+    steps
+}
+
+fn rust_name(name: &str) -> String {
+    let mut s: String = name.chars().map(|c| if c.is_ascii_alphanumeric() || c == '_' { c } else { '_' }).collect();
+    if s.is_empty() || s.starts_with(|c: char| c.is_ascii_digit()) {
+        s.insert(0, 'j');
+    }
+    s
+}
+
+pub fn load(input: &UrdfInput) -> syn::Result<Loaded> {
+    let file = input.file.value();
+    let span = input.file.span();
+    let dir = std::env::var("CARGO_MANIFEST_DIR").unwrap_or_else(|_| ".".into());
+    let path = std::path::Path::new(&dir).join(&file);
+    let text = std::fs::read_to_string(&path).map_err(|e| error(span, &file, format!("cannot read `{}`: {e}", path.display())))?;
+    let doc = roxmltree::Document::parse(&text).map_err(|e| error(span, &file, format!("not well-formed XML: {e}")))?;
+    if !doc.root_element().has_tag_name("robot") {
+        return Err(error(span, &file, "the root element must be <robot>"));
+    }
+    let links: Vec<String> = doc.root_element().children().filter(|n| n.has_tag_name("link")).filter_map(|n| n.attribute("name")).map(str::to_string).collect();
+    let raw = read_joints(&doc, &file, span)?;
+    let path_joints = chain(&raw, &links, input, &file)?;
+
+    let mut joints = Vec::new();
+    let mut angles = Vec::new();
+    let mut link_steps = Vec::new();
+    let mut limits = Vec::new();
+    let mut pending: Vec<Step> = Vec::new();
+    for j in path_joints {
+        let kind = match j.kind.as_str() {
+            "revolute" | "continuous" => JointKind::Revolute,
+            "prismatic" => JointKind::Prismatic,
+            "fixed" => {
+                pending.extend(origin_steps(j, &mut angles));
+                continue;
+            }
+            other => {
+                return Err(error(span, &file, format!("<joint name=\"{}\" type=\"{other}\">: only revolute, continuous, prismatic and fixed joints make a serial chain", j.name)));
+            }
+        };
+        let Some((c, c_inv)) = align(j.axis) else {
+            return Err(error(span, &file, format!("<joint name=\"{}\">: the axis ({} {} {}) is not along x, y or z; the macro supports coordinate axes only", j.name, j.axis[0], j.axis[1], j.axis[2])));
+        };
+        let index = joints.len();
+        let mut steps = std::mem::take(&mut pending);
+        steps.extend(origin_steps(j, &mut angles));
+        steps.extend(c);
+        match kind {
+            JointKind::Revolute => {
+                angles.push(BaseAngle { label: (index + 1).to_string(), source: AngleSource::Joint { joint: index, sign: 1, offset: Offset::default() } });
+                steps.push(Step::Rot(2, TrigCell { base: Some(angles.len() - 1), quarter_turns: 0 }));
+            }
+            JointKind::Prismatic => steps.push(Step::Trans([Poly::zero(), Poly::zero(), Poly::atom(Atom::Slide(index as u16))])),
+        }
+        pending = c_inv;
+        link_steps.push(steps);
+        limits.push(if j.kind == "continuous" { None } else { j.limits });
+        joints.push(Joint { name: syn::Ident::new(&rust_name(&j.name), span), kind });
+    }
+    if joints.is_empty() {
+        return Err(error(input.tip.span(), &file, "no movable joint between the base and the tip"));
+    }
+    if joints.len() > crate::symbol::MAX_JOINTS || angles.len() > MAX_ANGLES {
+        return Err(error(span, &file, format!("{} joints and {} angles: the macro supports at most {} joints and {MAX_ANGLES} angles", joints.len(), angles.len(), crate::symbol::MAX_JOINTS)));
+    }
+    let file = path.to_string_lossy().into_owned();
+    Ok(Loaded { joints, angles, chain: UrdfChain { file, links: link_steps, tool: pending, limits } })
+}
