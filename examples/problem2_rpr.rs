@@ -7,35 +7,10 @@
 //! a) the Jacobian of all three positions and the three (ZYZ) Euler angles;
 //! b) the Jacobian of px and two Euler angles only, and its singularities.
 //!
-//! The standard DH table below reproduces that transform exactly (checked at the end).
+//! The gallery's standard DH table (src/lib.rs: RprFull, RprPartial) reproduces that
+//! transform exactly (checked at the end).
 
-jacobian::robot! {
-    /// Problem 2, all six task rows: position and ZYZ Euler-angle rates.
-    pub struct RprFull;
-    convention: standard;
-    params: l3;
-    links: [
-        (theta, d,  a, alpha),
-        (q1,    0,  0, 90deg),
-        (0,     q2, 0, 0),
-        (q3,    l3, 0, 0),
-    ];
-    task: [vx, vy, vz, phi, theta, psi] in base;
-}
-
-jacobian::robot! {
-    /// Problem 2 b: only px and the two Euler angles phi and psi.
-    pub struct RprPartial;
-    convention: standard;
-    params: l3;
-    links: [
-        (theta, d,  a, alpha),
-        (q1,    0,  0, 90deg),
-        (0,     q2, 0, 0),
-        (q3,    l3, 0, 0),
-    ];
-    task: [vx, phi, psi] in base;
-}
+use jacobian_suite::{RprFull, RprPartial};
 
 fn print_task(title: &str, task: jacobian::SymbolicTask) {
     println!("{title}");

@@ -180,3 +180,31 @@ jacobian::robot! {
     tool: (0, l3, 0, 0);
     task: [vx, vy] in base;
 }
+
+jacobian::robot! {
+    /// The chapter's second problem (an RPR arm), all six task rows with ZYZ Euler-angle rates.
+    pub struct RprFull;
+    convention: standard;
+    params: l3;
+    links: [
+        (theta, d,  a, alpha),
+        (q1,    0,  0, 90deg),
+        (0,     q2, 0, 0),
+        (q3,    l3, 0, 0),
+    ];
+    task: [vx, vy, vz, phi, theta, psi] in base;
+}
+
+jacobian::robot! {
+    /// Problem 2 b: only px and the ZYZ angles phi and psi.
+    pub struct RprPartial;
+    convention: standard;
+    params: l3;
+    links: [
+        (theta, d,  a, alpha),
+        (q1,    0,  0, 90deg),
+        (0,     q2, 0, 0),
+        (q3,    l3, 0, 0),
+    ];
+    task: [vx, phi, psi] in base;
+}

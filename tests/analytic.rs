@@ -115,3 +115,32 @@ fn the_representations_singularity_is_reported_beside_the_arms() {
     assert_eq!(arm.inverse(&q), None);
     assert!(geo.inverse(&q).is_some() || geo.det(&q).abs() < 1e-9, "the arm itself need not be singular there");
 }
+
+/// Problem 2: the RPR arm whose transform is given in closed form.
+#[test]
+fn problem_2_rpr_arm_jacobians_and_singularity() {
+    use jacobian_suite::{RprFull, RprPartial};
+    // a) ZYZ angles of that transform: theta = 90deg always (r33 = 0), phi = theta1 - 90deg,
+    // psi = theta3 + 90deg; so the Euler rows are (1, 0, 0), (0, 0, 0), (0, 0, 1), and the
+    // position rows differentiate p = ((d2 + l3) s1, -(d2 + l3) c1, 0).
+    let t = RprFull::SYMBOLIC.task.unwrap();
+    let rows: Vec<Vec<&str>> = t.jacobian.iter().map(|r| r.to_vec()).collect();
+    assert_eq!(rows[0], ["l3*c1 + q2*c1", "s1", "0"]);
+    assert_eq!(rows[1], ["l3*s1 + q2*s1", "-c1", "0"]);
+    assert_eq!(rows[2], ["0", "0", "0"]);
+    assert_eq!(rows[3], ["1", "0", "0"]);
+    assert_eq!(rows[4], ["0", "0", "0"]);
+    assert_eq!(rows[5], ["0", "0", "1"]);
+    // b) (px, phi, psi): det = -s1 by cofactors along the last column; singular at theta1 = 0, pi.
+    let t = RprPartial::SYMBOLIC.task.unwrap();
+    assert_eq!(t.det, Some("-s1"));
+    assert_eq!(t.singularities.len(), 1);
+    assert_eq!(t.singularities[0].condition, "s1 = 0: th1 = 0 or pi");
+    let arm = RprPartial::new(0.3);
+    let mut rng = Rng::new(44);
+    for _ in 0..100 {
+        let q: [f64; 3] = rng.config(&[1]);
+        assert!((arm.det(&q) + q[0].sin()).abs() < 1e-12);
+    }
+    assert_eq!(arm.joint_rates(&[0.0, 0.4, 0.1], &jacobian::nalgebra::Vector3::new(1.0, 0.0, 0.0)), None);
+}
