@@ -68,7 +68,7 @@ fn parse_triple(text: Option<&str>, default: [&str; 3]) -> Result<[Rational; 3],
     }
     let mut out = [Rational::ZERO; 3];
     for (slot, p) in out.iter_mut().zip(&parts) {
-        *slot = parse_number(p).ok_or_else(|| format!("malformed number `{p}`"))?;
+        *slot = parse_number(p).ok_or_else(|| format!("malformed number `{p}`: write a decimal number such as `0.333` or `-1.5707963267948966`"))?;
     }
     Ok(out)
 }
@@ -194,7 +194,7 @@ pub fn load(input: &UrdfInput) -> syn::Result<Loaded> {
     let span = input.file.span();
     let dir = std::env::var("CARGO_MANIFEST_DIR").unwrap_or_else(|_| ".".into());
     let path = std::path::Path::new(&dir).join(&file);
-    let text = std::fs::read_to_string(&path).map_err(|e| error(span, &file, format!("cannot read `{}`: {e}", path.display())))?;
+    let text = std::fs::read_to_string(&path).map_err(|e| error(span, &file, format!("cannot read `{}`: {e} (the path is relative to the directory of the crate's Cargo.toml)", path.display())))?;
     let doc = roxmltree::Document::parse(&text).map_err(|e| error(span, &file, format!("not well-formed XML: {e}")))?;
     if !doc.root_element().has_tag_name("robot") {
         return Err(error(span, &file, "the root element must be <robot>"));
@@ -217,7 +217,7 @@ pub fn load(input: &UrdfInput) -> syn::Result<Loaded> {
                 continue;
             }
             other => {
-                return Err(error(span, &file, format!("<joint name=\"{}\" type=\"{other}\">: only revolute, continuous, prismatic and fixed joints make a serial chain", j.name)));
+                return Err(error(span, &file, format!("<joint name=\"{}\" type=\"{other}\">: only revolute, continuous, prismatic and fixed joints make a serial chain: choose `base` and `tip` below it, or make it fixed", j.name)));
             }
         };
         let Some((c, c_inv)) = align(j.axis) else {
