@@ -1,0 +1,138 @@
+//! Every generated method of both arms, behind calls the optimiser can neither inline nor
+//! fold, and the configurations the firmware calls them at.
+
+use crate::robots::{Puma560, TwoLink};
+use core::hint::black_box;
+use jacobian::nalgebra::{IsometryMatrix3, SMatrix, SVector};
+use jacobian::{Kinematics, Singularity};
+
+/// What the methods gave at one configuration (both tasks are square: M = N).
+#[cfg_attr(not(feature = "report"), allow(dead_code))] // the size probe only black-boxes it
+pub struct Results<const N: usize, const K: usize> {
+    pub pose: IsometryMatrix3<f32>,
+    pub jacobian: SMatrix<f32, 6, N>,
+    pub jacobian_tool: SMatrix<f32, 6, N>,
+    pub task_jacobian: SMatrix<f32, N, N>,
+    pub det: f32,
+    pub inverse: Option<SMatrix<f32, N, N>>,
+    pub joint_rates: Option<SVector<f32, N>>,
+    pub singularity: Option<Singularity<f32>>,
+    pub singular_factors: [f32; K],
+    /// The same three through the `Kinematics` trait (a `dyn` call).
+    pub via_trait: (IsometryMatrix3<f32>, SMatrix<f32, 6, N>, SMatrix<f32, 6, N>),
+}
+
+/// One module per arm with its generated methods behind calls that are never inlined, so
+/// that the symbol table gives each method's code size (`llvm-nm --size-sort`).
+macro_rules! methods {
+    ($module:ident, $robot:ident, $n:literal, $k:literal) => {
+        pub mod $module {
+            use super::*;
+            type Robot = $robot<f32>;
+            type Q = [f32; $n];
+
+            #[inline(never)]
+            pub fn forward(r: &Robot, q: &Q) -> IsometryMatrix3<f32> {
+                r.forward(q)
+            }
+            #[inline(never)]
+            pub fn jacobian(r: &Robot, q: &Q) -> SMatrix<f32, 6, $n> {
+                r.jacobian(q)
+            }
+            #[inline(never)]
+            pub fn jacobian_tool(r: &Robot, q: &Q) -> SMatrix<f32, 6, $n> {
+                r.jacobian_tool(q)
+            }
+            #[inline(never)]
+            pub fn task_jacobian(r: &Robot, q: &Q) -> SMatrix<f32, $n, $n> {
+                r.task_jacobian(q)
+            }
+            #[inline(never)]
+            pub fn det(r: &Robot, q: &Q) -> f32 {
+                r.det(q)
+            }
+            #[inline(never)]
+            pub fn inverse(r: &Robot, q: &Q) -> Option<SMatrix<f32, $n, $n>> {
+                r.inverse(q)
+            }
+            #[inline(never)]
+            pub fn joint_rates(r: &Robot, q: &Q, v: &SVector<f32, $n>) -> Option<SVector<f32, $n>> {
+                r.joint_rates(q, v)
+            }
+            #[inline(never)]
+            pub fn singularity(r: &Robot, q: &Q, tol: f32) -> Option<Singularity<f32>> {
+                r.singularity(q, tol)
+            }
+            #[inline(never)]
+            pub fn singular_factors(r: &Robot, q: &Q) -> [f32; $k] {
+                r.singular_factors(q)
+            }
+
+            /// Calls every method once, on inputs the optimiser cannot see through.
+            pub fn call(r: &Robot, q: &Q, v: &SVector<f32, $n>, tol: f32) -> Results<$n, $k> {
+                let (r, q, v, tol) = (black_box(r), black_box(q), black_box(v), black_box(tol));
+                let pose = forward(r, q);
+                let jacobian = jacobian(r, q);
+                let jacobian_tool = jacobian_tool(r, q);
+                // Hiding the vtable keeps these real dynamic calls (not inlined copies).
+                let k = black_box(r as &dyn Kinematics<f32, $n>);
+                let via_trait = (k.forward(q), k.jacobian(q), k.jacobian_tool(q));
+                Results {
+                    pose,
+                    jacobian,
+                    jacobian_tool,
+                    task_jacobian: task_jacobian(r, q),
+                    det: det(r, q),
+                    inverse: inverse(r, q),
+                    joint_rates: joint_rates(r, q, v),
+                    singularity: singularity(r, q, tol),
+                    singular_factors: singular_factors(r, q),
+                    via_trait,
+                }
+            }
+        }
+    };
+}
+
+methods!(two_link, TwoLink, 2, 1);
+methods!(puma, Puma560, 6, 3);
+
+/// The singularity tolerance passed to `singularity` (relative, as the factors are).
+pub const SINGULAR_TOL: f32 = 1e-4;
+
+/// The 2R arm's configurations [rad] and the singular factor expected to vanish at each:
+/// the last has the arm stretched out (s2 = 0).
+pub const TWO_LINK_CASES: [([f32; 2], Option<usize>); 3] = [([0.3, 1.1], None), ([-1.2, 2.5], None), ([0.7, 0.0], Some(0))];
+
+/// The task velocity [m/s] whose joint rates are asked for.
+pub const TWO_LINK_V: [f32; 2] = [0.2, -0.1];
+
+/// The PUMA's configurations [rad] and the singular factor expected to vanish: the last has
+/// q5 = 0, joints 4 and 6 aligned (factor 0 is s5).
+pub const PUMA_CASES: [([f32; 6], Option<usize>); 4] = [
+    ([0.0, -0.5, 0.4, 0.3, 0.8, 0.2], None),
+    ([1.0, 0.2, -1.2, -0.7, 1.4, 2.0], None),
+    ([-2.1, 0.7, 0.9, 1.9, -1.1, -2.8], None),
+    ([0.3, -0.6, 0.5, 0.4, 0.0, -0.1], Some(0)),
+];
+
+/// The task twist [m/s, rad/s] whose joint rates are asked for.
+pub const PUMA_V: [f32; 6] = [0.1, -0.05, 0.2, 0.3, -0.1, 0.05];
+
+/// Craig's PUMA 560 [m]: a2, a3, d3, d4.
+pub const PUMA_PARAMS: [f32; 4] = [0.4318, 0.0203, 0.15005, 0.4318];
+
+/// The 2R arm's l1, l2 [m].
+pub const TWO_LINK_PARAMS: [f32; 2] = [1.0, 0.5];
+
+/// The size probe: every method of both arms called once, on inputs the optimiser cannot
+/// see, the results discarded through `black_box` (nothing printed, nothing checked).
+#[cfg(not(feature = "report"))]
+pub fn call_all() {
+    let [l1, l2] = TWO_LINK_PARAMS;
+    let arm = TwoLink::new(l1, l2);
+    black_box(two_link::call(&arm, &TWO_LINK_CASES[0].0, &SVector::from(TWO_LINK_V), SINGULAR_TOL));
+    let [a2, a3, d3, d4] = PUMA_PARAMS;
+    let arm = Puma560::new(a2, a3, d3, d4);
+    black_box(puma::call(&arm, &PUMA_CASES[0].0, &SVector::from(PUMA_V), SINGULAR_TOL));
+}

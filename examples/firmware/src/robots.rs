@@ -1,0 +1,34 @@
+//! The two arms, with the same tables as the host's gallery (`src/lib.rs` at the repository
+//! root): the host comparison computes the f64 values with the gallery's definitions, so a
+//! table that drifted from the gallery shows up there as a mismatch.
+
+jacobian::robot! {
+    /// Craig's planar two-link arm (chapter 3): frame {3} at the tip, task [vx, vy].
+    pub struct TwoLink;
+    convention: modified;
+    params: l1, l2;
+    links: [
+        (alpha, a,  d, theta),
+        (0,     0,  0, q1),
+        (0,     l1, 0, q2),
+    ];
+    tool: (0, l2, 0, 0);
+    task: [vx, vy] in base;
+}
+
+jacobian::robot! {
+    /// The PUMA 560 with Craig's (modified) DH table and symbolic link parameters.
+    pub struct Puma560;
+    convention: modified;
+    params: a2, a3, d3, d4;
+    links: [
+        (alpha,  a,  d,  theta),
+        (0,      0,  0,  q1),
+        (-90deg, 0,  0,  q2),
+        (0,      a2, d3, q3),
+        (-90deg, a3, d4, q4),
+        (90deg,  0,  0,  q5),
+        (-90deg, 0,  0,  q6),
+    ];
+    task: [vx, vy, vz, wx, wy, wz] in base;
+}
