@@ -1,7 +1,7 @@
 //! The macro input as written: plain structs that keep every token, so that errors can
 //! point at the offending cell. Produced by `parse.rs`, checked by `check.rs`.
 
-use proc_macro2::Span;
+use proc_macro2::{Span, TokenStream};
 use syn::{Attribute, Expr, Ident, Visibility};
 
 /// `robot! { ... }`
@@ -9,36 +9,47 @@ pub struct RobotInput {
     pub attrs: Vec<Attribute>,
     pub vis: Visibility,
     pub name: Ident,
-    /// Every `key: value;` entry in the order written.
+    /// Every `key: value;` entry that parsed, in the order written.
     pub entries: Vec<Entry>,
+    /// Entries that did not parse: the error, and the entry's key when it was a known one
+    /// (so that `check` reports the error once instead of also calling the entry missing).
+    pub broken: Vec<(Option<&'static str>, syn::Error)>,
 }
 
-pub enum Entry {
+/// `key: value;`
+pub struct Entry {
+    pub key: Ident,
+    pub value: Value,
+}
+
+pub enum Value {
     Convention(Ident),
     Params(Vec<Ident>),
     Links(Table),
     Tool(Row),
     Base(Row),
     Task(TaskInput),
+    Generate(Vec<Ident>),
 }
 
 impl Entry {
+    /// The keyword, as in `symbol::KEYS`.
     pub fn key(&self) -> &'static str {
         use crate::symbol::*;
-        match self {
-            Entry::Convention(_) => CONVENTION,
-            Entry::Params(_) => PARAMS,
-            Entry::Links(_) => LINKS,
-            Entry::Tool(_) => TOOL,
-            Entry::Base(_) => BASE,
-            Entry::Task(_) => TASK,
+        match self.value {
+            Value::Convention(_) => CONVENTION,
+            Value::Params(_) => PARAMS,
+            Value::Links(_) => LINKS,
+            Value::Tool(_) => TOOL,
+            Value::Base(_) => BASE,
+            Value::Task(_) => TASK,
+            Value::Generate(_) => GENERATE,
         }
     }
 }
 
 /// `links: [ (alpha, a, d, theta), (0, 0, 0, q1), ... ]`: a header row, then the rows.
 pub struct Table {
-    pub key_span: Span,
     pub header: Option<Row>,
     pub rows: Vec<Row>,
     pub bracket_span: Span,
@@ -46,13 +57,28 @@ pub struct Table {
 
 /// A parenthesised row of cells.
 pub struct Row {
-    pub cells: Vec<Expr>,
+    pub cells: Vec<Cell>,
+    /// The parentheses (and everything between them).
     pub span: Span,
+}
+
+/// One cell: its tokens (for errors spanning the whole cell) and the expression they parse
+/// to, or why they do not.
+pub struct Cell {
+    pub tokens: TokenStream,
+    pub expr: syn::Result<Expr>,
+}
+
+impl Cell {
+    /// An error covering the cell's tokens.
+    pub fn error(&self, message: impl std::fmt::Display) -> syn::Error {
+        syn::Error::new_spanned(&self.tokens, message)
+    }
 }
 
 /// `task: [vx, vy] in base;`
 pub struct TaskInput {
-    pub key_span: Span,
     pub rows: Vec<Ident>,
+    pub bracket_span: Span,
     pub frame: Option<Ident>,
 }

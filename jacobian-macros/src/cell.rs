@@ -3,6 +3,7 @@
 //! names, `+ - * /` with at least one constant side of `*` and a constant divisor, and
 //! parentheses. Everything else is an error pointing at the token.
 
+use crate::ast::Cell;
 use crate::symbol;
 use crate::symbolic::rational::Rational;
 use proc_macro2::Span;
@@ -15,8 +16,8 @@ pub struct Linear {
     pub constant: Rational,
     /// The multiple of pi (degrees are stored here: 90deg = pi/2).
     pub pi: Rational,
-    /// Where `pi` was written, if anywhere (for "pi in a length" errors).
-    pub pi_span: Option<Span>,
+    /// Where `pi` or a `deg` literal was written, if anywhere (for "angle in a length" errors).
+    pub angle_span: Option<Span>,
     /// name -> (coefficient, where it was written)
     pub symbols: BTreeMap<String, (Rational, Span)>,
 }
@@ -43,7 +44,7 @@ impl Linear {
     fn add(mut self, other: Linear, sign: Rational) -> Linear {
         self.constant = self.constant + other.constant * sign;
         self.pi = self.pi + other.pi * sign;
-        self.pi_span = self.pi_span.or(other.pi_span);
+        self.angle_span = self.angle_span.or(other.angle_span);
         for (name, (c, span)) in other.symbols {
             let entry = self.symbols.entry(name).or_insert((Rational::ZERO, span));
             entry.0 = entry.0 + c * sign;
@@ -53,53 +54,100 @@ impl Linear {
     }
 }
 
-pub fn evaluate(e: &Expr) -> syn::Result<Linear> {
+/// Deeper cells are rejected rather than risking the stack: no DH table needs them.
+const MAX_DEPTH: usize = 32;
+
+const EXAMPLES: &str = "a number (`0.4318`, `-90deg`, `pi/2`), a name (`l1`, `q2`) or a sum such as `q2 - 90deg`";
+
+/// The linear form of one cell, or an error pointing into it.
+pub fn evaluate_cell(cell: &Cell) -> syn::Result<Linear> {
+    match &cell.expr {
+        Ok(e) => evaluate(e, 0),
+        Err(e) => Err(e.clone()),
+    }
+}
+
+/// Exact values in a cell stay below this (numerators and denominators), so that the
+/// algebra's products of a few of them cannot leave `i128`: no DH table needs more than 18
+/// significant digits.
+const MAX_MAGNITUDE: i128 = 1_000_000_000_000_000_000;
+
+fn in_range(r: Rational) -> bool {
+    r.numer().unsigned_abs() < MAX_MAGNITUDE as u128 && r.denom() < MAX_MAGNITUDE
+}
+
+/// Every sub-expression's value is checked, so that intermediate results are bounded too.
+fn evaluate(e: &Expr, depth: usize) -> syn::Result<Linear> {
+    let lin = evaluate_node(e, depth)?;
+    let values = [lin.constant, lin.pi].into_iter().chain(lin.symbols.values().map(|(c, _)| *c));
+    if crate::symbolic::rational::take_overflow() || !values.into_iter().all(in_range) {
+        return Err(syn::Error::new_spanned(
+            e,
+            "this value needs more than 18 digits to be exact (too large, too small or too finely divided for a DH table): round it",
+        ));
+    }
+    Ok(lin)
+}
+
+fn evaluate_node(e: &Expr, depth: usize) -> syn::Result<Linear> {
+    if depth > MAX_DEPTH {
+        return Err(syn::Error::new_spanned(e, format!("this cell is nested too deeply; write {EXAMPLES}")));
+    }
     match e {
         Expr::Lit(lit) => literal(&lit.lit),
-        Expr::Paren(p) => evaluate(&p.expr),
-        Expr::Group(g) => evaluate(&g.expr),
-        Expr::Unary(u) if matches!(u.op, UnOp::Neg(_)) => Ok(evaluate(&u.expr)?.scale(-Rational::ONE)),
+        Expr::Paren(p) => evaluate(&p.expr, depth + 1),
+        Expr::Group(g) => evaluate(&g.expr, depth + 1),
+        Expr::Unary(u) if matches!(u.op, UnOp::Neg(_)) => Ok(evaluate(&u.expr, depth + 1)?.scale(-Rational::ONE)),
         Expr::Path(p) if p.qself.is_none() && p.path.get_ident().is_some() => {
             let ident = p.path.get_ident().map(|i| i.to_string()).unwrap_or_default();
             if ident == symbol::PI {
-                return Ok(Linear { pi: Rational::ONE, pi_span: Some(e.span()), ..Linear::default() });
+                return Ok(Linear { pi: Rational::ONE, angle_span: Some(e.span()), ..Linear::default() });
             }
             let mut symbols = BTreeMap::new();
             symbols.insert(ident, (Rational::ONE, e.span()));
             Ok(Linear { symbols, ..Linear::default() })
         }
-        Expr::Binary(b) => binary(b),
-        _ => Err(syn::Error::new(
-            e.span(),
-            "unsupported cell: write a number (`0.4318`, `-90deg`, `pi/2`), a name (`l1`, `q2`) or a sum such as `q2 - 90deg`",
+        Expr::Binary(b) => binary(b, depth),
+        Expr::Call(c) => Err(syn::Error::new_spanned(
+            e,
+            match &*c.func {
+                Expr::Path(f) if f.path.is_ident("sin") || f.path.is_ident("cos") || f.path.is_ident("sqrt") => {
+                    "functions are not supported in a cell: DH cells are linear; write the value as a number".to_string()
+                }
+                _ => format!("unsupported cell: write {EXAMPLES}"),
+            },
         )),
+        _ => Err(syn::Error::new_spanned(e, format!("unsupported cell: write {EXAMPLES}"))),
     }
 }
 
-fn binary(b: &syn::ExprBinary) -> syn::Result<Linear> {
-    let left = evaluate(&b.left)?;
-    let right = evaluate(&b.right)?;
+fn binary(b: &syn::ExprBinary, depth: usize) -> syn::Result<Linear> {
+    let left = evaluate(&b.left, depth + 1)?;
+    let right = evaluate(&b.right, depth + 1)?;
     match b.op {
         BinOp::Add(_) => Ok(left.add(right, Rational::ONE)),
         BinOp::Sub(_) => Ok(left.add(right, -Rational::ONE)),
         BinOp::Mul(_) => match (left.is_constant(), right.is_constant()) {
             (_, true) => Ok(left.scale(right.constant)),
             (true, false) => Ok(right.scale(left.constant)),
-            (false, false) => Err(syn::Error::new(
-                b.span(),
+            (false, false) => Err(syn::Error::new_spanned(
+                b,
                 "a cell is linear: multiply a name or `pi` only by a number, e.g. `2*l1` or `pi/2`",
             )),
         },
         BinOp::Div(_) => {
             if !right.is_constant() {
-                return Err(syn::Error::new(b.right.span(), "divide only by a number, e.g. `pi/2`"));
+                return Err(syn::Error::new_spanned(&b.right, "divide only by a number, e.g. `pi/2`"));
             }
             match right.constant.recip() {
                 Some(r) => Ok(left.scale(r)),
-                None => Err(syn::Error::new(b.right.span(), "division by zero in a cell")),
+                None => Err(syn::Error::new_spanned(
+                    &b.right,
+                    "division by zero: divide by a non-zero number, e.g. `pi/2` for 90 degrees",
+                )),
             }
         }
-        _ => Err(syn::Error::new(b.op.span(), "unsupported operator: a cell may use `+`, `-`, `*` and `/`")),
+        _ => Err(syn::Error::new_spanned(b.op, "unsupported operator: a cell may use `+`, `-`, `*` and `/`")),
     }
 }
 
@@ -107,17 +155,23 @@ fn literal(lit: &Lit) -> syn::Result<Linear> {
     let (digits, suffix) = match lit {
         Lit::Int(i) => (i.base10_digits().to_string(), i.suffix().to_string()),
         Lit::Float(f) => (f.base10_digits().to_string(), f.suffix().to_string()),
-        _ => return Err(syn::Error::new(lit.span(), "expected a number, e.g. `0.4318` or `-90deg`")),
+        _ => return Err(syn::Error::new(lit.span(), format!("expected a number, not this literal: write {EXAMPLES}"))),
     };
     let Some(value) = Rational::parse_decimal(&digits) else {
-        return Err(syn::Error::new(lit.span(), "this number has too many digits to hold exactly; round it"));
+        return Err(syn::Error::new(
+            lit.span(),
+            "this number cannot be held exactly (too many digits or too large an exponent); round it, e.g. to 6 decimals",
+        ));
     };
     match suffix.as_str() {
         "" | symbol::RAD | "f64" | "f32" => Ok(Linear::constant(value)),
-        symbol::DEG => Ok(Linear { pi: value / Rational::int(180), ..Linear::default() }),
+        symbol::DEG => Ok(Linear { pi: value / Rational::int(180), angle_span: Some(lit.span()), ..Linear::default() }),
         other => Err(syn::Error::new(
             lit.span(),
-            format!("unknown unit `{other}`: write `{digits}deg` for degrees, or a plain number (or `{digits}rad`) for radians and lengths"),
+            match crate::symbol::nearest(other, [symbol::DEG, symbol::RAD]) {
+                Some(unit) => format!("unknown unit `{other}`: did you mean `{digits}{unit}`?"),
+                None => format!("unknown unit `{other}`: write `{digits}deg` for degrees, or a plain number (or `{digits}rad`) for radians and lengths"),
+            },
         )),
     }
 }
@@ -127,7 +181,7 @@ mod tests {
     use super::*;
 
     fn eval(s: &str) -> syn::Result<Linear> {
-        evaluate(&syn::parse_str::<Expr>(s).unwrap())
+        evaluate(&syn::parse_str::<Expr>(s).unwrap(), 0)
     }
 
     fn r(n: i128, d: i128) -> Rational {

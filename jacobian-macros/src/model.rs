@@ -22,6 +22,8 @@ pub enum JointKind {
 pub struct Joint {
     pub name: Ident,
     pub kind: JointKind,
+    /// How the variable enters its cell: `q` (+1) or `-q` (-1).
+    pub sign: i8,
 }
 
 /// A constant angle offset: `radians + pi_multiple * pi + sum(coef * param)`.
@@ -132,15 +134,9 @@ impl Robot {
         self.joints.len()
     }
 
-    /// The revolute joint's dtheta/dq (+1 or -1), or 1 for a prismatic joint.
+    /// dtheta/dq of a revolute joint, dd/dq of a prismatic one: +1 (`q`) or -1 (`-q`).
     pub fn joint_sign(&self, joint: usize) -> i8 {
-        self.angles
-            .iter()
-            .find_map(|a| match a.source {
-                AngleSource::Joint { joint: j, sign, .. } if j == joint => Some(sign),
-                _ => None,
-            })
-            .unwrap_or(1)
+        self.joints.get(joint).map(|j| j.sign).unwrap_or(1)
     }
 
     /// The base angle of a revolute joint.

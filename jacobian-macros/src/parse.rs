@@ -1,10 +1,13 @@
 //! Tokens -> [`RobotInput`]. Only the shape is checked here; meaning is `check.rs`'s job, so
-//! that as many mistakes as possible are reported together.
+//! that as many mistakes as possible are reported together. For the same reason the parser
+//! recovers where the input has natural boundaries: an entry that does not parse is skipped
+//! to its `;`, and a cell that does not parse is kept as an error in its row.
 
-use crate::ast::{Entry, RobotInput, Row, Table, TaskInput};
+use crate::ast::{Cell, Entry, RobotInput, Row, Table, TaskInput, Value};
 use crate::symbol;
+use proc_macro2::{Span, TokenStream, TokenTree};
+use syn::ext::IdentExt;
 use syn::parse::{Parse, ParseStream};
-use syn::punctuated::Punctuated;
 use syn::{bracketed, parenthesized, Attribute, Expr, Ident, Token, Visibility};
 
 impl Parse for RobotInput {
@@ -16,63 +19,165 @@ impl Parse for RobotInput {
         }
         input.parse::<Token![struct]>()?;
         let name: Ident = input.parse()?;
-        if input.peek(syn::token::Brace) || input.peek(Token![<]) {
+        if input.peek(syn::token::Brace) || input.peek(Token![<]) || input.peek(syn::token::Paren) {
             return Err(input.error(
                 "write the robot's struct as `struct Name;`: its fields are the `params`, and it is generic over the scalar type by itself",
             ));
         }
+        if !input.peek(Token![;]) {
+            return Err(input.error(format!("expected `;` after `struct {name}`")));
+        }
         input.parse::<Token![;]>()?;
         let mut entries = Vec::new();
+        let mut broken = Vec::new();
         while !input.is_empty() {
-            entries.push(parse_entry(input)?);
+            let key = known_key(input);
+            match parse_entry(input) {
+                Ok(entry) => entries.push(entry),
+                Err(e) => {
+                    broken.push((key, e));
+                    skip_past_semicolon(input);
+                }
+            }
         }
-        Ok(RobotInput { attrs, vis, name, entries })
+        Ok(RobotInput { attrs, vis, name, entries, broken })
     }
+}
+
+/// The keyword the next entry starts with, or means when misspelt (`parms`).
+fn known_key(input: ParseStream) -> Option<&'static str> {
+    let key = input.fork().call(Ident::parse_any).ok()?.to_string();
+    symbol::KEYS.iter().copied().find(|k| key == *k).or_else(|| crate::symbol::nearest(&key, symbol::KEYS))
+}
+
+/// Error recovery: drops tokens up to and including the next top-level `;`.
+fn skip_past_semicolon(input: ParseStream) {
+    let _ = input.step(|cursor| {
+        let mut rest = *cursor;
+        while let Some((tt, next)) = rest.token_tree() {
+            rest = next;
+            if matches!(&tt, TokenTree::Punct(p) if p.as_char() == ';') {
+                break;
+            }
+        }
+        Ok(((), rest))
+    });
 }
 
 fn parse_entry(input: ParseStream) -> syn::Result<Entry> {
-    let key: Ident = input.call(syn::ext::IdentExt::parse_any)?;
-    let known = symbol::KEYS.iter().any(|k| key == k);
-    if !known {
-        let hint = crate::check::nearest(&key.to_string(), symbol::KEYS.iter().copied())
+    let key: Ident = input.call(Ident::parse_any)?;
+    let Some(known) = symbol::KEYS.iter().copied().find(|k| key == k) else {
+        let list = symbol::KEYS.map(|k| format!("`{k}`")).join(", ");
+        let hint = crate::symbol::nearest(&key.to_string(), symbol::KEYS)
             .map(|k| format!("; did you mean `{k}`?"))
             .unwrap_or_default();
-        return Err(syn::Error::new(
-            key.span(),
-            format!(
-                "unknown entry `{key}`: expected one of `convention`, `params`, `links`, `tool`, `base`, `task`{hint}"
-            ),
-        ));
+        return Err(syn::Error::new(key.span(), format!("unknown entry `{key}`: expected one of {list}{hint}")));
+    };
+    if !input.peek(Token![:]) {
+        return Err(input.error(format!("expected `:` after `{key}`, as in `{key}: ...;`")));
     }
     input.parse::<Token![:]>()?;
-    let entry = match key.to_string().as_str() {
-        symbol::CONVENTION => Entry::Convention(input.call(syn::ext::IdentExt::parse_any)?),
-        symbol::PARAMS => {
-            let list = Punctuated::<Ident, Token![,]>::parse_separated_nonempty(input)?;
-            Entry::Params(list.into_iter().collect())
-        }
-        symbol::LINKS => Entry::Links(parse_table(input, &key)?),
-        symbol::TOOL => Entry::Tool(parse_row(input)?),
-        symbol::BASE => Entry::Base(parse_row(input)?),
-        _ => Entry::Task(parse_task(input, &key)?),
+    let value = match known {
+        symbol::CONVENTION => Value::Convention(parse_word(input, "`convention: modified;` or `convention: standard;`")?),
+        symbol::PARAMS => Value::Params(parse_list(input, &key, "`params: l1, l2;`")?),
+        symbol::LINKS => Value::Links(parse_table(input)?),
+        symbol::TOOL => Value::Tool(parse_row(input, "`tool: (0, l2, 0, 0);`")?),
+        symbol::BASE => Value::Base(parse_row(input, "`base: (0, 0, d0, 0);`")?),
+        symbol::TASK => Value::Task(parse_task(input)?),
+        _ => Value::Generate(parse_list(input, &key, "`generate: det, joint_rates;`")?),
     };
-    input.parse::<Token![;]>().map_err(|e| {
-        syn::Error::new(e.span(), format!("expected `;` after the `{key}` entry"))
-    })?;
-    Ok(entry)
+    if !input.peek(Token![;]) {
+        return Err(input.error(format!("expected `;` after the `{key}` entry")));
+    }
+    input.parse::<Token![;]>()?;
+    Ok(Entry { key, value })
 }
 
-fn parse_row(input: ParseStream) -> syn::Result<Row> {
+fn parse_word(input: ParseStream, example: &str) -> syn::Result<Ident> {
+    input.call(Ident::parse_any).map_err(|e| syn::Error::new(e.span(), format!("expected a name, e.g. {example}")))
+}
+
+/// `a, b, c` up to the `;` (possibly empty). Keywords are accepted here and rejected by
+/// `check.rs` with a message that says why.
+fn parse_list(input: ParseStream, key: &Ident, example: &str) -> syn::Result<Vec<Ident>> {
+    if input.peek(syn::token::Bracket) || input.peek(syn::token::Paren) {
+        return Err(input.error(format!("write the names without brackets, e.g. {example}")));
+    }
+    let mut out = Vec::new();
+    while !input.is_empty() && !input.peek(Token![;]) {
+        let name = input
+            .call(Ident::parse_any)
+            .map_err(|e| syn::Error::new(e.span(), format!("expected a name in the `{key}` list, e.g. {example}")))?;
+        out.push(name);
+        if input.peek(Token![,]) {
+            input.parse::<Token![,]>()?;
+        } else if !input.is_empty() && !input.peek(Token![;]) {
+            return Err(input.error(format!("expected `,` between the names of the `{key}` list, or `;` after it")));
+        }
+    }
+    Ok(out)
+}
+
+fn parse_row(input: ParseStream, example: &str) -> syn::Result<Row> {
     if !input.peek(syn::token::Paren) {
-        return Err(input.error("expected a parenthesised row of cells, e.g. `(0, l1, 0, q2)`"));
+        return Err(input.error(format!("expected a parenthesised row of cells, e.g. {example}")));
     }
     let content;
     let paren = parenthesized!(content in input);
-    let cells = Punctuated::<Expr, Token![,]>::parse_terminated(&content)?;
-    Ok(Row { cells: cells.into_iter().collect(), span: paren.span.join() })
+    let tokens: TokenStream = content.parse()?;
+    Ok(Row { cells: split_cells(tokens, paren.span.close()), span: paren.span.join() })
 }
 
-fn parse_table(input: ParseStream, key: &Ident) -> syn::Result<Table> {
+/// The cells of a row, split at its top-level commas. A trailing comma is allowed; an empty
+/// cell or one that does not parse as an expression is kept as an error.
+fn split_cells(tokens: TokenStream, close: Span) -> Vec<Cell> {
+    let mut cells = Vec::new();
+    let mut current = TokenStream::new();
+    let mut iter = tokens.into_iter().peekable();
+    while let Some(tt) = iter.next() {
+        match tt {
+            TokenTree::Punct(p) if p.as_char() == ',' => {
+                let cell = std::mem::take(&mut current);
+                cells.push(make_cell(cell, p.span()));
+            }
+            other => current.extend([other]),
+        }
+        if iter.peek().is_none() && !current.is_empty() {
+            cells.push(make_cell(std::mem::take(&mut current), close));
+        }
+    }
+    cells
+}
+
+fn make_cell(tokens: TokenStream, after: Span) -> Cell {
+    if tokens.is_empty() {
+        let expr = Err(syn::Error::new(after, "empty cell: write `0` for a zero entry"));
+        return Cell { tokens, expr };
+    }
+    let expr = syn::parse2::<Expr>(tokens.clone()).map_err(|e| cell_syntax_error(&tokens, e));
+    Cell { tokens, expr }
+}
+
+/// A clearer message for the common ways a cell fails to parse.
+fn cell_syntax_error(tokens: &TokenStream, e: syn::Error) -> syn::Error {
+    let trees: Vec<TokenTree> = tokens.clone().into_iter().collect();
+    for pair in trees.windows(2) {
+        if let [TokenTree::Literal(lit), TokenTree::Ident(unit)] = pair {
+            if unit == symbol::DEG || unit == symbol::RAD {
+                return syn::Error::new(unit.span(), format!("write the unit without a space: `{lit}{unit}`"));
+            }
+        }
+    }
+    if let Some(TokenTree::Punct(p)) = trees.iter().find(|t| matches!(t, TokenTree::Punct(p) if p.as_char() == ';')) {
+        return syn::Error::new(p.span(), "cells are separated by `,`, not `;`");
+    }
+    syn::Error::new(
+        e.span(),
+        format!("{e}: a cell is a number, an angle (`-90deg`, `pi/2`), a name or a sum such as `q2 - 90deg`"),
+    )
+}
+
+fn parse_table(input: ParseStream) -> syn::Result<Table> {
     if !input.peek(syn::token::Bracket) {
         return Err(input.error(
             "expected the DH table in brackets: `links: [ (alpha, a, d, theta), (0, 0, 0, q1), ... ]`",
@@ -82,9 +187,12 @@ fn parse_table(input: ParseStream, key: &Ident) -> syn::Result<Table> {
     let bracket = bracketed!(content in input);
     let mut rows = Vec::new();
     while !content.is_empty() {
-        rows.push(parse_row(&content)?);
+        rows.push(parse_row(&content, "`(0, l1, 0, q2)`")?);
         if content.is_empty() {
             break;
+        }
+        if !content.peek(Token![,]) {
+            return Err(content.error("expected `,` between the rows of the table"));
         }
         content.parse::<Token![,]>()?;
     }
@@ -92,34 +200,52 @@ fn parse_table(input: ParseStream, key: &Ident) -> syn::Result<Table> {
         Some(first) if is_header(first) => Some(rows.remove(0)),
         _ => None,
     };
-    Ok(Table { key_span: key.span(), header, rows, bracket_span: bracket.span.join() })
+    Ok(Table { header, rows, bracket_span: bracket.span.join() })
 }
 
 /// A header row is made of bare identifiers only, at least one of which is a column name.
-fn is_header(row: &Row) -> bool {
+pub fn is_header(row: &Row) -> bool {
     let names: Vec<String> = row.cells.iter().filter_map(bare_ident).collect();
-    names.len() == row.cells.len() && names.iter().any(|n| symbol::COLUMNS.contains(&n.as_str()))
+    !names.is_empty()
+        && names.len() == row.cells.len()
+        && names.iter().any(|n| symbol::COLUMNS.contains(&n.as_str()) || crate::symbol::column_alias(n).is_some())
 }
 
-pub fn bare_ident(e: &Expr) -> Option<String> {
-    match e {
-        Expr::Path(p) if p.qself.is_none() => p.path.get_ident().map(|i| i.to_string()),
+pub fn bare_ident(cell: &Cell) -> Option<String> {
+    match &cell.expr {
+        Ok(Expr::Path(p)) if p.qself.is_none() && p.attrs.is_empty() => p.path.get_ident().map(|i| i.to_string()),
         _ => None,
     }
 }
 
-fn parse_task(input: ParseStream, key: &Ident) -> syn::Result<TaskInput> {
+fn parse_task(input: ParseStream) -> syn::Result<TaskInput> {
     if !input.peek(syn::token::Bracket) {
         return Err(input.error("expected the task rows in brackets, e.g. `task: [vx, vy] in base;`"));
     }
     let content;
-    bracketed!(content in input);
-    let rows = Punctuated::<Ident, Token![,]>::parse_terminated(&content)?;
+    let bracket = bracketed!(content in input);
+    let mut rows = Vec::new();
+    while !content.is_empty() {
+        let row = content
+            .call(Ident::parse_any)
+            .map_err(|e| syn::Error::new(e.span(), "expected a task row: one of `vx`, `vy`, `vz`, `wx`, `wy`, `wz`"))?;
+        rows.push(row);
+        if content.is_empty() {
+            break;
+        }
+        if !content.peek(Token![,]) {
+            return Err(content.error("expected `,` between the task rows"));
+        }
+        content.parse::<Token![,]>()?;
+    }
     let frame = if input.peek(Token![in]) {
         input.parse::<Token![in]>()?;
-        Some(input.call(syn::ext::IdentExt::parse_any)?)
+        Some(parse_word(input, "`in base` or `in tool`")?)
     } else {
+        if input.peek(Ident::peek_any) {
+            return Err(input.error("expected `in base` or `in tool` after the task rows"));
+        }
         None
     };
-    Ok(TaskInput { key_span: key.span(), rows: rows.into_iter().collect(), frame })
+    Ok(TaskInput { rows, bracket_span: bracket.span.join(), frame })
 }

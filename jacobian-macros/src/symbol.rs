@@ -1,4 +1,7 @@
-//! The keywords of the `robot!` input, in one place.
+//! The keywords of the `robot!` input, in one place, and how their misspellings are
+//! recognised for "did you mean" hints.
+
+use syn::Ident;
 
 pub const CONVENTION: &str = "convention";
 pub const PARAMS: &str = "params";
@@ -6,7 +9,8 @@ pub const LINKS: &str = "links";
 pub const TOOL: &str = "tool";
 pub const BASE: &str = "base";
 pub const TASK: &str = "task";
-pub const KEYS: [&str; 6] = [CONVENTION, PARAMS, LINKS, TOOL, BASE, TASK];
+pub const GENERATE: &str = "generate";
+pub const KEYS: [&str; 7] = [CONVENTION, PARAMS, LINKS, TOOL, BASE, TASK, GENERATE];
 
 pub const MODIFIED: &str = "modified";
 pub const STANDARD: &str = "standard";
@@ -25,7 +29,119 @@ pub const TASK_ROWS: [&str; 6] = ["vx", "vy", "vz", "wx", "wy", "wz"];
 pub const FRAME_BASE: &str = "base";
 pub const FRAME_TOOL: &str = "tool";
 
+/// The optional methods a `generate:` entry may name; each needs a square task.
+pub const DET: &str = "det";
+pub const INVERSE: &str = "inverse";
+pub const JOINT_RATES: &str = "joint_rates";
+pub const SINGULARITY: &str = "singularity";
+pub const OUTPUTS: [&str; 4] = [DET, INVERSE, JOINT_RATES, SINGULARITY];
+
 /// The largest robot the macro accepts (the engine's angle table has room for this many
 /// joints plus constant angles; nalgebra's fixed-size matrices and the cost of the algebra
 /// grow beyond it).
 pub const MAX_JOINTS: usize = 12;
+
+/// The nearest candidate within edit distance 2 (a transposition counts 1), for "did you
+/// mean" hints.
+pub fn nearest<'a>(word: &str, candidates: impl IntoIterator<Item = &'a str>) -> Option<&'a str> {
+    candidates
+        .into_iter()
+        .map(|c| (edit_distance(word, c), c))
+        .filter(|&(d, c)| d <= 2 && d < c.chars().count().max(word.chars().count()))
+        .min_by_key(|&(d, _)| d)
+        .map(|(_, c)| c)
+}
+
+/// Optimal string alignment distance: Levenshtein plus adjacent transpositions.
+fn edit_distance(a: &str, b: &str) -> usize {
+    let (a, b): (Vec<char>, Vec<char>) = (a.chars().collect(), b.chars().collect());
+    let mut d = vec![vec![0usize; b.len() + 1]; a.len() + 1];
+    for (i, row) in d.iter_mut().enumerate() {
+        row[0] = i;
+    }
+    for (j, cell) in d[0].iter_mut().enumerate() {
+        *cell = j;
+    }
+    for i in 1..=a.len() {
+        for j in 1..=b.len() {
+            let cost = usize::from(a[i - 1] != b[j - 1]);
+            let mut best = (d[i - 1][j] + 1).min(d[i][j - 1] + 1).min(d[i - 1][j - 1] + cost);
+            if i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] {
+                best = best.min(d[i - 2][j - 2] + 1);
+            }
+            d[i][j] = best;
+        }
+    }
+    d[a.len()][b.len()]
+}
+
+/// What a header cell that is not a column name probably means: `th` -> `theta`,
+/// `alpha_i` -> `alpha`, and the Greek letters.
+pub fn column_alias(name: &str) -> Option<&'static str> {
+    match name {
+        "α" | "alp" => return Some(ALPHA),
+        "θ" | "th" | "q" => return Some(THETA),
+        _ => {}
+    }
+    let stem = name.split('_').next().unwrap_or(name);
+    COLUMNS.iter().copied().find(|c| *c == stem && stem != name).or_else(|| nearest(name, COLUMNS))
+}
+
+/// The leading letters of a name: `d` for `d33`, `q` for `q3`.
+pub fn letters(name: &str) -> &str {
+    name.trim_end_matches(|c: char| c.is_ascii_digit() || c == '_')
+}
+
+/// The declared parameter a name is a misspelling of: close in spelling and with the same
+/// leading letters (`d33` for `d3`, `lenght1` for `length1`, but not `q3` for `d3`).
+pub fn typo_of<'a>(name: &str, params: &'a [Ident]) -> Option<&'a Ident> {
+    params.iter().find(|p| {
+        let p = p.to_string();
+        let d = edit_distance(name, &p);
+        d > 0 && d <= 2 && (letters(name) == letters(&p) || (d == 1 && name.chars().count() >= 4))
+    })
+}
+
+/// The optional method a misspelt `generate` item means: `jointrates`, `determinant`, `inv`.
+pub fn output_alias(name: &str) -> Option<&'static str> {
+    let lower = name.to_lowercase();
+    match lower.as_str() {
+        "rates" | "joint_velocities" | "inverse_kinematics" | "ik" => return Some(JOINT_RATES),
+        "singular" | "singularities" | "singularity_check" => return Some(SINGULARITY),
+        "determinant" | "jacobian_det" => return Some(DET),
+        _ => {}
+    }
+    nearest(&lower, OUTPUTS).or_else(|| {
+        OUTPUTS.iter().copied().find(|k| lower.len() >= 3 && (k.starts_with(lower.as_str()) || lower.starts_with(k)))
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proc_macro2::Span;
+
+    #[test]
+    fn nearest_suggests_close_names_only() {
+        assert_eq!(nearest("l11", ["l1", "l2"]), Some("l1"));
+        assert_eq!(nearest("modifed", [MODIFIED, STANDARD]), Some("modified"));
+        assert_eq!(nearest("zzz", ["l1", "l2"]), None);
+        assert_eq!(nearest("thtea", COLUMNS), Some("theta"));
+    }
+
+    #[test]
+    fn typos_keep_their_leading_letters() {
+        let params: Vec<Ident> = ["d3", "length1"].iter().map(|p| Ident::new(p, Span::call_site())).collect();
+        assert_eq!(typo_of("d33", &params).map(|p| p.to_string()).as_deref(), Some("d3"));
+        assert_eq!(typo_of("lenght1", &params).map(|p| p.to_string()).as_deref(), Some("length1"));
+        assert!(typo_of("q3", &params).is_none());
+    }
+
+    #[test]
+    fn column_aliases() {
+        assert_eq!(column_alias("th"), Some("theta"));
+        assert_eq!(column_alias("alpha_i"), Some("alpha"));
+        assert_eq!(column_alias("θ"), Some("theta"));
+        assert_eq!(column_alias("zzz"), None);
+    }
+}

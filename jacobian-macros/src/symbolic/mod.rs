@@ -11,3 +11,6 @@ pub mod matrix;
 pub mod poly;
 pub mod rational;
 pub mod trig;
+
+#[cfg(test)]
+mod proptests;

@@ -1,0 +1,7 @@
+jacobian::robot! {
+    pub struct Nothing;
+    convention: modified;
+    links: [];
+}
+
+fn main() {}

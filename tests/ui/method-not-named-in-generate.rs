@@ -1,0 +1,18 @@
+jacobian::robot! {
+    pub struct TwoLink;
+    convention: modified;
+    params: l1, l2;
+    links: [
+        (alpha, a,  d, theta),
+        (0,     0,  0, q1),
+        (0,     l1, 0, q2),
+    ];
+    tool: (0, l2, 0, 0);
+    task: [vx, vy] in base;
+    generate: joint_rates;
+}
+
+fn main() {
+    let arm = TwoLink::new(1.0, 0.5);
+    let _ = arm.det(&[0.3, 1.1]);
+}

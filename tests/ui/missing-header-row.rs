@@ -1,0 +1,11 @@
+jacobian::robot! {
+    pub struct TwoLink;
+    convention: modified;
+    params: l1, l2;
+    links: [
+        (0, 0,  0, q1),
+        (0, l1, 0, q2),
+    ];
+}
+
+fn main() {}

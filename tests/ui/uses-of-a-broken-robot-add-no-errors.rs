@@ -1,0 +1,22 @@
+jacobian::robot! {
+    pub struct TwoLink;
+    convention: modified;
+    params: l1, l2;
+    links: [
+        (alpha, a,   d, theta),
+        (0,     0,   0, q1),
+        (0,     l11, 0, q2),
+    ];
+    tool: (0, l2, 0, 0);
+    task: [vx, vy] in base;
+}
+
+fn main() {
+    let arm = TwoLink::new(1.0, 0.5);
+    let q = [0.3, 1.1];
+    let _ = arm.forward(&q);
+    let _ = arm.jacobian(&q)[(0, 0)];
+    let _ = arm.det(&q) + 1.0;
+    let _ = arm.joint_rates(&q, &jacobian::nalgebra::Vector2::new(1.0, 0.0));
+    let _ = arm.l1;
+}
