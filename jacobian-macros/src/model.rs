@@ -43,6 +43,8 @@ pub enum JointKind {
 pub struct Joint {
     pub name: Ident,
     pub kind: JointKind,
+    /// How the variable enters its cell: `q` (+1) or `-q` (-1).
+    pub sign: i8,
 }
 
 /// A constant angle offset: `radians + pi_multiple * pi + sum(coef * param)`.
@@ -155,30 +157,15 @@ impl Robot {
         self.joints.len()
     }
 
-    /// The revolute joint's dtheta/dq (+1 or -1), or 1 for a prismatic joint.
+    /// dtheta/dq of a revolute joint, dd/dq of a prismatic one: +1 (`q`) or -1 (`-q`).
     pub fn joint_sign(&self, joint: usize) -> i8 {
-        self.angles
-            .iter()
-            .find_map(|a| match a.source {
-                AngleSource::Joint { joint: j, sign, .. } if j == joint => Some(sign),
-                _ => None,
-            })
-            .unwrap_or(1)
+        self.joints.get(joint).map(|j| j.sign).unwrap_or(1)
     }
 
-    /// How the joint's motion scales with its variable: dtheta/dq for a revolute joint (+-1),
-    /// dd/dq for a prismatic one (the variable's coefficient in the `d` cell).
+    /// How the joint's motion scales with its variable (+1 for `q`, -1 for `-q`), as a
+    /// rational for the algebra.
     pub fn joint_scale(&self, joint: usize) -> crate::symbolic::rational::Rational {
-        use crate::symbolic::rational::Rational;
-        match self.joints.get(joint).map(|j| j.kind) {
-            Some(JointKind::Prismatic) if self.urdf.is_some() => Rational::ONE,
-            Some(JointKind::Prismatic) => self
-                .links
-                .get(joint)
-                .and_then(|l| l.d.diff(joint, false, 1).as_constant())
-                .unwrap_or(Rational::ONE),
-            _ => Rational::int(i128::from(self.joint_sign(joint))),
-        }
+        crate::symbolic::rational::Rational::int(i128::from(self.joint_sign(joint)))
     }
 
     /// The base angle of a revolute joint.

@@ -107,7 +107,7 @@ fn chain<'a>(joints: &'a [RawJoint], links: &[String], input: &UrdfInput, file: 
     for lit in [&input.base, &input.tip] {
         let name = lit.value();
         if !links.contains(&name) {
-            let hint = crate::check::nearest(&name, links.iter().map(String::as_str)).map(|n| format!("; did you mean `{n}`?")).unwrap_or_default();
+            let hint = crate::symbol::nearest(&name, links.iter().map(String::as_str)).map(|n| format!("; did you mean `{n}`?")).unwrap_or_default();
             return Err(error(lit.span(), file, format!("no <link name=\"{name}\">{hint}")));
         }
     }
@@ -237,7 +237,7 @@ pub fn load(input: &UrdfInput) -> syn::Result<Loaded> {
         pending = c_inv;
         link_steps.push(steps);
         limits.push(if j.kind == "continuous" { None } else { j.limits });
-        joints.push(Joint { name: syn::Ident::new(&rust_name(&j.name), span), kind });
+        joints.push(Joint { name: syn::Ident::new(&rust_name(&j.name), span), kind, sign: 1 });
     }
     if joints.is_empty() {
         return Err(error(input.tip.span(), &file, "no movable joint between the base and the tip"));

@@ -67,6 +67,15 @@ macro_rules! methods {
             pub fn singular_factors(r: &Robot, q: &Q) -> [f32; $k] {
                 r.singular_factors(q)
             }
+            #[inline(never)]
+            pub fn joint_torques(r: &Robot, q: &Q, w: &SVector<f32, 6>) -> (SVector<f32, $n>, SVector<f32, $n>) {
+                (r.joint_torques(q, w), r.joint_torques_tool(q, w))
+            }
+            #[inline(never)]
+            pub fn shared_trig(r: &Robot, q: &Q) -> ((IsometryMatrix3<f32>, SMatrix<f32, 6, $n>, f32), SMatrix<f32, 6, $n>) {
+                let sc = q.map(|x| jacobian::nalgebra::ComplexField::sin_cos(x));
+                (r.forward_jacobian_det(q), r.jacobian_sin_cos(q, &sc))
+            }
 
             /// Calls every method once, on inputs the optimiser cannot see through.
             pub fn call(r: &Robot, q: &Q, v: &SVector<f32, $n>, tol: f32) -> Results<$n, $k> {
@@ -77,6 +86,10 @@ macro_rules! methods {
                 // Hiding the vtable keeps these real dynamic calls (not inlined copies).
                 let k = black_box(r as &dyn Kinematics<f32, $n>);
                 let via_trait = (k.forward(q), k.jacobian(q), k.jacobian_tool(q));
+                // Called for the link-time panic check and the code size; their values are
+                // checked on the host (tests/statics.rs), not reported from here.
+                black_box(joint_torques(r, q, black_box(&SVector::<f32, 6>::repeat(1.0))));
+                black_box(shared_trig(r, q));
                 Results {
                     pose,
                     jacobian,

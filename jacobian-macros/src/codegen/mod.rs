@@ -2,7 +2,7 @@
 //! symbolic description.
 
 mod block;
-mod dag;
+pub(crate) mod dag;
 mod describe;
 mod emit;
 mod staged;
