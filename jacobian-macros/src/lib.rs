@@ -75,13 +75,27 @@ pub fn robot(input: proc_macro::TokenStream) -> proc_macro::TokenStream {
     }
 }
 
+/// Monomial products one expansion may spend: the 7-joint Panda needs about a hundredth of
+/// this, a table with half a dozen constant non-quarter-turn angles can need thousands of
+/// times more (minutes of compile time), so it is stopped with an error instead.
+const ALGEBRA_BUDGET: u64 = 4_000_000;
+
 /// The whole macro as a function on `proc_macro2` tokens: `Ok` or a `syn::Error`, never a
 /// panic.
 pub(crate) fn expand(input: TokenStream) -> syn::Result<TokenStream> {
     let _ = symbolic::rational::take_overflow();
     let parsed: ast::RobotInput = syn::parse2(input)?;
     let robot = check::check(&parsed)?;
+    symbolic::poly::set_budget(Some(ALGEBRA_BUDGET));
     let tokens = codegen::generate(&robot);
+    if symbolic::poly::set_budget(None) {
+        return Err(syn::Error::new(
+            robot.name.span(),
+            format!(
+                "the closed forms of this table are too large to derive (more than {ALGEBRA_BUDGET} products): constant angles that are not multiples of 90 degrees multiply the terms of every expression; write them as multiples of 90 degrees where the robot allows it, or use a `jacobian::DhChain` at run time"
+            ),
+        ));
+    }
     if symbolic::rational::take_overflow() {
         return Err(syn::Error::new(
             robot.name.span(),
@@ -222,5 +236,23 @@ fn stub(input: &TokenStream) -> TokenStream {
         }
 
         #methods
+    }
+}
+
+#[cfg(test)]
+mod budget_tests {
+    /// Found by the property tests: seven joints with five constant angles that are not
+    /// quarter turns took minutes of algebra; now it is an error after a bounded amount.
+    #[test]
+    fn a_table_too_large_to_derive_is_an_error_not_a_hang() {
+        let src = "pub struct R; convention: standard; params: l1, l2, l3; links: [(a, theta, d, alpha), (0, -q1, 0, 270deg), (0, -q2, 0, 360deg), (-1.977, -q3 + 5*pi/2, -1*l1, -10deg), (0, -q4, 1.835, l3 + 0.05), (50, q5, 2*l1 + 0.05, 162deg), (l2 + -0.3, -q6 + 0.5, 0, l3 + 0.05), (308, -q7, 2*l2 + -0.3, -13deg)];";
+        let start = std::time::Instant::now();
+        let err = super::expand(src.parse().unwrap()).unwrap_err().to_string();
+        assert!(err.contains("too large to derive"), "{err}");
+        // Generous: the point is that it ends (it used to take over a minute).
+        assert!(start.elapsed().as_secs() < 60);
+        // The budget is lifted afterwards: an ordinary robot still expands.
+        let ok = "pub struct T; convention: modified; params: l1; links: [(alpha, a, d, theta), (0, 0, 0, q1), (0, l1, 0, q2)];";
+        assert!(super::expand(ok.parse().unwrap()).is_ok());
     }
 }

@@ -79,17 +79,27 @@ impl Angle {
         }
         Some(Angle { coef })
     }
-
-    fn key(&self) -> impl Iterator<Item = (usize, i8)> + '_ {
-        self.terms()
-    }
 }
 
 impl Ord for Angle {
     fn cmp(&self, other: &Self) -> Ordering {
-        // Fewer joints first (s1 before s12), then by joint index: the textbook's order.
-        let n = self.terms().count().cmp(&other.terms().count());
-        n.then_with(|| self.key().cmp(other.key()))
+        // Fewer joints first (s1 before s12), then by joint index: the textbook's order. This
+        // is the order of the (index, coefficient) sequences, found in one scan: at the first
+        // index where the angles differ, the one with a term there comes first, or the smaller
+        // coefficient when both have one. (Hot: every monomial comparison goes through here.)
+        let count = |a: &Angle| a.coef.iter().filter(|&&k| k != 0).count();
+        count(self).cmp(&count(other)).then_with(|| {
+            for (&a, &b) in self.coef.iter().zip(&other.coef) {
+                if a != b {
+                    return match (a, b) {
+                        (0, _) => Ordering::Greater,
+                        (_, 0) => Ordering::Less,
+                        _ => a.cmp(&b),
+                    };
+                }
+            }
+            Ordering::Equal
+        })
     }
 }
 
@@ -232,6 +242,9 @@ impl Poly {
 
     /// Adds `c * m` after rewriting every `sin(A)^2` in `m` as `1 - cos(A)^2`.
     fn add_reduced(&mut self, m: Monomial, c: Rational) {
+        if !charge(1) {
+            return;
+        }
         let squared = m.iter().enumerate().find_map(|(i, &(a, e))| match a {
             Atom::Trig(angle, TrigFn::Sin) if e >= 2 => Some((i, angle)),
             _ => None,
@@ -415,6 +428,7 @@ pub fn trig_of_sum(angle: &Angle, f: TrigFn) -> Poly {
 impl Add for &Poly {
     type Output = Poly;
     fn add(self, o: &Poly) -> Poly {
+        charge((self.len() + o.len()) as u64);
         let mut out = self.clone();
         for (m, c) in o.terms() {
             out.add_term(m.clone(), c);
@@ -426,6 +440,7 @@ impl Add for &Poly {
 impl Sub for &Poly {
     type Output = Poly;
     fn sub(self, o: &Poly) -> Poly {
+        charge((self.len() + o.len()) as u64);
         let mut out = self.clone();
         for (m, c) in o.terms() {
             out.add_term(m.clone(), -c);
@@ -441,10 +456,43 @@ impl Neg for &Poly {
     }
 }
 
+thread_local! {
+    /// Monomial products left before the expansion gives up (`None`: no limit).
+    static BUDGET: std::cell::Cell<Option<u64>> = const { std::cell::Cell::new(None) };
+    static EXHAUSTED: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+}
+
+/// Limits the work of the algebra to `products` monomial products (the macro's expansion
+/// arms it so that no table, however unlucky, makes the compiler hang); `None` lifts it.
+/// Returns whether the previous budget had run out.
+pub fn set_budget(products: Option<u64>) -> bool {
+    BUDGET.with(|b| b.set(products));
+    EXHAUSTED.with(|e| e.replace(false))
+}
+
+/// Charges `n` products to the budget; false (and products come out as zero) once spent.
+pub fn charge(n: u64) -> bool {
+    BUDGET.with(|b| match b.get() {
+        None => true,
+        Some(left) if left >= n => {
+            b.set(Some(left - n));
+            true
+        }
+        Some(_) => {
+            b.set(Some(0));
+            EXHAUSTED.with(|e| e.set(true));
+            false
+        }
+    })
+}
+
 impl Mul for &Poly {
     type Output = Poly;
     fn mul(self, o: &Poly) -> Poly {
         let mut out = Poly::zero();
+        if !charge((self.len() * o.len()) as u64) {
+            return out;
+        }
         for (a, ca) in self.terms() {
             for (b, cb) in o.terms() {
                 out.add_reduced(mul_monomials(a, b), ca * cb);

@@ -98,6 +98,10 @@ fn partner_of(m: &Monomial, x: usize, y: usize) -> Monomial {
 }
 
 fn recombine_once(p: &Poly, mode: Mode) -> Option<Poly> {
+    // Each pass scans every term's pairs: charged to the algebra's budget like products.
+    if !super::poly::charge((p.len() * p.len()) as u64) {
+        return None;
+    }
     for (m, k) in p.terms() {
         for pair in candidate_pairs(m) {
             let (Atom::Trig(ax, fx), Atom::Trig(ay, fy)) = (m[pair.x].0, m[pair.y].0) else {
