@@ -1,0 +1,84 @@
+//! Operation counts of the generated code, so that a change to the code generator that makes
+//! the PUMA 560's or the Panda's Jacobian more expensive fails CI (issue #6).
+//!
+//! Counted as SymForce counts them ([`Cost::total`]: additions, multiplications, divisions,
+//! negations, and a sine and a cosine as one op each), so the targets compare with SymForce
+//! 0.12's generated Jacobians of the same tables: 88 ops for the PUMA 560, 172 for the Panda.
+//! Run with `--nocapture` to see every method's count.
+
+use jacobian::{Cost, Symbolic};
+use jacobian_suite::*;
+
+/// The PUMA 560 (Craig's numbers): 6x6 base-frame Jacobian of the tool point.
+const PUMA_JACOBIAN_TARGET: usize = 80;
+/// The Panda to its flange: 6x7 base-frame Jacobian of the flange point.
+const PANDA_JACOBIAN_TARGET: usize = 160;
+
+fn print_costs(symbolic: &Symbolic) {
+    println!("{}:", symbolic.name);
+    println!("  {:<22} {:>5} {:>5} {:>5} {:>5} {:>7} {:>6}", "method", "add", "mul", "div", "neg", "sin_cos", "total");
+    for c in symbolic.costs {
+        println!(
+            "  {:<22} {:>5} {:>5} {:>5} {:>5} {:>7} {:>6}",
+            c.method,
+            c.add,
+            c.mul,
+            c.div,
+            c.neg,
+            c.sin_cos,
+            c.total()
+        );
+    }
+}
+
+fn jacobian_cost(symbolic: &Symbolic) -> Cost {
+    symbolic.cost("jacobian").expect("the Jacobian is always closed-form")
+}
+
+#[test]
+fn every_gallery_robot_reports_its_costs() {
+    for symbolic in [
+        TwoLink::SYMBOLIC,
+        ThreeLink::SYMBOLIC,
+        Puma560::SYMBOLIC,
+        Puma560Numeric::SYMBOLIC,
+        Stanford::SYMBOLIC,
+        Scara::SYMBOLIC,
+        Panda::SYMBOLIC,
+        Ur5::SYMBOLIC,
+    ] {
+        print_costs(&symbolic);
+        assert!(symbolic.cost("forward").is_some(), "{} has no cost for forward", symbolic.name);
+        assert!(symbolic.cost("jacobian").is_some(), "{} has no cost for jacobian", symbolic.name);
+    }
+}
+
+#[test]
+fn puma_560_jacobian_costs_at_most_80_ops() {
+    let cost = jacobian_cost(&Puma560Numeric::SYMBOLIC);
+    println!("Puma560Numeric::jacobian: {cost:?}, total {}", cost.total());
+    assert!(
+        cost.total() <= PUMA_JACOBIAN_TARGET,
+        "the PUMA 560's Jacobian costs {} ops ({cost:?}), the target is {PUMA_JACOBIAN_TARGET} (SymForce: 88)",
+        cost.total()
+    );
+}
+
+#[test]
+fn panda_jacobian_costs_at_most_160_ops() {
+    let cost = jacobian_cost(&Panda::SYMBOLIC);
+    println!("Panda::jacobian: {cost:?}, total {}", cost.total());
+    assert!(
+        cost.total() <= PANDA_JACOBIAN_TARGET,
+        "the Panda's Jacobian costs {} ops ({cost:?}), the target is {PANDA_JACOBIAN_TARGET} (SymForce: 172)",
+        cost.total()
+    );
+}
+
+#[test]
+fn jacobians_need_one_sin_cos_per_joint_that_moves_them() {
+    // Joint 6 of the PUMA and joint 7 of the Panda only spin the tool about its own point,
+    // so neither Jacobian depends on them: the sin/cos floor the benchmarks measure.
+    assert_eq!(jacobian_cost(&Puma560Numeric::SYMBOLIC).sin_cos, 5);
+    assert_eq!(jacobian_cost(&Panda::SYMBOLIC).sin_cos, 6);
+}
