@@ -1,0 +1,154 @@
+//! Issue #6's measurements: the `robot!`-generated PUMA 560 and Panda against the runtime's
+//! numeric `DhChain` and the `k` crate on the same DH tables, and against the sin/cos calls
+//! alone that the generated Jacobian makes (the floor of any closed form).
+//!
+//! `cargo bench -p jacobian-bench` checks first that the three agree to 1e-12, measures, and
+//! ends by printing the README's tables (medians and ratios) from criterion's estimates of
+//! this run. `cargo test -p jacobian-bench --benches` runs each benchmark once, as a check.
+
+mod robots;
+mod table;
+
+use std::hint::black_box;
+use std::time::Duration;
+
+use criterion::{BenchmarkGroup, Criterion};
+use jacobian::nalgebra::{ComplexField, SVector};
+use robots::{k_jacobian, Generated, Rng, Robot};
+
+/// Agreement required before anything is measured: pose and Jacobian entries [m, 1].
+const TOLERANCE: f64 = 1e-12;
+
+type Group<'a> = BenchmarkGroup<'a, criterion::measurement::WallTime>;
+
+/// Exactly the `sin_cos` calls the generated Jacobian makes (joints 1..M; the last joint
+/// only spins the tool about its own point), through the same nalgebra path.
+fn sin_cos_floor<const N: usize, const M: usize>(group: &mut Group, q: &[f64; N]) {
+    group.bench_function("sin_cos_floor", |b| {
+        b.iter(|| {
+            let q = black_box(q);
+            let trig: [(f64, f64); M] = std::array::from_fn(|i| ComplexField::sin_cos(q[i]));
+            black_box(trig)
+        })
+    });
+}
+
+/// forward and jacobian, each by the generated code, the chain, and k (which computes its own
+/// forward kinematics from the joint positions, as a caller of k must).
+fn forward_and_jacobian<G, const N: usize, const M: usize>(
+    c: &mut Criterion,
+    name: &str,
+    robot: &Robot<G, N>,
+    q: &[f64; N],
+) where
+    G: Generated<N>,
+{
+    let mut group = c.benchmark_group(format!("{name}/forward"));
+    group.bench_function("generated", |b| b.iter(|| robot.generated.forward(black_box(q))));
+    group.bench_function("chain", |b| b.iter(|| robot.chain.forward(black_box(q))));
+    group.bench_function("k", |b| {
+        b.iter(|| {
+            robot.k.set_joint_positions_unchecked(black_box(q));
+            robot.k.end_transform()
+        })
+    });
+    group.finish();
+    let mut group = c.benchmark_group(format!("{name}/jacobian"));
+    group.bench_function("generated", |b| b.iter(|| robot.generated.jacobian(black_box(q))));
+    group.bench_function("chain", |b| b.iter(|| robot.chain.jacobian(black_box(q))));
+    group.bench_function("k", |b| {
+        b.iter(|| {
+            robot.k.set_joint_positions_unchecked(black_box(q));
+            k::jacobian(&robot.k)
+        })
+    });
+    let trig = q.map(f64::sin_cos);
+    group.bench_function("jacobian_sin_cos", |b| {
+        b.iter(|| robot.generated.jacobian_sin_cos(black_box(q), black_box(&trig)))
+    });
+    sin_cos_floor::<N, M>(&mut group, q);
+    group.finish();
+}
+
+fn puma560(c: &mut Criterion) {
+    let robot = robots::puma560();
+    let worst = robots::disagreement(&robot, 1000, 1);
+    assert!(worst.worst() <= TOLERANCE, "PUMA 560: generated, chain and k disagree: {worst:?}");
+    println!("PUMA 560: generated, chain and k agree to {:.1e} at 1000 configurations", worst.worst());
+    // A generic configuration, away from the three singular loci.
+    let q = [0.3, -0.7, 0.4, 1.1, -0.9, 0.6];
+    let v = SVector::<f64, 6>::new(0.1, -0.2, 0.3, 0.05, -0.1, 0.2);
+    check_square_task(&robot, &q, &v);
+    let puma = &robot.generated;
+    forward_and_jacobian::<_, 6, 5>(c, "puma560", &robot, &q);
+
+    let mut group = c.benchmark_group("puma560/forward_jacobian_det");
+    group.bench_function("generated", |b| b.iter(|| puma.forward_jacobian_det(black_box(&q))));
+    group.finish();
+
+    // det and joint rates of the chain and of k: nalgebra's fixed-size LU of their Jacobians
+    // (k's converted from its heap matrix), what a user of either would write.
+    let mut group = c.benchmark_group("puma560/det");
+    group.bench_function("generated", |b| b.iter(|| puma.det(black_box(&q))));
+    group.bench_function("chain", |b| b.iter(|| robot.chain.jacobian(black_box(&q)).determinant()));
+    group.bench_function("k", |b| {
+        b.iter(|| {
+            robot.k.set_joint_positions_unchecked(black_box(&q));
+            k_jacobian::<6>(&robot.k).determinant()
+        })
+    });
+    group.finish();
+    let mut group = c.benchmark_group("puma560/joint_rates");
+    group.bench_function("generated", |b| b.iter(|| puma.joint_rates(black_box(&q), black_box(&v))));
+    group.bench_function("chain", |b| b.iter(|| robot.chain.jacobian(black_box(&q)).lu().solve(black_box(&v))));
+    group.bench_function("k", |b| {
+        b.iter(|| {
+            robot.k.set_joint_positions_unchecked(black_box(&q));
+            k_jacobian::<6>(&robot.k).lu().solve(black_box(&v))
+        })
+    });
+    group.finish();
+}
+
+/// det and joint rates agree at the benchmarked configuration.
+fn check_square_task(robot: &Robot<jacobian_suite::Puma560Numeric, 6>, q: &[f64; 6], v: &SVector<f64, 6>) {
+    let task = robots::square_task(robot, q, v);
+    let [dg, dc, dk] = task.det;
+    assert!((dg - dc).abs() <= TOLERANCE && (dg - dk).abs() <= TOLERANCE, "PUMA 560 det: {:?}", task.det);
+    let [Some(rg), Some(rc), Some(rk)] = task.rates else {
+        panic!("PUMA 560: the benchmarked configuration is singular: {:?}", task.rates);
+    };
+    let scale = 1.0 + rg.amax();
+    assert!((rg - rc).amax() <= 1e-10 * scale && (rg - rk).amax() <= 1e-10 * scale, "PUMA 560 joint rates");
+}
+
+fn panda(c: &mut Criterion) {
+    let robot = robots::panda();
+    let worst = robots::disagreement(&robot, 1000, 2);
+    assert!(worst.worst() <= TOLERANCE, "Panda: generated, chain and k disagree: {worst:?}");
+    println!("Panda: generated, chain and k agree to {:.1e} at 1000 configurations", worst.worst());
+    let q = Rng::new(7).joints::<7>();
+    let panda = &robot.generated;
+    forward_and_jacobian::<_, 7, 6>(c, "panda", &robot, &q);
+
+    let mut group = c.benchmark_group("panda/forward_and_jacobian");
+    group.bench_function("generated", |b| b.iter(|| panda.forward_and_jacobian(black_box(&q))));
+    group.finish();
+}
+
+fn main() {
+    let started = std::time::SystemTime::now();
+    let out = table::criterion_dir();
+    // Short runs: the VM has two shared cores, and only ratios within one run are meaningful.
+    let mut c = Criterion::default()
+        .output_directory(&out)
+        .warm_up_time(Duration::from_secs(1))
+        .measurement_time(Duration::from_secs(2))
+        .configure_from_args();
+    puma560(&mut c);
+    panda(&mut c);
+    c.final_summary();
+    if std::env::args().any(|a| a == "--bench") {
+        print!("{}", table::report(&out, started));
+    }
+}
