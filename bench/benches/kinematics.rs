@@ -2,9 +2,14 @@
 //! numeric `DhChain` and the `k` crate on the same DH tables, and against the sin/cos calls
 //! alone that the generated Jacobian makes (the floor of any closed form).
 //!
-//! `cargo bench -p jacobian-bench` checks first that the three agree to 1e-12, measures, and
-//! ends by printing the README's tables (medians and ratios) from criterion's estimates of
-//! this run. `cargo test -p jacobian-bench --benches` runs each benchmark once, as a check.
+//! `cargo bench -p jacobian-bench` checks first that the three agree to 1e-12, then measures
+//! every benchmark in [`ROUNDS`] rounds (`round1/puma560/jacobian/generated`, ...), one round
+//! after the other, and ends by printing the README's tables from this run's medians: each
+//! time is the median over the rounds of criterion's median, each ratio the median of the
+//! rounds' ratios with their range. On a shared machine the load changes over seconds, so
+//! rounds spread over the run say more than one long measurement of each benchmark.
+//!
+//! `cargo test -p jacobian-bench --benches` runs each benchmark once, as a check.
 
 mod robots;
 mod table;
@@ -14,7 +19,11 @@ use std::time::Duration;
 
 use criterion::{BenchmarkGroup, Criterion};
 use jacobian::nalgebra::{ComplexField, SVector};
+use jacobian_suite::Puma560Numeric;
 use robots::{k_jacobian, Generated, Rng, Robot};
+
+/// Rounds of the whole suite in one `cargo bench`; `JACOBIAN_BENCH_ROUNDS` overrides it.
+const ROUNDS: usize = 7;
 
 /// Agreement required before anything is measured: pose and Jacobian entries [m, 1].
 const TOLERANCE: f64 = 1e-12;
@@ -34,7 +43,8 @@ fn sin_cos_floor<const N: usize, const M: usize>(group: &mut Group, q: &[f64; N]
 }
 
 /// forward and jacobian, each by the generated code, the chain, and k (which computes its own
-/// forward kinematics from the joint positions, as a caller of k must).
+/// forward kinematics from the joint positions, as a caller of k must); the generated
+/// Jacobian also from given sines and cosines, and the sin/cos floor beside it.
 fn forward_and_jacobian<G, const N: usize, const M: usize>(
     c: &mut Criterion,
     name: &str,
@@ -70,85 +80,119 @@ fn forward_and_jacobian<G, const N: usize, const M: usize>(
     group.finish();
 }
 
-fn puma560(c: &mut Criterion) {
-    let robot = robots::puma560();
-    let worst = robots::disagreement(&robot, 1000, 1);
-    assert!(worst.worst() <= TOLERANCE, "PUMA 560: generated, chain and k disagree: {worst:?}");
-    println!("PUMA 560: generated, chain and k agree to {:.1e} at 1000 configurations", worst.worst());
-    // A generic configuration, away from the three singular loci.
-    let q = [0.3, -0.7, 0.4, 1.1, -0.9, 0.6];
-    let v = SVector::<f64, 6>::new(0.1, -0.2, 0.3, 0.05, -0.1, 0.2);
-    check_square_task(&robot, &q, &v);
-    let puma = &robot.generated;
-    forward_and_jacobian::<_, 6, 5>(c, "puma560", &robot, &q);
+/// The PUMA 560 at a generic configuration, away from its three singular loci.
+struct PumaCase {
+    robot: Robot<Puma560Numeric, 6>,
+    q: [f64; 6],
+    v: SVector<f64, 6>,
+}
 
-    let mut group = c.benchmark_group("puma560/forward_jacobian_det");
-    group.bench_function("generated", |b| b.iter(|| puma.forward_jacobian_det(black_box(&q))));
-    group.finish();
+impl PumaCase {
+    /// The robot, checked: the three implementations agree.
+    fn new() -> PumaCase {
+        let robot = robots::puma560();
+        let worst = robots::disagreement(&robot, 1000, 1);
+        assert!(worst.worst() <= TOLERANCE, "PUMA 560: generated, chain and k disagree: {worst:?}");
+        println!("PUMA 560: generated, chain and k agree to {:.1e} at 1000 configurations", worst.worst());
+        let case = PumaCase {
+            robot,
+            q: [0.3, -0.7, 0.4, 1.1, -0.9, 0.6],
+            v: SVector::<f64, 6>::new(0.1, -0.2, 0.3, 0.05, -0.1, 0.2),
+        };
+        case.check_square_task();
+        case
+    }
 
-    // det and joint rates of the chain and of k: nalgebra's fixed-size LU of their Jacobians
-    // (k's converted from its heap matrix), what a user of either would write.
-    let mut group = c.benchmark_group("puma560/det");
-    group.bench_function("generated", |b| b.iter(|| puma.det(black_box(&q))));
-    group.bench_function("chain", |b| b.iter(|| robot.chain.jacobian(black_box(&q)).determinant()));
-    group.bench_function("k", |b| {
-        b.iter(|| {
-            robot.k.set_joint_positions_unchecked(black_box(&q));
-            k_jacobian::<6>(&robot.k).determinant()
-        })
-    });
-    group.finish();
-    let mut group = c.benchmark_group("puma560/joint_rates");
-    group.bench_function("generated", |b| b.iter(|| puma.joint_rates(black_box(&q), black_box(&v))));
-    group.bench_function("chain", |b| b.iter(|| robot.chain.jacobian(black_box(&q)).lu().solve(black_box(&v))));
-    group.bench_function("k", |b| {
-        b.iter(|| {
-            robot.k.set_joint_positions_unchecked(black_box(&q));
-            k_jacobian::<6>(&robot.k).lu().solve(black_box(&v))
-        })
-    });
+    /// det and joint rates agree at the benchmarked configuration.
+    fn check_square_task(&self) {
+        let task = robots::square_task(&self.robot, &self.q, &self.v);
+        let [dg, dc, dk] = task.det;
+        assert!((dg - dc).abs() <= TOLERANCE && (dg - dk).abs() <= TOLERANCE, "PUMA 560 det: {:?}", task.det);
+        let [Some(rg), Some(rc), Some(rk)] = task.rates else {
+            panic!("PUMA 560: the benchmarked configuration is singular: {:?}", task.rates);
+        };
+        let scale = 1.0 + rg.amax();
+        assert!((rg - rc).amax() <= 1e-10 * scale && (rg - rk).amax() <= 1e-10 * scale, "PUMA 560 joint rates");
+    }
+
+    fn bench(&self, c: &mut Criterion, prefix: &str) {
+        let (robot, q, v) = (&self.robot, &self.q, &self.v);
+        let puma = &robot.generated;
+        forward_and_jacobian::<_, 6, 5>(c, &format!("{prefix}puma560"), robot, q);
+
+        let mut group = c.benchmark_group(format!("{prefix}puma560/forward_jacobian_det"));
+        group.bench_function("generated", |b| b.iter(|| puma.forward_jacobian_det(black_box(q))));
+        group.finish();
+
+        // det and joint rates of the chain and of k: nalgebra's fixed-size LU of their
+        // Jacobians (k's converted from its heap matrix), what a user of either would write.
+        let mut group = c.benchmark_group(format!("{prefix}puma560/det"));
+        group.bench_function("generated", |b| b.iter(|| puma.det(black_box(q))));
+        group.bench_function("chain", |b| b.iter(|| robot.chain.jacobian(black_box(q)).determinant()));
+        group.bench_function("k", |b| {
+            b.iter(|| {
+                robot.k.set_joint_positions_unchecked(black_box(q));
+                k_jacobian::<6>(&robot.k).determinant()
+            })
+        });
+        group.finish();
+        let mut group = c.benchmark_group(format!("{prefix}puma560/joint_rates"));
+        group.bench_function("generated", |b| b.iter(|| puma.joint_rates(black_box(q), black_box(v))));
+        group.bench_function("chain", |b| b.iter(|| robot.chain.jacobian(black_box(q)).lu().solve(black_box(v))));
+        group.bench_function("k", |b| {
+            b.iter(|| {
+                robot.k.set_joint_positions_unchecked(black_box(q));
+                k_jacobian::<6>(&robot.k).lu().solve(black_box(v))
+            })
+        });
+        group.finish();
+    }
+}
+
+/// The Panda at a random configuration; it has no square task, so no det or joint rates.
+fn panda(c: &mut Criterion, prefix: &str, robot: &Robot<jacobian_suite::Panda, 7>) {
+    let q = Rng::new(7).joints::<7>();
+    forward_and_jacobian::<_, 7, 6>(c, &format!("{prefix}panda"), robot, &q);
+    let mut group = c.benchmark_group(format!("{prefix}panda/forward_and_jacobian"));
+    group.bench_function("generated", |b| b.iter(|| robot.generated.forward_and_jacobian(black_box(&q))));
     group.finish();
 }
 
-/// det and joint rates agree at the benchmarked configuration.
-fn check_square_task(robot: &Robot<jacobian_suite::Puma560Numeric, 6>, q: &[f64; 6], v: &SVector<f64, 6>) {
-    let task = robots::square_task(robot, q, v);
-    let [dg, dc, dk] = task.det;
-    assert!((dg - dc).abs() <= TOLERANCE && (dg - dk).abs() <= TOLERANCE, "PUMA 560 det: {:?}", task.det);
-    let [Some(rg), Some(rc), Some(rk)] = task.rates else {
-        panic!("PUMA 560: the benchmarked configuration is singular: {:?}", task.rates);
-    };
-    let scale = 1.0 + rg.amax();
-    assert!((rg - rc).amax() <= 1e-10 * scale && (rg - rk).amax() <= 1e-10 * scale, "PUMA 560 joint rates");
-}
-
-fn panda(c: &mut Criterion) {
+fn checked_panda() -> Robot<jacobian_suite::Panda, 7> {
     let robot = robots::panda();
     let worst = robots::disagreement(&robot, 1000, 2);
     assert!(worst.worst() <= TOLERANCE, "Panda: generated, chain and k disagree: {worst:?}");
     println!("Panda: generated, chain and k agree to {:.1e} at 1000 configurations", worst.worst());
-    let q = Rng::new(7).joints::<7>();
-    let panda = &robot.generated;
-    forward_and_jacobian::<_, 7, 6>(c, "panda", &robot, &q);
-
-    let mut group = c.benchmark_group("panda/forward_and_jacobian");
-    group.bench_function("generated", |b| b.iter(|| panda.forward_and_jacobian(black_box(&q))));
-    group.finish();
+    robot
 }
 
 fn main() {
     let started = std::time::SystemTime::now();
+    let load = table::load_average();
+    let measuring = std::env::args().any(|a| a == "--bench");
+    let rounds = match std::env::var("JACOBIAN_BENCH_ROUNDS") {
+        Ok(n) => n.parse().expect("JACOBIAN_BENCH_ROUNDS is a number of rounds"),
+        Err(_) if measuring => ROUNDS,
+        Err(_) => 1, // `cargo test --benches`: once is enough
+    };
     let out = table::criterion_dir();
-    // Short runs: the VM has two shared cores, and only ratios within one run are meaningful.
+    // Short measurements, repeated in rounds: the VM has two shared cores. 0.6 s is still
+    // millions of iterations of each benchmark; fewer bootstrap resamples keep the analysis
+    // between measurements short.
     let mut c = Criterion::default()
         .output_directory(&out)
-        .warm_up_time(Duration::from_secs(1))
-        .measurement_time(Duration::from_secs(2))
+        .warm_up_time(Duration::from_millis(300))
+        .measurement_time(Duration::from_millis(600))
+        .nresamples(20_000)
         .configure_from_args();
-    puma560(&mut c);
-    panda(&mut c);
+    let (puma, panda_robot) = (PumaCase::new(), checked_panda());
+    for round in 1..=rounds {
+        let prefix = format!("round{round}/");
+        puma.bench(&mut c, &prefix);
+        panda(&mut c, &prefix, &panda_robot);
+    }
     c.final_summary();
-    if std::env::args().any(|a| a == "--bench") {
-        print!("{}", table::report(&out, started));
+    if measuring {
+        print!("{}", table::report(&out, started, load, rounds));
     }
 }

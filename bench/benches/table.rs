@@ -1,5 +1,9 @@
 //! The README's Speed tables, printed at the end of `cargo bench -p jacobian-bench` from the
 //! medians criterion estimated in this run, with the ratios and the targets of issue #6.
+//!
+//! Each time is the median over the rounds of criterion's median for that round; each ratio
+//! is the median over the rounds of that round's ratio (both times from the same round, so
+//! measured minutes apart at most), with the smallest and largest in brackets.
 
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
@@ -19,15 +23,29 @@ pub fn criterion_dir() -> PathBuf {
     target.join("criterion")
 }
 
+/// The 1-minute load average (Linux), to record how busy the machine was.
+pub fn load_average() -> Option<String> {
+    let text = std::fs::read_to_string("/proc/loadavg").ok()?;
+    text.split_whitespace().next().map(str::to_owned)
+}
+
+/// One value per round; `None` where that round did not measure it.
+type Series = Vec<Option<f64>>;
+
 /// Estimates of one run of the benchmarks.
 struct Run<'a> {
     dir: &'a Path,
     started: SystemTime,
+    rounds: usize,
 }
 
 impl Run<'_> {
-    /// The median \[ns\] of `group/function`, if it was measured in this run (criterion
-    /// leaves older estimates in place when a filter skips a benchmark).
+    /// Criterion's median \[ns\] of `group/function` in each round, where it was measured in
+    /// this run (criterion leaves older estimates in place when a filter skips a benchmark).
+    fn times(&self, group: &str, function: &str) -> Series {
+        (1..=self.rounds).map(|round| self.median(&format!("round{round}/{group}"), function)).collect()
+    }
+
     fn median(&self, group: &str, function: &str) -> Option<f64> {
         let path = self.dir.join(group.replace('/', "_")).join(function).join("new/estimates.json");
         let modified = std::fs::metadata(&path).ok()?.modified().ok()?;
@@ -39,31 +57,53 @@ impl Run<'_> {
     }
 }
 
-fn ns(t: Option<f64>) -> String {
-    match t {
+/// The median of the values present.
+fn median(series: &Series) -> Option<f64> {
+    let mut v: Vec<f64> = series.iter().flatten().copied().collect();
+    if v.is_empty() {
+        return None;
+    }
+    v.sort_by(f64::total_cmp);
+    let n = v.len();
+    Some(if n % 2 == 1 { v[n / 2] } else { (v[n / 2 - 1] + v[n / 2]) / 2.0 })
+}
+
+/// Round by round `num / den`.
+fn ratios(num: &Series, den: &Series) -> Series {
+    num.iter().zip(den).map(|(a, b)| Some((*a)? / (*b)?)).collect()
+}
+
+fn ns(series: &Series) -> String {
+    match median(series) {
         Some(t) if t < 100.0 => format!("{t:.1} ns"),
         Some(t) => format!("{t:.0} ns"),
         None => "-".into(),
     }
 }
 
-fn ratio(num: Option<f64>, den: Option<f64>) -> Option<f64> {
-    Some(num? / den?)
+/// `3.84x (3.21-4.52)`: the median ratio and its range over the rounds.
+fn x(series: &Series) -> String {
+    let Some(m) = median(series) else { return "-".into() };
+    let present: Vec<f64> = series.iter().flatten().copied().collect();
+    if present.len() < 2 {
+        return format!("{m:.2}x");
+    }
+    let lo = present.iter().copied().fold(f64::INFINITY, f64::min);
+    let hi = present.iter().copied().fold(0.0, f64::max);
+    format!("{m:.2}x ({lo:.2}-{hi:.2})")
 }
 
-fn x(r: Option<f64>) -> String {
-    r.map_or("-".into(), |r| format!("{r:.2}x"))
-}
-
-/// "met" or "missed", and by how much relative to the target.
-fn verdict(value: Option<f64>, target: f64, at_least: bool) -> String {
-    let Some(v) = value else { return "not measured".into() };
-    let met = if at_least { v >= target } else { v <= target };
-    if met {
-        "met".into()
+/// "met" or "missed by N%" for the median, and in how many rounds the target held.
+fn verdict(series: &Series, target: f64, at_least: bool) -> String {
+    let Some(m) = median(series) else { return "not measured".into() };
+    let holds = |v: f64| if at_least { v >= target } else { v <= target };
+    let present: Vec<f64> = series.iter().flatten().copied().collect();
+    let rounds = format!("{} of {} rounds", present.iter().filter(|&&v| holds(v)).count(), present.len());
+    if holds(m) {
+        format!("met ({rounds})")
     } else {
-        let off = if at_least { target / v } else { v / target };
-        format!("missed by {:.0}%", (off - 1.0) * 100.0)
+        let off = if at_least { target / m } else { m / target };
+        format!("missed by {:.0}% (met in {rounds})", (off - 1.0) * 100.0)
     }
 }
 
@@ -102,40 +142,34 @@ const SPECS: [Spec; 2] = [
 ];
 
 fn robot_report(out: &mut String, run: &Run, spec: &Spec) -> std::fmt::Result {
-    let g = |method: &str, function: &str| run.median(&format!("{}/{method}", spec.group), function);
+    let t = |method: &str, function: &str| run.times(&format!("{}/{method}", spec.group), function);
     writeln!(out, "#### {}\n", spec.title)?;
     writeln!(out, "| method | generated | `DhChain` | `k` | chain / generated | k / generated |")?;
     writeln!(out, "|---|---:|---:|---:|---:|---:|")?;
     for method in spec.methods {
-        let (gen, chain, k) = (g(method, "generated"), g(method, "chain"), g(method, "k"));
-        writeln!(
-            out,
-            "| `{method}` | {} | {} | {} | {} | {} |",
-            ns(gen),
-            ns(chain),
-            ns(k),
-            x(ratio(chain, gen)),
-            x(ratio(k, gen))
-        )?;
+        let (gen, chain, k) = (t(method, "generated"), t(method, "chain"), t(method, "k"));
+        let (vs_chain, vs_k) = (x(&ratios(&chain, &gen)), x(&ratios(&k, &gen)));
+        writeln!(out, "| `{method}` | {} | {} | {} | {vs_chain} | {vs_k} |", ns(&gen), ns(&chain), ns(&k))?;
     }
-    let jac = g("jacobian", "generated");
-    let floor = g("jacobian", "sin_cos_floor");
-    let given = g("jacobian", "jacobian_sin_cos");
-    let combined = g(spec.combined, "generated");
-    writeln!(out, "\n| against the generated `jacobian` | median | ratio |")?;
+    let jac = t("jacobian", "generated");
+    let floor = t("jacobian", "sin_cos_floor");
+    let given = t("jacobian", "jacobian_sin_cos");
+    let combined = t(spec.combined, "generated");
+    let (vs_floor, given_vs_jac, combined_vs_jac) =
+        (ratios(&jac, &floor), ratios(&given, &jac), ratios(&combined, &jac));
+    writeln!(out, "\n| beside the generated `jacobian` | median | ratio |")?;
     writeln!(out, "|---|---:|---:|")?;
     writeln!(
         out,
         "| sin/cos floor ({} `sin_cos`) | {} | jacobian / floor = {} |",
         spec.sin_cos,
-        ns(floor),
-        x(ratio(jac, floor))
+        ns(&floor),
+        x(&vs_floor)
     )?;
-    writeln!(out, "| `jacobian_sin_cos` (trig given) | {} | / jacobian = {} |", ns(given), x(ratio(given, jac)))?;
-    writeln!(out, "| `{}` | {} | / jacobian = {} |", spec.combined, ns(combined), x(ratio(combined, jac)))?;
+    writeln!(out, "| `jacobian_sin_cos` (trig given) | {} | / jacobian = {} |", ns(&given), x(&given_vs_jac))?;
+    writeln!(out, "| `{}` | {} | / jacobian = {} |", spec.combined, ns(&combined), x(&combined_vs_jac))?;
 
     let ops = |m: &str| spec.symbolic.cost(m).map_or("-".into(), |c| c.total().to_string());
-    let jac_ops = spec.symbolic.cost("jacobian").map(|c| c.total());
     writeln!(
         out,
         "\nOps (SymForce's count, sin and cos one each): `jacobian` {} (SymForce: {}), `forward` {}, `{}` {}, `jacobian_sin_cos` {}.\n",
@@ -146,27 +180,48 @@ fn robot_report(out: &mut String, run: &Run, spec: &Spec) -> std::fmt::Result {
         ops(spec.combined),
         ops("jacobian_sin_cos")
     )?;
-    let (vs_chain, vs_k) = (ratio(g("jacobian", "chain"), jac), ratio(g("jacobian", "k"), jac));
-    let vs_floor = ratio(jac, floor);
-    let vs_jac = ratio(combined, jac);
-    let row = |name: String, value: String, v: String| format!("| {name} | {value} | {v} |\n");
+    let jac_ops: Series = vec![spec.symbolic.cost("jacobian").map(|c| c.total() as f64)];
+    let (vs_chain, vs_k) = (ratios(&t("jacobian", "chain"), &jac), ratios(&t("jacobian", "k"), &jac));
     writeln!(out, "| target | measured | |\n|---|---:|---|")?;
-    out.push_str(&row(
-        format!("`jacobian` <= {} ops", spec.ops_target),
-        jac_ops.map_or("-".into(), |o| o.to_string()),
-        verdict(jac_ops.map(|o| o as f64), spec.ops_target as f64, false),
-    ));
-    out.push_str(&row(">= 2.5x faster than the chain".into(), x(vs_chain), verdict(vs_chain, 2.5, true)));
-    out.push_str(&row(">= 20x faster than k".into(), x(vs_k), verdict(vs_k, 20.0, true)));
-    out.push_str(&row("within 1.3x of the sin/cos floor".into(), x(vs_floor), verdict(vs_floor, 1.3, false)));
-    out.push_str(&row(format!("`{}` <= 1.15x `jacobian`", spec.combined), x(vs_jac), verdict(vs_jac, 1.15, false)));
+    let ops_verdict = match (median(&jac_ops), spec.ops_target as f64) {
+        (Some(o), target) if o <= target => "met".to_string(),
+        (Some(o), target) => format!("missed by {:.0}%", (o / target - 1.0) * 100.0),
+        (None, _) => "not counted".into(),
+    };
+    writeln!(out, "| `jacobian` <= {} ops | {} | {ops_verdict} |", spec.ops_target, ops("jacobian"))?;
+    writeln!(
+        out,
+        "| `jacobian` >= 2.5x faster than the chain | {} | {} |",
+        x(&vs_chain),
+        verdict(&vs_chain, 2.5, true)
+    )?;
+    writeln!(out, "| `jacobian` >= 20x faster than k | {} | {} |", x(&vs_k), verdict(&vs_k, 20.0, true))?;
+    writeln!(
+        out,
+        "| `jacobian` within 1.3x of the sin/cos floor | {} | {} |",
+        x(&vs_floor),
+        verdict(&vs_floor, 1.3, false)
+    )?;
+    writeln!(
+        out,
+        "| `{}` <= 1.15x `jacobian` | {} | {} |",
+        spec.combined,
+        x(&combined_vs_jac),
+        verdict(&combined_vs_jac, 1.15, false)
+    )?;
     writeln!(out)
 }
 
-/// The Markdown tables of this run.
-pub fn report(dir: &Path, started: SystemTime) -> String {
-    let run = Run { dir, started };
+/// The Markdown tables of this run of `rounds` rounds; `load` is the load average when it
+/// started.
+pub fn report(dir: &Path, started: SystemTime, load: Option<String>, rounds: usize) -> String {
+    let run = Run { dir, started, rounds };
     let mut out = String::from("\n### Speed: medians of this run\n\n");
+    let load = match (load, load_average()) {
+        (Some(before), Some(after)) => format!(", 1-minute load average {before} before and {after} after"),
+        _ => String::new(),
+    };
+    writeln!(out, "{rounds} rounds{load}. Ratios: median over the rounds (smallest-largest).\n").expect("a String");
     for spec in &SPECS {
         robot_report(&mut out, &run, spec).expect("writing to a String cannot fail");
     }
