@@ -280,8 +280,19 @@ impl Model<'_> {
             let polys: Vec<Poly> = present(m).into_iter().flatten().collect();
             roots_of(dag, &polys)
         };
-        let (dag, roots) = if name == "jacobian" {
-            self.cheaper(expanded, |d| staged::jacobian(d, self.robot, &self.derived), false)
+        // The staged chain gives the base-frame Jacobian: for it, and for a task of its rows.
+        let base_rows: Option<Vec<usize>> = match (name, &self.robot.task) {
+            ("jacobian", _) => Some((0..6).collect()),
+            ("task_jacobian", Some(t)) if t.frame == crate::model::TaskFrame::Base && t.rows.iter().all(|&r| r < 6) => Some(t.rows.clone()),
+            _ => None,
+        };
+        let (dag, roots) = if let Some(rows) = base_rows {
+            let n = self.robot.dof();
+            let staged = |d: &mut Dag| {
+                let all = staged::jacobian(d, self.robot, &self.derived);
+                rows.iter().flat_map(|&r| all[r * n..(r + 1) * n].to_vec()).collect()
+            };
+            self.cheaper(expanded, staged, false)
         } else {
             let mut dag = Dag::default();
             let roots = expanded(&mut dag);
