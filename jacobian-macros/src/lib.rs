@@ -75,10 +75,11 @@ pub fn robot(input: proc_macro::TokenStream) -> proc_macro::TokenStream {
     }
 }
 
-/// Monomial products one expansion may spend: the 7-joint Panda needs about a hundredth of
-/// this, a table with half a dozen constant non-quarter-turn angles can need thousands of
-/// times more (minutes of compile time), so it is stopped with an error instead.
-const ALGEBRA_BUDGET: u64 = 4_000_000;
+/// Work one expansion may spend, in monomial products, sums and recombination steps: the
+/// gallery's robots need 2,000 (2R) to 600,000 (UR5), a URDF with four constant angles
+/// that are not quarter turns 113 million (seconds); a 7-joint table with five such angles
+/// needs billions (minutes), so it is stopped with an error instead.
+const ALGEBRA_BUDGET: u64 = 250_000_000;
 
 /// The whole macro as a function on `proc_macro2` tokens: `Ok` or a `syn::Error`, never a
 /// panic.
