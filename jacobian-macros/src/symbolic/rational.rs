@@ -51,7 +51,8 @@ impl Rational {
 
     /// `num / den`, or `None` when `den` is zero.
     pub fn new(num: i128, den: i128) -> Option<Rational> {
-        if den == 0 {
+        // i128::MIN has no absolute value in i128 (gcd would overflow): treat it as overflow.
+        if den == 0 || num == i128::MIN || den == i128::MIN {
             return None;
         }
         let g = gcd(num, den);
@@ -299,6 +300,15 @@ mod tests {
         let _ = big * big;
         assert!(take_overflow());
         assert!(!take_overflow());
+    }
+
+    #[test]
+    fn i128_min_is_overflow_not_a_panic() {
+        let _ = take_overflow();
+        let x = Rational::int(-(1 << 64)) * Rational::int(1 << 63);
+        assert!(x.is_zero());
+        assert!(take_overflow());
+        assert_eq!(Rational::new(i128::MIN, 1), None);
     }
 
     #[test]
