@@ -113,7 +113,8 @@ fn the_representations_singularity_is_reported_beside_the_arms() {
     assert_eq!(arm.task_jacobian(&q), None);
     assert_eq!(arm.det(&q), None);
     assert_eq!(arm.inverse(&q), None);
-    assert!(geo.inverse(&q).is_some() || geo.det(&q).abs() < 1e-9, "the arm itself need not be singular there");
+    // The arm itself is not singular there: only the representation is.
+    assert!(geo.inverse(&q).is_some());
 }
 
 /// Problem 2: the RPR arm whose transform is given in closed form.

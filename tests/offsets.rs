@@ -7,7 +7,7 @@ mod support;
 
 use jacobian::kinematics::finite_difference_jacobian;
 use jacobian::nalgebra::IsometryMatrix3;
-use jacobian::{Convention, DhChain, DhLink, Joint, Kinematics};
+use jacobian::{Convention, DhChain, DhLink, Joint};
 use std::f64::consts::FRAC_PI_2;
 use support::*;
 

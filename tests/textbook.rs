@@ -5,7 +5,6 @@
 mod support;
 
 use jacobian::nalgebra::{Matrix2, SMatrix, Vector2, Vector3};
-use jacobian::Kinematics;
 use jacobian_suite::*;
 use support::*;
 
@@ -147,12 +146,9 @@ fn puma_560_loses_a_degree_of_freedom_when_theta5_is_zero() {
 
 /// det == nalgebra's determinant of the chain's Jacobian, and inverse * J == I, at 100 random
 /// configurations of every square task.
-fn det_and_inverse_agree<const N: usize, K>(robot: &K, rows: &[usize], det: impl Fn(&[f64; N]) -> f64, inverse: impl Fn(&[f64; N]) -> Option<SMatrix<f64, N, N>>, task: impl Fn(&[f64; N]) -> SMatrix<f64, N, N>, chain: &jacobian::DhChain<f64, N>, prismatic: &[usize], seed: u64)
-where
-    K: Kinematics<f64, N>,
+fn det_and_inverse_agree<const N: usize>(rows: &[usize], det: impl Fn(&[f64; N]) -> f64, inverse: impl Fn(&[f64; N]) -> Option<SMatrix<f64, N, N>>, task: impl Fn(&[f64; N]) -> SMatrix<f64, N, N>, chain: &jacobian::DhChain<f64, N>, prismatic: &[usize], seed: u64)
 {
     let mut rng = Rng::new(seed);
-    let _ = robot;
     for _ in 0..100 {
         let q: [f64; N] = rng.config(prismatic);
         let full = chain.jacobian(&q);
@@ -169,21 +165,21 @@ where
 #[test]
 fn determinants_and_inverses_agree_with_the_numeric_chain() {
     let arm = TwoLink::new(0.7, 0.4);
-    det_and_inverse_agree(&arm, &[0, 1], |q| arm.det(q), |q| arm.inverse(q), |q| arm.task_jacobian(q), &two_link_chain(0.7, 0.4), &[], 11);
+    det_and_inverse_agree(&[0, 1], |q| arm.det(q), |q| arm.inverse(q), |q| arm.task_jacobian(q), &two_link_chain(0.7, 0.4), &[], 11);
     let arm = ThreeLink::new(0.5, 0.4, 0.2);
-    det_and_inverse_agree(&arm, &[0, 1, 5], |q| arm.det(q), |q| arm.inverse(q), |q| arm.task_jacobian(q), &three_link_chain(0.5, 0.4, 0.2), &[], 12);
+    det_and_inverse_agree(&[0, 1, 5], |q| arm.det(q), |q| arm.inverse(q), |q| arm.task_jacobian(q), &three_link_chain(0.5, 0.4, 0.2), &[], 12);
     let [a2, a3, d3, d4] = PUMA;
     let arm = Puma560::new(a2, a3, d3, d4);
     let all = [0, 1, 2, 3, 4, 5];
-    det_and_inverse_agree(&arm, &all, |q| arm.det(q), |q| arm.inverse(q), |q| arm.task_jacobian(q), &puma_chain(a2, a3, d3, d4), &[], 13);
+    det_and_inverse_agree(&all, |q| arm.det(q), |q| arm.inverse(q), |q| arm.task_jacobian(q), &puma_chain(a2, a3, d3, d4), &[], 13);
     let arm = Puma560Numeric::new();
-    det_and_inverse_agree(&arm, &all, |q| arm.det(q), |q| arm.inverse(q), |q| arm.task_jacobian(q), &puma_chain(a2, a3, d3, d4), &[], 14);
+    det_and_inverse_agree(&all, |q| arm.det(q), |q| arm.inverse(q), |q| arm.task_jacobian(q), &puma_chain(a2, a3, d3, d4), &[], 14);
     let arm = Stanford::new(0.412, 0.154, 0.263);
-    det_and_inverse_agree(&arm, &all, |q| arm.det(q), |q| arm.inverse(q), |q| arm.task_jacobian(q), &stanford_chain(0.412, 0.154, 0.263), &[2], 15);
+    det_and_inverse_agree(&all, |q| arm.det(q), |q| arm.inverse(q), |q| arm.task_jacobian(q), &stanford_chain(0.412, 0.154, 0.263), &[2], 15);
     let arm = Scara::new(0.35, 0.3, 0.4, 0.1);
-    det_and_inverse_agree(&arm, &[0, 1, 2, 5], |q| arm.det(q), |q| arm.inverse(q), |q| arm.task_jacobian(q), &scara_chain(0.35, 0.3, 0.4, 0.1), &[2], 16);
+    det_and_inverse_agree(&[0, 1, 2, 5], |q| arm.det(q), |q| arm.inverse(q), |q| arm.task_jacobian(q), &scara_chain(0.35, 0.3, 0.4, 0.1), &[2], 16);
     let arm = Ur5::new();
-    det_and_inverse_agree(&arm, &all, |q| arm.det(q), |q| arm.inverse(q), |q| arm.task_jacobian(q), &ur5_chain(), &[], 17);
+    det_and_inverse_agree(&all, |q| arm.det(q), |q| arm.inverse(q), |q| arm.task_jacobian(q), &ur5_chain(), &[], 17);
 }
 
 #[test]

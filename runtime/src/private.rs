@@ -42,20 +42,22 @@ pub fn is_negligible<T: Real>(value: T, scale: T, tol: T) -> bool {
     !(value.abs() > tol * scale)
 }
 
-/// Solves J x = v by Gaussian elimination with partial pivoting, for tasks too large for a
-/// closed-form adjugate. Fixed size and allocation-free; `None` if a pivot vanishes.
+/// Solves J X = B for K right-hand sides by Gaussian elimination with partial pivoting, for
+/// tasks too large for a closed-form inverse. Fixed size and allocation-free; `None` if a
+/// pivot vanishes or the result is not finite.
 ///
 /// Written by hand because nalgebra's LU needs `DimMin` bounds that a `const N` cannot
 /// satisfy generically.
 #[inline]
-pub fn lu_solve<T: Real, const N: usize>(j: SMatrix<T, N, N>, v: &SVector<T, N>) -> Option<SVector<T, N>> {
+pub fn lu_solve_many<T: Real, const N: usize, const K: usize>(j: SMatrix<T, N, N>, b: SMatrix<T, N, K>) -> Option<SMatrix<T, N, K>> {
     let mut a = j;
-    let mut x = *v;
+    let mut x = b;
     let scale = a.amax();
     for k in 0..N {
         let (pivot, value) = (k..N)
             .map(|r| (r, a[(r, k)].abs()))
             .fold((k, T::zero()), |best, c| if c.1 > best.1 { c } else { best });
+        #[allow(clippy::neg_cmp_op_on_partial_ord)] // NaN is a vanishing pivot too
         if !(value > T::default_epsilon() * scale) {
             return None;
         }
@@ -67,29 +69,32 @@ pub fn lu_solve<T: Real, const N: usize>(j: SMatrix<T, N, N>, v: &SVector<T, N>)
                 let akc = a[(k, c)];
                 a[(r, c)] -= f * akc;
             }
-            let xk = x[k];
-            x[r] -= f * xk;
+            for c in 0..K {
+                let xkc = x[(k, c)];
+                x[(r, c)] -= f * xkc;
+            }
         }
     }
     for k in (0..N).rev() {
-        let mut sum = x[k];
-        for c in k + 1..N {
-            sum -= a[(k, c)] * x[c];
+        for c in 0..K {
+            let mut sum = x[(k, c)];
+            for m in k + 1..N {
+                sum -= a[(k, m)] * x[(m, c)];
+            }
+            x[(k, c)] = sum / a[(k, k)];
         }
-        x[k] = sum / a[(k, k)];
     }
     x.iter().all(|e| e.is_finite()).then_some(x)
 }
 
-/// J^-1, column by column with [`lu_solve`].
+/// J x = v (see [`lu_solve_many`]).
+#[inline]
+pub fn lu_solve<T: Real, const N: usize>(j: SMatrix<T, N, N>, v: &SVector<T, N>) -> Option<SVector<T, N>> {
+    lu_solve_many(j, *v)
+}
+
+/// J^-1: one elimination with the identity as right-hand side.
 #[inline]
 pub fn lu_inverse<T: Real, const N: usize>(j: SMatrix<T, N, N>) -> Option<SMatrix<T, N, N>> {
-    let mut inv = SMatrix::<T, N, N>::zeros();
-    for c in 0..N {
-        let mut e = SVector::<T, N>::zeros();
-        e[c] = T::one();
-        let col = lu_solve(j, &e)?;
-        inv.set_column(c, &col);
-    }
-    Some(inv)
+    lu_solve_many(j, SMatrix::<T, N, N>::identity())
 }

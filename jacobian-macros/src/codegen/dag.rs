@@ -395,7 +395,6 @@ fn remove_one(angle: &Angle, base: usize, step: i8) -> Angle {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::symbolic::poly::trig_of_sum;
 
     fn leaf(node: &Node) -> f64 {
         match node {
@@ -433,7 +432,6 @@ mod tests {
         assert!((dag.eval(id, &leaf) - expected).abs() < 1e-12);
         // The same through the normal form (angle sums expanded).
         assert!((p.to_normal().eval(&atom_value) - expected).abs() < 1e-12);
-        let _ = trig_of_sum;
     }
 
     #[test]

@@ -5,7 +5,6 @@ use crate::model::{AngleSource, Convention, Offset, TaskFrame};
 use crate::symbol::TASK_ROWS;
 use crate::symbolic::display::Names;
 use crate::symbolic::matrix::{Factored, Matrix};
-use crate::symbolic::poly::Poly;
 use crate::symbolic::trig::recombine;
 use crate::euler::Denom;
 use crate::task::SquareTask;
@@ -261,7 +260,7 @@ pub fn forward_doc(model: &Model, ops: Ops) -> String {
     )
 }
 
-pub fn jacobian_doc(model: &Model, name: &str, m: &Matrix, frame: &str, ops: Ops) -> String {
+pub fn jacobian_doc(model: &Model, m: &Matrix, frame: &str, ops: Ops) -> String {
     let names = model.robot.names();
     let text = match (&model.task, frame) {
         (Some(t), "task") => task_text(&names, t),
@@ -277,7 +276,6 @@ pub fn jacobian_doc(model: &Model, name: &str, m: &Matrix, frame: &str, ops: Ops
             format!("The task Jacobian: rows [{}] of the tool origin's velocity, in the {frame}.", row_names.join(", "))
         }
     };
-    let _ = name;
     format!("{what}\n\n{}\n\n{}\n\n{}", code_block(&lines), angles_text(model), ops_text(ops))
 }
 
@@ -329,14 +327,12 @@ pub fn torques_doc(model: &Model, m: &Matrix, frame: &str, ops: Ops) -> String {
     )
 }
 
-pub fn combined_doc(model: &Model, with_det: bool, ops: Ops) -> String {
-    let _ = model;
+pub fn combined_doc(with_det: bool, ops: Ops) -> String {
     let what = if with_det { "the pose, the base-frame Jacobian and the task's det" } else { "the pose and the base-frame Jacobian" };
     format!("Computes {what} together, paying for each sine and cosine once: the same values as `forward`, `jacobian`{} called separately.\n\n{}", if with_det { " and `det`" } else { "" }, ops_text(ops))
 }
 
-pub fn jacobian_sin_cos_doc(model: &Model, ops: Ops) -> String {
-    let _ = model;
+pub fn jacobian_sin_cos_doc(ops: Ops) -> String {
     format!("`jacobian` for control loops that already have each joint's sine and cosine: `sin_cos[i]` must be `q[i].sin_cos()` for every revolute joint (it is ignored for prismatic joints, whose `q[i]` is used). Constant offsets in the table are folded in by the addition formulas.\n\n{}", ops_text(ops))
 }
 
@@ -368,8 +364,7 @@ pub fn inverse_doc(model: &Model, sq: &SquareTask, ops: Option<Ops>, method: &st
     format!("The inverse of the task Jacobian.\n\n{how}\n\n{}\n\n{cost}", tolerance_text())
 }
 
-pub fn joint_rates_doc(model: &Model, sq: &SquareTask, ops: Option<Ops>, method: &str) -> String {
-    let _ = model;
+pub fn joint_rates_doc(sq: &SquareTask, ops: Option<Ops>, method: &str) -> String {
     let how = match &sq.adjugate {
         Some(_) => "Closed form: adj(J) v / det, straight-line.".to_string(),
         None => format!("Solved by {method} ({}).", inverse_method_text(sq)),
@@ -398,8 +393,7 @@ pub fn block_inverse_doc(model: &Model, sq: &SquareTask, blk: &crate::task::Bloc
     )
 }
 
-pub fn singularity_doc(model: &Model, sq: &SquareTask) -> String {
-    let _ = model;
+pub fn singularity_doc(sq: &SquareTask) -> String {
     let lines: Vec<String> = sq.singular.iter().map(|s| s.condition.clone()).collect();
     let list = if lines.is_empty() { "det has no factor that depends on the configuration: the task is never singular.".to_string() } else { code_block(&lines) };
     format!(
@@ -407,8 +401,7 @@ pub fn singularity_doc(model: &Model, sq: &SquareTask) -> String {
     )
 }
 
-pub fn singular_factors_doc(model: &Model, sq: &SquareTask) -> String {
-    let _ = model;
+pub fn singular_factors_doc(sq: &SquareTask) -> String {
     let lines: Vec<String> = sq.singular.iter().enumerate().map(|(i, s)| format!("[{i}] {}", s.text)).collect();
     format!(
         "The value of each configuration-dependent factor of det J at `q`, divided by its scale (the sum of its terms' magnitudes with sines and cosines replaced by 1), so in [-1, 1] and 0 exactly on that singular locus. The scale of a factor with no parameter or prismatic variable is a constant; the values are finite whenever the robot's lengths are not all zero.\n\n{}",
@@ -444,6 +437,3 @@ pub fn new_doc(model: &Model) -> String {
         format!("Creates the robot from its link parameters {}, in the order declared.", params.join(", "))
     }
 }
-
-#[allow(dead_code)]
-fn unused(_: &Poly) {}

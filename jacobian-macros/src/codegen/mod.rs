@@ -17,7 +17,7 @@ use crate::euler::Denom;
 use crate::task::{SquareTask, TaskAnalysis};
 pub use dag::Ops;
 use dag::{Dag, Id, Node, Signed};
-use emit::{body, lit_tokens};
+use emit::body;
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 
@@ -209,9 +209,9 @@ impl Model<'_> {
         Literal::usize_unsuffixed(self.robot.dof())
     }
 
-    /// The cheaper of the expanded closed forms and the staged chain (see `staged.rs`), chosen
-    /// output by output: both are built into one arena (sharing the trig and whatever else
-    /// coincides), then each output greedily takes the version that lowers the total.
+    /// The cheaper of the expanded closed forms and the staged chain (see `staged.rs`). Both
+    /// are built into one arena; the unchosen one's nodes are simply not reachable. (Choosing
+    /// output by output was tried: on the gallery it never beat the whole-method choice.)
     fn cheaper(&self, expanded: impl Fn(&mut Dag) -> Vec<Id>, staged: impl Fn(&mut Dag) -> Vec<Id>, given_trig: bool) -> (Dag, Vec<Id>) {
         let mut dag = Dag::default();
         let a = expanded(&mut dag);
@@ -220,26 +220,7 @@ impl Model<'_> {
             let ops = dag.count_ops(&dag.reachable(r));
             if given_trig { ops.total() - 2 * ops.sin_cos } else { ops.total() }
         };
-        let mut choice = if cost(&b) < cost(&a) { b.clone() } else { a.clone() };
-        let mut best = cost(&choice);
-        for _ in 0..3 {
-            let mut improved = false;
-            for i in 0..choice.len() {
-                let other = if choice[i] == a[i] { b[i] } else { a[i] };
-                let keep = choice[i];
-                choice[i] = other;
-                let c = cost(&choice);
-                if c < best {
-                    best = c;
-                    improved = true;
-                } else {
-                    choice[i] = keep;
-                }
-            }
-            if !improved {
-                break;
-            }
-        }
+        let choice = if cost(&b) < cost(&a) { b } else { a };
         (dag, choice)
     }
 
@@ -311,7 +292,7 @@ impl Model<'_> {
                 #value
             }
         };
-        Method { name: name.into(), doc: describe::jacobian_doc(self, name, m, frame, b.ops), tokens, ops: Some(b.ops) }
+        Method { name: name.into(), doc: describe::jacobian_doc(self, m, frame, b.ops), tokens, ops: Some(b.ops) }
     }
 
     /// tau = J^T F for a wrench F = [f; n] at the tool origin, in the frame of `m`.
@@ -404,7 +385,7 @@ impl Model<'_> {
             },
         };
         let name = if square.is_some() { "forward_jacobian_det" } else { "forward_and_jacobian" };
-        Method { name: name.into(), doc: describe::combined_doc(self, square.is_some(), b.ops), tokens, ops: Some(b.ops) }
+        Method { name: name.into(), doc: describe::combined_doc(square.is_some(), b.ops), tokens, ops: Some(b.ops) }
     }
 
     /// The base Jacobian from sines and cosines the caller already has: `sin_cos[i]` is
@@ -423,7 +404,7 @@ impl Model<'_> {
                 #value
             }
         };
-        Method { name: "jacobian_sin_cos".into(), doc: describe::jacobian_sin_cos_doc(self, b.ops), tokens, ops: Some(b.ops) }
+        Method { name: "jacobian_sin_cos".into(), doc: describe::jacobian_sin_cos_doc(b.ops), tokens, ops: Some(b.ops) }
     }
 
     /// The task Jacobian of a task with Euler-rate rows: `None` at the representation's
@@ -471,7 +452,7 @@ impl Model<'_> {
                 Some(#value)
             }
         };
-        Method { name: "task_jacobian".into(), doc: describe::jacobian_doc(self, "task_jacobian", &task.jacobian, "task", b.ops), tokens, ops: Some(b.ops) }
+        Method { name: "task_jacobian".into(), doc: describe::jacobian_doc(self, &task.jacobian, "task", b.ops), tokens, ops: Some(b.ops) }
     }
 
     fn det_method(&self, task: &TaskAnalysis, sq: &SquareTask) -> Method {
@@ -551,7 +532,7 @@ impl Model<'_> {
                 Method {
                     name: "joint_rates".into(),
                     ops: None,
-                    doc: describe::joint_rates_doc(self, sq, None, "LU"),
+                    doc: describe::joint_rates_doc(sq, None, "LU"),
                     tokens: quote! {
                         pub fn joint_rates(&self, q: &[T; #n], v: &::jacobian::__private::SVector<T, #n>) -> Option<::jacobian::__private::SVector<T, #n>> {
                             #guard
@@ -617,7 +598,7 @@ impl Model<'_> {
         };
         [
             Method { name: "inverse".into(), doc: describe::inverse_doc(self, sq, Some(bi.ops), "adjugate"), tokens: inverse, ops: Some(bi.ops) },
-            Method { name: "joint_rates".into(), doc: describe::joint_rates_doc(self, sq, Some(br.ops), "adjugate"), tokens: joint_rates, ops: Some(br.ops) },
+            Method { name: "joint_rates".into(), doc: describe::joint_rates_doc(sq, Some(br.ops), "adjugate"), tokens: joint_rates, ops: Some(br.ops) },
         ]
     }
 
@@ -708,8 +689,8 @@ impl Model<'_> {
             }
         };
         [
-            Method { name: "singularity".into(), doc: describe::singularity_doc(self, sq), tokens, ops: Some(b.ops) },
-            Method { name: "singular_factors".into(), doc: describe::singular_factors_doc(self, sq), tokens: factors, ops: Some(b.ops) },
+            Method { name: "singularity".into(), doc: describe::singularity_doc(sq), tokens, ops: Some(b.ops) },
+            Method { name: "singular_factors".into(), doc: describe::singular_factors_doc(sq), tokens: factors, ops: Some(b.ops) },
         ]
     }
 
@@ -835,7 +816,6 @@ pub fn generate(robot: &Robot) -> TokenStream {
         Some((a, b)) => (a, b),
         None => (TokenStream::new(), TokenStream::new()),
     };
-    let _ = lit_tokens;
     quote! {
         #(#attrs)*
         #[derive(Clone, Copy, Debug, PartialEq)]
