@@ -1,11 +1,11 @@
 //! One table cell -> a linear form `constant + k*pi + sum(coef * name)` with exact rational
-//! coefficients. Accepted: integers, decimals, `pi`, angles in degrees (`-90deg`, `12.5deg`),
+//! coefficients where the digits fit, else the f64 written (see `symbolic::number`). Accepted: integers, decimals, `pi`, angles in degrees (`-90deg`, `12.5deg`),
 //! names, `+ - * /` with at least one constant side of `*` and a constant divisor, and
 //! parentheses. Everything else is an error pointing at the token.
 
 use crate::ast::Cell;
 use crate::symbol;
-use crate::symbolic::rational::Rational;
+use crate::symbolic::number::Number;
 use proc_macro2::Span;
 use std::collections::BTreeMap;
 use syn::spanned::Spanned;
@@ -13,17 +13,17 @@ use syn::{BinOp, Expr, Lit, UnOp};
 
 #[derive(Clone, Debug, Default)]
 pub struct Linear {
-    pub constant: Rational,
+    pub constant: Number,
     /// The multiple of pi (degrees are stored here: 90deg = pi/2).
-    pub pi: Rational,
+    pub pi: Number,
     /// Where `pi` or a `deg` literal was written, if anywhere (for "angle in a length" errors).
     pub angle_span: Option<Span>,
     /// name -> (coefficient, where it was written)
-    pub symbols: BTreeMap<String, (Rational, Span)>,
+    pub symbols: BTreeMap<String, (Number, Span)>,
 }
 
 impl Linear {
-    fn constant(c: Rational) -> Linear {
+    fn constant(c: Number) -> Linear {
         Linear { constant: c, ..Linear::default() }
     }
 
@@ -31,7 +31,7 @@ impl Linear {
         self.symbols.is_empty() && self.pi.is_zero()
     }
 
-    fn scale(mut self, k: Rational) -> Linear {
+    fn scale(mut self, k: Number) -> Linear {
         self.constant = self.constant * k;
         self.pi = self.pi * k;
         for (c, _) in self.symbols.values_mut() {
@@ -41,12 +41,12 @@ impl Linear {
         self
     }
 
-    fn add(mut self, other: Linear, sign: Rational) -> Linear {
+    fn add(mut self, other: Linear, sign: Number) -> Linear {
         self.constant = self.constant + other.constant * sign;
         self.pi = self.pi + other.pi * sign;
         self.angle_span = self.angle_span.or(other.angle_span);
         for (name, (c, span)) in other.symbols {
-            let entry = self.symbols.entry(name).or_insert((Rational::ZERO, span));
+            let entry = self.symbols.entry(name).or_insert((Number::ZERO, span));
             entry.0 = entry.0 + c * sign;
         }
         self.symbols.retain(|_, (c, _)| !c.is_zero());
@@ -67,24 +67,12 @@ pub fn evaluate_cell(cell: &Cell) -> syn::Result<Linear> {
     }
 }
 
-/// Exact values in a cell stay below this (numerators and denominators), so that the
-/// algebra's products of a few of them cannot leave `i128`: no DH table needs more than 18
-/// significant digits.
-const MAX_MAGNITUDE: i128 = 1_000_000_000_000_000_000;
-
-fn in_range(r: Rational) -> bool {
-    r.numer().unsigned_abs() < MAX_MAGNITUDE as u128 && r.denom() < MAX_MAGNITUDE
-}
-
-/// Every sub-expression's value is checked, so that intermediate results are bounded too.
+/// Every sub-expression's value is checked, so that intermediate results stay finite.
 fn evaluate(e: &Expr, depth: usize) -> syn::Result<Linear> {
     let lin = evaluate_node(e, depth)?;
     let values = [lin.constant, lin.pi].into_iter().chain(lin.symbols.values().map(|(c, _)| *c));
-    if crate::symbolic::rational::take_overflow() || !values.into_iter().all(in_range) {
-        return Err(syn::Error::new_spanned(
-            e,
-            "this value needs more than 18 digits to be exact (too large, too small or too finely divided for a DH table): round it",
-        ));
+    if !values.into_iter().all(|v| v.to_f64().is_finite()) {
+        return Err(syn::Error::new_spanned(e, "this value is beyond the range of f64 (about 1.8e308)"));
     }
     Ok(lin)
 }
@@ -97,14 +85,14 @@ fn evaluate_node(e: &Expr, depth: usize) -> syn::Result<Linear> {
         Expr::Lit(lit) => literal(&lit.lit),
         Expr::Paren(p) => evaluate(&p.expr, depth + 1),
         Expr::Group(g) => evaluate(&g.expr, depth + 1),
-        Expr::Unary(u) if matches!(u.op, UnOp::Neg(_)) => Ok(evaluate(&u.expr, depth + 1)?.scale(-Rational::ONE)),
+        Expr::Unary(u) if matches!(u.op, UnOp::Neg(_)) => Ok(evaluate(&u.expr, depth + 1)?.scale(-Number::ONE)),
         Expr::Path(p) if p.qself.is_none() && p.path.get_ident().is_some() => {
             let ident = p.path.get_ident().map(|i| i.to_string()).unwrap_or_default();
             if ident == symbol::PI {
-                return Ok(Linear { pi: Rational::ONE, angle_span: Some(e.span()), ..Linear::default() });
+                return Ok(Linear { pi: Number::ONE, angle_span: Some(e.span()), ..Linear::default() });
             }
             let mut symbols = BTreeMap::new();
-            symbols.insert(ident, (Rational::ONE, e.span()));
+            symbols.insert(ident, (Number::ONE, e.span()));
             Ok(Linear { symbols, ..Linear::default() })
         }
         Expr::Binary(b) => binary(b, depth),
@@ -125,8 +113,8 @@ fn binary(b: &syn::ExprBinary, depth: usize) -> syn::Result<Linear> {
     let left = evaluate(&b.left, depth + 1)?;
     let right = evaluate(&b.right, depth + 1)?;
     match b.op {
-        BinOp::Add(_) => Ok(left.add(right, Rational::ONE)),
-        BinOp::Sub(_) => Ok(left.add(right, -Rational::ONE)),
+        BinOp::Add(_) => Ok(left.add(right, Number::ONE)),
+        BinOp::Sub(_) => Ok(left.add(right, -Number::ONE)),
         BinOp::Mul(_) => match (left.is_constant(), right.is_constant()) {
             (_, true) => Ok(left.scale(right.constant)),
             (true, false) => Ok(right.scale(left.constant)),
@@ -157,15 +145,15 @@ fn literal(lit: &Lit) -> syn::Result<Linear> {
         Lit::Float(f) => (f.base10_digits().to_string(), f.suffix().to_string()),
         _ => return Err(syn::Error::new(lit.span(), format!("expected a number, not this literal: write {EXAMPLES}"))),
     };
-    let Some(value) = Rational::parse_decimal(&digits) else {
+    let Some(value) = Number::parse_decimal(&digits) else {
         return Err(syn::Error::new(
             lit.span(),
-            "this number cannot be held exactly (too many digits or too large an exponent); round it, e.g. to 6 decimals",
+            "this number is beyond the range of f64 (about 1.8e308)",
         ));
     };
     match suffix.as_str() {
         "" | symbol::RAD | "f64" | "f32" => Ok(Linear::constant(value)),
-        symbol::DEG => Ok(Linear { pi: value / Rational::int(180), angle_span: Some(lit.span()), ..Linear::default() }),
+        symbol::DEG => Ok(Linear { pi: value / Number::int(180), angle_span: Some(lit.span()), ..Linear::default() }),
         other => Err(syn::Error::new(
             lit.span(),
             match crate::symbol::nearest(other, [symbol::DEG, symbol::RAD]) {
@@ -184,8 +172,8 @@ mod tests {
         evaluate(&syn::parse_str::<Expr>(s).unwrap(), 0)
     }
 
-    fn r(n: i128, d: i128) -> Rational {
-        Rational::new(n, d).unwrap()
+    fn r(n: i128, d: i128) -> Number {
+        Number::new(n, d).unwrap()
     }
 
     #[test]
@@ -199,7 +187,7 @@ mod tests {
     #[test]
     fn offsets_keep_the_joint_variable() {
         let l = eval("q2 - 90deg").unwrap();
-        assert_eq!(l.symbols["q2"].0, Rational::ONE);
+        assert_eq!(l.symbols["q2"].0, Number::ONE);
         assert_eq!(l.pi, r(-1, 2));
         let l = eval("q3 + 0.1").unwrap();
         assert_eq!(l.constant, r(1, 10));

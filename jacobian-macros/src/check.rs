@@ -9,7 +9,7 @@ use crate::cell::{self, Linear};
 use crate::model::*;
 use crate::symbol::{self, column_alias, letters, nearest, typo_of};
 use crate::symbolic::poly::{Atom, Poly, MAX_ANGLES};
-use crate::symbolic::rational::Rational;
+use crate::symbolic::number::Number;
 use proc_macro2::{Span, TokenStream, TokenTree};
 use std::collections::BTreeMap;
 use syn::Ident;
@@ -272,7 +272,7 @@ struct Name {
     name: String,
     span: Span,
     column: usize,
-    coef: Rational,
+    coef: Number,
 }
 
 fn unknown_names(s: &Scanned, params: &[Ident]) -> Vec<Name> {
@@ -319,7 +319,9 @@ impl Builder<'_> {
         p
     }
 
-    /// An angle cell: exact quarter turns, or a new base angle for anything else.
+    /// An angle cell. A joint's cell gets a base angle (its offset computed with it at run
+    /// time, quarter turns kept exact); a constant cell is exact quarter turns or numbers
+    /// (see [`TrigCell::constant`]); only an angle involving a parameter gets a symbol.
     fn angle(&mut self, lin: &Linear, joint: Option<(usize, i8)>) -> TrigCell {
         let mut offset = Offset { radians: lin.constant, pi: lin.pi, params: Vec::new() };
         for (name, (coef, _)) in &lin.symbols {
@@ -328,7 +330,7 @@ impl Builder<'_> {
             }
         }
         // Exactly a multiple of 90 degrees: folded into the trig, exact (cos 90deg = 0).
-        let quarter = (offset.pi * Rational::int(2)).rem_euclid_int(4);
+        let quarter = (offset.pi * Number::int(2)).rem_euclid_int(4);
         let exact = offset.radians.is_zero() && offset.params.is_empty();
         let (quarter_turns, residual) = match (exact, quarter) {
             (true, Some(k)) => (k as u8, Offset::default()),
@@ -336,7 +338,8 @@ impl Builder<'_> {
         };
         let source = match joint {
             Some((joint, sign)) => AngleSource::Joint { joint, sign, offset: residual },
-            None if residual.is_zero() => return TrigCell { base: None, quarter_turns },
+            None if residual.is_zero() => return TrigCell::quarter(quarter_turns),
+            None if residual.params.is_empty() => return TrigCell::constant(residual.radians, residual.pi),
             None => AngleSource::Constant(residual),
         };
         let label = match &source {
@@ -349,7 +352,7 @@ impl Builder<'_> {
             // Counted only; `check` reports the table as too large.
             self.angles.push(BaseAngle { label, source: AngleSource::Constant(Offset::default()) });
         }
-        TrigCell { base: Some(self.angles.len() - 1), quarter_turns }
+        TrigCell::of_base(self.angles.len() - 1, quarter_turns)
     }
 
     /// The link of a row whose names are all parameters except `joint` (name, column, sign).
@@ -513,9 +516,9 @@ fn check_row(b: &mut Builder, index: usize, s: &Scanned, ctx: &RowContext, cx: &
             return None;
         }
     };
-    let sign = if joint.coef == Rational::ONE {
+    let sign = if joint.coef == Number::ONE {
         1
-    } else if joint.coef == -Rational::ONE {
+    } else if joint.coef == -Number::ONE {
         -1
     } else {
         let col = symbol::COLUMNS[joint.column];
@@ -560,7 +563,7 @@ fn report_no_joint(index: usize, s: &Scanned, ctx: &RowContext, cx: &mut Ctxt) {
     for column in [3, 2] {
         for (name, (coef, _)) in &s.lins[column].symbols {
             let once = ctx.uses.get(name) == Some(&1);
-            if once && coef.abs() == Rational::ONE {
+            if once && coef.abs() == Number::ONE {
                 if let Some(decl) = ctx.params_decl.iter().find(|p| *p == name) {
                     cx.error(
                         decl.span(),

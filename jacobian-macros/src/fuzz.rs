@@ -433,10 +433,11 @@ fn expand_never_panics() {
 }
 
 /// Found by hand while writing the fuzz: a cell whose value is exactly `i128::MIN` made
-/// `symbolic::rational`'s gcd overflow (`i128::abs`). Cells are now bounded to 18 digits.
+/// `symbolic::rational`'s gcd overflow (`i128::abs`). Such a value is now the f64 it
+/// denotes (see `symbolic::number`), and the table expands.
 #[test]
-fn cell_equal_to_i128_min_is_an_error() {
+fn cell_equal_to_i128_min_expands_as_its_f64() {
     let body = "struct X; convention: modified; links: [(alpha, a, d, theta), (0, -18446744073709551616 * 9223372036854775808, 0, q1)];";
     let result = catch_unwind(AssertUnwindSafe(|| crate::expand(body.parse().unwrap_or_default())));
-    assert!(matches!(result, Ok(Err(e)) if e.to_string().contains("more than 18 digits")));
+    assert!(matches!(result, Ok(Ok(_))));
 }

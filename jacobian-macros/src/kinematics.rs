@@ -6,7 +6,7 @@
 use crate::model::{Convention, JointKind, Link, Robot, Step};
 use crate::symbolic::matrix::{det_factored, Factored, Matrix};
 use crate::symbolic::poly::Poly;
-use crate::symbolic::rational::Rational;
+use crate::symbolic::number::Number;
 
 pub type Vec3 = [Poly; 3];
 
@@ -131,6 +131,7 @@ pub fn steps_transform(steps: &[Step]) -> Frame {
                     _ => Frame::rot_z(s, c),
                 }
             }
+            Step::Matrix(m) => Frame { r: m.map(|row| row.map(Poly::constant)), ..Frame::identity() },
             Step::Trans(v) => Frame { p: v.clone(), ..Frame::identity() },
         };
         acc.compose(&f)
@@ -302,7 +303,7 @@ fn base_jacobian(robot: &Robot, frames: &[Frame], base: &Frame, pose: &Frame) ->
         if revolute {
             let z = base.compose(&frames[Derived::axis_frame(robot, i)]).z_axis();
             for r in 0..3 {
-                m[r + 3][i] = z[r].scale(Rational::int(i128::from(sign)));
+                m[r + 3][i] = z[r].scale(Number::int(i128::from(sign)));
             }
         }
     }

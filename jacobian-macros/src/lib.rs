@@ -22,6 +22,8 @@ mod urdf;
 mod dh_proptests;
 #[cfg(test)]
 mod fuzz;
+#[cfg(test)]
+mod scaling;
 
 use proc_macro2::{Delimiter, Literal, TokenStream, TokenTree};
 use quote::quote;
@@ -84,7 +86,6 @@ const ALGEBRA_BUDGET: u64 = 250_000_000;
 /// The whole macro as a function on `proc_macro2` tokens: `Ok` or a `syn::Error`, never a
 /// panic.
 pub(crate) fn expand(input: TokenStream) -> syn::Result<TokenStream> {
-    let _ = symbolic::rational::take_overflow();
     let parsed: ast::RobotInput = syn::parse2(input)?;
     let robot = check::check(&parsed)?;
     symbolic::poly::set_budget(Some(ALGEBRA_BUDGET));
@@ -95,12 +96,6 @@ pub(crate) fn expand(input: TokenStream) -> syn::Result<TokenStream> {
             format!(
                 "the closed forms of this table are too large to derive (more than {ALGEBRA_BUDGET} products): constant angles that are not multiples of 90 degrees multiply the terms of every expression; write them as multiples of 90 degrees where the robot allows it, or use a `jacobian::DhChain` at run time"
             ),
-        ));
-    }
-    if symbolic::rational::take_overflow() {
-        return Err(syn::Error::new(
-            robot.name.span(),
-            "exact arithmetic overflowed: the table's constants have too many digits to multiply exactly; round them to fewer digits",
         ));
     }
     Ok(tokens)

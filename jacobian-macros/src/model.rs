@@ -2,7 +2,7 @@
 //! consume. Nothing here can be malformed: every joint has a variable, every cell a value.
 
 use crate::symbolic::poly::{Angle, Atom, Poly, TrigFn};
-use crate::symbolic::rational::Rational;
+use crate::symbolic::number::Number;
 use syn::{Attribute, Ident, Visibility};
 
 #[derive(Clone, Copy, PartialEq, Eq, Debug)]
@@ -20,6 +20,8 @@ pub enum Convention {
 pub enum Step {
     /// Rotation about axis 0 (x), 1 (y) or 2 (z).
     Rot(usize, TrigCell),
+    /// A constant rotation given by its matrix (the turn onto an oblique joint axis).
+    Matrix([[Number; 3]; 3]),
     Trans([Poly; 3]),
 }
 
@@ -50,9 +52,9 @@ pub struct Joint {
 /// A constant angle offset: `radians + pi_multiple * pi + sum(coef * param)`.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Offset {
-    pub radians: Rational,
-    pub pi: Rational,
-    pub params: Vec<(usize, Rational)>,
+    pub radians: Number,
+    pub pi: Number,
+    pub params: Vec<(usize, Number)>,
 }
 
 impl Offset {
@@ -75,15 +77,46 @@ pub struct BaseAngle {
     pub source: AngleSource,
 }
 
-/// sin/cos of `base + quarter_turns * 90deg`, with the quarter turns exact.
+/// sin/cos of `base + quarter_turns * 90deg + fixed`: the quarter turns exact, `fixed` a
+/// constant angle that is neither a quarter turn nor part of a base angle (a twist of 13
+/// degrees, a URDF's `1.5708`), whose sine and cosine are numbers of the algebra rather than
+/// symbols, so that such angles do not multiply the terms of every expression.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct TrigCell {
     pub base: Option<usize>,
     pub quarter_turns: u8,
+    /// (sin, cos) of the constant part.
+    pub fixed: Option<(Number, Number)>,
 }
 
 impl TrigCell {
-    /// (sin, cos) as exact polynomials: sin(x + 90deg) = cos x, and so on.
+    /// An exact multiple of 90 degrees.
+    pub fn quarter(turns: u8) -> TrigCell {
+        TrigCell { base: None, quarter_turns: turns % 4, fixed: None }
+    }
+
+    /// A base angle plus exact quarter turns.
+    pub fn of_base(base: usize, quarter_turns: u8) -> TrigCell {
+        TrigCell { base: Some(base), quarter_turns: quarter_turns % 4, fixed: None }
+    }
+
+    /// A constant angle: exact quarter turns when `pi_multiple` is a multiple of 1/2 and
+    /// `radians` is zero, else numeric (the quarter turns of `pi_multiple` kept exact).
+    pub fn constant(radians: Number, pi_multiple: Number) -> TrigCell {
+        let quarter = (pi_multiple * Number::int(2)).rem_euclid_int(4);
+        match quarter {
+            Some(k) if radians.is_zero() => TrigCell::quarter(k as u8),
+            Some(k) => TrigCell { fixed: Some(Number::sin_cos(radians.to_f64(), 0.0)), ..TrigCell::quarter(k as u8) },
+            None => {
+                // The multiple of pi reduced to [0, 2) exactly first, so that 370deg is 10deg.
+                let turns = pi_multiple.to_f64().rem_euclid(2.0);
+                let value = turns * std::f64::consts::PI + radians.to_f64();
+                TrigCell { fixed: Some(Number::sin_cos(value, f64::EPSILON * value.abs())), ..TrigCell::quarter(0) }
+            }
+        }
+    }
+
+    /// (sin, cos) as polynomials: sin(x + 90deg) = cos x, and so on.
     pub fn sin_cos(&self) -> (Poly, Poly) {
         let (s, c) = match self.base {
             Some(b) => (
@@ -92,11 +125,16 @@ impl TrigCell {
             ),
             None => (Poly::zero(), Poly::int(1)),
         };
-        match self.quarter_turns % 4 {
+        let (s, c) = match self.quarter_turns % 4 {
             0 => (s, c),
             1 => (c, -&s),
             2 => (-&s, -&c),
             _ => (-&c, s),
+        };
+        match self.fixed {
+            None => (s, c),
+            // sin(x + k) = sin x cos k + cos x sin k, cos(x + k) = cos x cos k - sin x sin k
+            Some((sk, ck)) => (&s.scale(ck) + &c.scale(sk), &c.scale(ck) - &s.scale(sk)),
         }
     }
 }
@@ -164,8 +202,8 @@ impl Robot {
 
     /// How the joint's motion scales with its variable (+1 for `q`, -1 for `-q`), as a
     /// rational for the algebra.
-    pub fn joint_scale(&self, joint: usize) -> crate::symbolic::rational::Rational {
-        crate::symbolic::rational::Rational::int(i128::from(self.joint_sign(joint)))
+    pub fn joint_scale(&self, joint: usize) -> crate::symbolic::number::Number {
+        crate::symbolic::number::Number::int(i128::from(self.joint_sign(joint)))
     }
 
     /// The base angle of a revolute joint.

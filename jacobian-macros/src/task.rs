@@ -7,7 +7,7 @@ use crate::model::{AngleSource, Robot};
 use crate::symbolic::display::Names;
 use crate::symbolic::matrix::{adjugate, det_factored, Factored, Matrix};
 use crate::symbolic::poly::{Atom, Poly, TrigFn};
-use crate::symbolic::rational::Rational;
+use crate::symbolic::number::Number;
 use crate::symbolic::trig::recombine;
 
 /// Tasks up to this size get a closed-form adjugate; larger ones an LU solve.
@@ -243,11 +243,11 @@ fn euler_block_det(robot: &Robot, derived: &Derived, set: &EulerSet) -> Option<F
     let m: Matrix = euler.iter().map(|&r| set.coefficients[(r - 6) % 3].to_vec()).collect();
     let det_m = crate::symbolic::matrix::det(&m);
     let mut block = match (1..=3).find(|&k| det_m == set.d.pow(k) || det_m == -&set.d.pow(k)) {
-        Some(k) => Factored { constant: if det_m == set.d.pow(k) { Rational::ONE } else { -Rational::ONE }, factors: vec![(recombine(&set.d), k)] },
+        Some(k) => Factored { constant: if det_m == set.d.pow(k) { Number::ONE } else { -Number::ONE }, factors: vec![(recombine(&set.d), k)] },
         None => Factored::of_poly(&det_m),
     };
     let (geo, _, _) = derived.full_determinant(robot);
-    block.constant = block.constant * geo.constant * Rational::int(permutation_sign(&g_rows));
+    block.constant = block.constant * geo.constant * Number::int(permutation_sign(&g_rows));
     block.factors.extend(geo.factors);
     Some(block)
 }

@@ -13,7 +13,7 @@
 
 use crate::model::{AngleSource, BaseAngle, Joint, JointKind, Offset, Step, TrigCell, UrdfChain};
 use crate::symbolic::poly::{Atom, Poly, MAX_ANGLES};
-use crate::symbolic::rational::Rational;
+use crate::symbolic::number::Number;
 use proc_macro2::Span;
 use syn::LitStr;
 
@@ -38,8 +38,14 @@ struct RawJoint {
     kind: String,
     parent: String,
     child: String,
-    xyz: [Rational; 3],
-    rpy: [(f64, Rational); 3],
+    /// Read for every joint but reported only for the joints of the requested chain: a bad
+    /// number elsewhere in the file does not block this chain.
+    geometry: syn::Result<Geometry>,
+}
+
+struct Geometry {
+    xyz: [Number; 3],
+    rpy: [(f64, Number); 3],
     axis: [f64; 3],
     limits: Option<(f64, f64)>,
 }
@@ -48,17 +54,17 @@ fn error(span: Span, file: &str, message: impl std::fmt::Display) -> syn::Error 
     syn::Error::new(span, format!("in URDF `{file}`: {message}"))
 }
 
-fn parse_number(text: &str) -> Option<Rational> {
+fn parse_number(text: &str) -> Option<Number> {
     let t = text.trim();
     let (negative, digits) = match t.strip_prefix('-') {
         Some(rest) => (true, rest),
         None => (false, t.strip_prefix('+').unwrap_or(t)),
     };
-    let r = Rational::parse_decimal(digits)?;
+    let r = Number::parse_decimal(digits)?;
     Some(if negative { -r } else { r })
 }
 
-fn parse_triple(text: Option<&str>, default: [&str; 3]) -> Result<[Rational; 3], String> {
+fn parse_triple(text: Option<&str>, default: [&str; 3]) -> Result<[Number; 3], String> {
     let parts: Vec<&str> = match text {
         Some(t) => t.split_whitespace().collect(),
         None => default.to_vec(),
@@ -66,7 +72,7 @@ fn parse_triple(text: Option<&str>, default: [&str; 3]) -> Result<[Rational; 3],
     if parts.len() != 3 {
         return Err(format!("expected three numbers, found `{}`", text.unwrap_or("")));
     }
-    let mut out = [Rational::ZERO; 3];
+    let mut out = [Number::ZERO; 3];
     for (slot, p) in out.iter_mut().zip(&parts) {
         *slot = parse_number(p).ok_or_else(|| format!("malformed number `{p}`: write a decimal number such as `0.333` or `-1.5707963267948966`"))?;
     }
@@ -82,24 +88,29 @@ fn read_joints(doc: &roxmltree::Document, file: &str, span: Span) -> syn::Result
         let (Some(parent), Some(child)) = (child_attr("parent"), child_attr("child")) else {
             return Err(error(span, file, format!("<joint name=\"{name}\"> needs <parent link=...> and <child link=...>")));
         };
-        let origin = j.children().find(|n| n.has_tag_name("origin"));
-        let bad = |what: &str, e: String| error(span, file, format!("<joint name=\"{name}\">: {what}: {e}"));
-        let xyz = parse_triple(origin.and_then(|o| o.attribute("xyz")), ["0", "0", "0"]).map_err(|e| bad("<origin xyz>", e))?;
-        let rpy_exact = parse_triple(origin.and_then(|o| o.attribute("rpy")), ["0", "0", "0"]).map_err(|e| bad("<origin rpy>", e))?;
-        let rpy = rpy_exact.map(|r| (r.to_f64(), r));
-        let axis_text = j.children().find(|n| n.has_tag_name("axis")).and_then(|a| a.attribute("xyz"));
-        // URDF's default axis is x.
-        let axis = parse_triple(axis_text, ["1", "0", "0"]).map_err(|e| bad("<axis xyz>", e))?.map(|r| r.to_f64());
-        let limit = j.children().find(|n| n.has_tag_name("limit"));
-        let limit_value = |attr: &str| limit.and_then(|l| l.attribute(attr)).map(|t| parse_number(t).map(|r| r.to_f64()));
-        let limits = match (limit_value("lower"), limit_value("upper")) {
-            (Some(Some(lo)), Some(Some(hi))) => Some((lo, hi)),
-            (Some(None), _) | (_, Some(None)) => return Err(bad("<limit>", "malformed lower or upper".into())),
-            _ => None,
-        };
-        out.push(RawJoint { name, kind, parent, child, xyz, rpy, axis, limits });
+        let geometry = read_geometry(j, &name, file, span);
+        out.push(RawJoint { name, kind, parent, child, geometry });
     }
     Ok(out)
+}
+
+fn read_geometry(j: roxmltree::Node, name: &str, file: &str, span: Span) -> syn::Result<Geometry> {
+    let origin = j.children().find(|n| n.has_tag_name("origin"));
+    let bad = |what: &str, e: String| error(span, file, format!("<joint name=\"{name}\">: {what}: {e}"));
+    let xyz = parse_triple(origin.and_then(|o| o.attribute("xyz")), ["0", "0", "0"]).map_err(|e| bad("<origin xyz>", e))?;
+    let rpy_exact = parse_triple(origin.and_then(|o| o.attribute("rpy")), ["0", "0", "0"]).map_err(|e| bad("<origin rpy>", e))?;
+    let rpy = rpy_exact.map(|r| (r.to_f64(), r));
+    let axis_text = j.children().find(|n| n.has_tag_name("axis")).and_then(|a| a.attribute("xyz"));
+    // URDF's default axis is x.
+    let axis = parse_triple(axis_text, ["1", "0", "0"]).map_err(|e| bad("<axis xyz>", e))?.map(|r| r.to_f64());
+    let limit = j.children().find(|n| n.has_tag_name("limit"));
+    let limit_value = |attr: &str| limit.and_then(|l| l.attribute(attr)).map(|t| parse_number(t).map(|r| r.to_f64()));
+    let limits = match (limit_value("lower"), limit_value("upper")) {
+        (Some(Some(lo)), Some(Some(hi))) => Some((lo, hi)),
+        (Some(None), _) | (_, Some(None)) => return Err(bad("<limit>", "malformed lower or upper".into())),
+        _ => None,
+    };
+    Ok(Geometry { xyz, rpy, axis, limits })
 }
 
 /// The joints from `base` down to `tip`.
@@ -128,26 +139,34 @@ fn chain<'a>(joints: &'a [RawJoint], links: &[String], input: &UrdfInput, file: 
     Ok(out)
 }
 
-/// sin/cos cell of a constant angle: exact quarter turns, or a new constant base angle.
-fn angle_cell(angles: &mut Vec<BaseAngle>, value: f64, exact: Rational) -> TrigCell {
+/// sin/cos cell of a constant angle: exact quarter turns within [`QUARTER_TOLERANCE`], else
+/// the file's number as it is (its sine and cosine are numbers of the algebra).
+fn angle_cell(value: f64, exact: Number) -> TrigCell {
     let quarters = value / std::f64::consts::FRAC_PI_2;
     let k = quarters.round();
     if (quarters - k).abs() * std::f64::consts::FRAC_PI_2 < QUARTER_TOLERANCE {
-        return TrigCell { base: None, quarter_turns: (k as i64).rem_euclid(4) as u8 };
+        return TrigCell::quarter((k as i64).rem_euclid(4) as u8);
     }
-    angles.push(BaseAngle { label: format!("k{}", angles.len() + 1), source: AngleSource::Constant(Offset { radians: exact, ..Offset::default() }) });
-    TrigCell { base: Some(angles.len() - 1), quarter_turns: 0 }
+    TrigCell::constant(exact, Number::ZERO)
 }
 
 fn quarter(axis: usize, turns: u8) -> Step {
-    Step::Rot(axis, TrigCell { base: None, quarter_turns: turns % 4 })
+    Step::Rot(axis, TrigCell::quarter(turns))
 }
 
-/// C, which turns z onto the joint axis, and C^-1; `None` for an axis not along x, y or z.
+/// An axis this close (as a unit vector) to a coordinate axis is taken as exactly that axis.
+const AXIS_TOLERANCE: f64 = 1e-9;
+
+/// C, which turns z onto the joint axis, and C^-1: exact quarter turns for the coordinate
+/// axes, else the rotation about z x u by the angle between them (Rodrigues), as numbers.
+/// `None` for a zero or non-finite axis.
 fn align(axis: [f64; 3]) -> Option<(Vec<Step>, Vec<Step>)> {
     let norm = (axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]).sqrt();
+    if !norm.is_finite() || norm < 1e-12 {
+        return None;
+    }
     let unit = axis.map(|a| a / norm);
-    let close = |v: [f64; 3]| (0..3).all(|i| (unit[i] - v[i]).abs() < 1e-9);
+    let close = |v: [f64; 3]| (0..3).all(|i| (unit[i] - v[i]).abs() < AXIS_TOLERANCE);
     let (c, inv) = if close([0.0, 0.0, 1.0]) {
         (vec![], vec![])
     } else if close([0.0, 0.0, -1.0]) {
@@ -161,13 +180,28 @@ fn align(axis: [f64; 3]) -> Option<(Vec<Step>, Vec<Step>)> {
     } else if close([0.0, -1.0, 0.0]) {
         (vec![quarter(0, 1)], vec![quarter(0, 3)])
     } else {
-        return None;
+        let m = turn_z_onto(unit);
+        let t: [[f64; 3]; 3] = std::array::from_fn(|i| std::array::from_fn(|j| m[j][i]));
+        let number = |m: [[f64; 3]; 3]| m.map(|row| row.map(|x| Number::approx(x, 4.0 * f64::EPSILON)));
+        (vec![Step::Matrix(number(m))], vec![Step::Matrix(number(t))])
     };
     Some((c, inv))
 }
 
+/// The rotation taking z onto the unit vector `u` (not +-z) about their common normal.
+fn turn_z_onto(u: [f64; 3]) -> [[f64; 3]; 3] {
+    // k = z x u / |z x u|, cos = u_z, sin = |z x u|; R = I cos + sin [k]x + (1 - cos) k k^T.
+    let s = (u[0] * u[0] + u[1] * u[1]).sqrt();
+    let (kx, ky, c) = (-u[1] / s, u[0] / s, u[2]);
+    [
+        [c + (1.0 - c) * kx * kx, (1.0 - c) * kx * ky, s * ky],
+        [(1.0 - c) * kx * ky, c + (1.0 - c) * ky * ky, -s * kx],
+        [-s * ky, s * kx, c],
+    ]
+}
+
 /// Trans(xyz) Rz(yaw) Ry(pitch) Rx(roll), skipping identities.
-fn origin_steps(j: &RawJoint, angles: &mut Vec<BaseAngle>) -> Vec<Step> {
+fn origin_steps(j: &Geometry) -> Vec<Step> {
     let mut steps = Vec::new();
     if j.xyz.iter().any(|c| !c.is_zero()) {
         steps.push(Step::Trans(j.xyz.map(Poly::constant)));
@@ -175,7 +209,7 @@ fn origin_steps(j: &RawJoint, angles: &mut Vec<BaseAngle>) -> Vec<Step> {
     for (axis, index) in [(2, 2), (1, 1), (0, 0)] {
         let (value, exact) = j.rpy[index];
         if value != 0.0 {
-            steps.push(Step::Rot(axis, angle_cell(angles, value, exact)));
+            steps.push(Step::Rot(axis, angle_cell(value, exact)));
         }
     }
     steps
@@ -209,34 +243,35 @@ pub fn load(input: &UrdfInput) -> syn::Result<Loaded> {
     let mut limits = Vec::new();
     let mut pending: Vec<Step> = Vec::new();
     for j in path_joints {
+        let g = j.geometry.as_ref().map_err(Clone::clone)?;
         let kind = match j.kind.as_str() {
             "revolute" | "continuous" => JointKind::Revolute,
             "prismatic" => JointKind::Prismatic,
             "fixed" => {
-                pending.extend(origin_steps(j, &mut angles));
+                pending.extend(origin_steps(g));
                 continue;
             }
             other => {
                 return Err(error(span, &file, format!("<joint name=\"{}\" type=\"{other}\">: only revolute, continuous, prismatic and fixed joints make a serial chain: choose `base` and `tip` below it, or make it fixed", j.name)));
             }
         };
-        let Some((c, c_inv)) = align(j.axis) else {
-            return Err(error(span, &file, format!("<joint name=\"{}\">: the axis ({} {} {}) is not along x, y or z; the macro supports coordinate axes only", j.name, j.axis[0], j.axis[1], j.axis[2])));
+        let Some((c, c_inv)) = align(g.axis) else {
+            return Err(error(span, &file, format!("<joint name=\"{}\">: the axis ({} {} {}) has no direction: write a non-zero vector", j.name, g.axis[0], g.axis[1], g.axis[2])));
         };
         let index = joints.len();
         let mut steps = std::mem::take(&mut pending);
-        steps.extend(origin_steps(j, &mut angles));
+        steps.extend(origin_steps(g));
         steps.extend(c);
         match kind {
             JointKind::Revolute => {
                 angles.push(BaseAngle { label: (index + 1).to_string(), source: AngleSource::Joint { joint: index, sign: 1, offset: Offset::default() } });
-                steps.push(Step::Rot(2, TrigCell { base: Some(angles.len() - 1), quarter_turns: 0 }));
+                steps.push(Step::Rot(2, TrigCell::of_base(angles.len() - 1, 0)));
             }
             JointKind::Prismatic => steps.push(Step::Trans([Poly::zero(), Poly::zero(), Poly::atom(Atom::Slide(index as u16))])),
         }
         pending = c_inv;
         link_steps.push(steps);
-        limits.push(if j.kind == "continuous" { None } else { j.limits });
+        limits.push(if j.kind == "continuous" { None } else { g.limits });
         joints.push(Joint { name: syn::Ident::new(&rust_name(&j.name), span), kind, sign: 1 });
     }
     if joints.is_empty() {

@@ -4,7 +4,7 @@
 
 use super::dag::{Dag, Id, Node, Signed};
 use super::staged::{add, mul, neg, resolve, small, S};
-use crate::symbolic::rational::Rational;
+use crate::symbolic::number::Number;
 use crate::task::BlockInverse;
 
 /// sum_j m[i][j] * x[j] for a matrix of polynomials and staged x.
@@ -57,6 +57,6 @@ pub fn solve(dag: &mut Dag, blk: &BlockInverse, v: &[S; 6], inv_a: Id, inv_c: Id
 
 /// 1 / x.
 pub fn reciprocal(dag: &mut Dag, x: Id) -> Id {
-    let one = dag.lit(Rational::ONE);
+    let one = dag.lit(Number::ONE);
     dag.add_node(Node::Div(one, x))
 }

@@ -10,7 +10,7 @@
 //! the PUMA's `a2*c2 + a3*c23 - d4*s23` come out as the same node wherever they appear.
 
 use crate::symbolic::poly::{Angle, Atom, Monomial, Poly, TrigFn};
-use crate::symbolic::rational::Rational;
+use crate::symbolic::number::Number;
 use std::collections::HashMap;
 
 pub type Id = usize;
@@ -18,7 +18,7 @@ pub type Id = usize;
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub enum Node {
     /// An exact constant, converted to T in the emitted code.
-    Lit(Rational),
+    Lit(Number),
     /// `self.<param>`.
     Param(u16),
     /// `q[j]`.
@@ -84,7 +84,7 @@ impl Dag {
         id
     }
 
-    pub fn lit(&mut self, r: Rational) -> Id {
+    pub fn lit(&mut self, r: Number) -> Id {
         self.add_node(Node::Lit(r))
     }
 
@@ -133,7 +133,7 @@ impl Dag {
         let terms: Vec<(usize, i8)> = angle.terms().collect();
         let Some(&(last, k)) = terms.last() else {
             // sin(0) = 0, cos(0) = 1
-            let v = if f == TrigFn::Sin { Rational::ZERO } else { Rational::ONE };
+            let v = if f == TrigFn::Sin { Number::ZERO } else { Number::ONE };
             return Signed { id: self.lit(v), negated: false };
         };
         // angle = rest + sign(k) * last
@@ -163,7 +163,7 @@ impl Dag {
         }
     }
 
-    fn term(&mut self, m: &Monomial, c: Rational) -> Signed {
+    fn term(&mut self, m: &Monomial, c: Number) -> Signed {
         let mut acc: Option<Id> = None;
         let mut negated = c.is_negative();
         for (a, e) in m {
@@ -190,14 +190,14 @@ impl Dag {
 
     /// A polynomial, Horner-factored.
     pub fn poly(&mut self, p: &Poly) -> Signed {
-        let terms: Vec<(Monomial, Rational)> = p.terms().map(|(m, c)| (m.clone(), c)).collect();
+        let terms: Vec<(Monomial, Number)> = p.terms().map(|(m, c)| (m.clone(), c)).collect();
         if terms.is_empty() {
-            return Signed { id: self.lit(Rational::ZERO), negated: false };
+            return Signed { id: self.lit(Number::ZERO), negated: false };
         }
         self.horner(terms)
     }
 
-    fn horner(&mut self, terms: Vec<(Monomial, Rational)>) -> Signed {
+    fn horner(&mut self, terms: Vec<(Monomial, Number)>) -> Signed {
         if terms.len() == 1 {
             return self.term(&terms[0].0, terms[0].1);
         }
@@ -213,7 +213,7 @@ impl Dag {
         let best = counts.iter().filter(|(_, n)| *n >= 2).max_by(|x, y| x.1.cmp(&y.1).then(y.0.cmp(&x.0)));
         let Some(&(atom, _)) = best else {
             let mut iter = terms.into_iter();
-            let Some((m, c)) = iter.next() else { return Signed { id: self.lit(Rational::ZERO), negated: false } };
+            let Some((m, c)) = iter.next() else { return Signed { id: self.lit(Number::ZERO), negated: false } };
             let mut acc = self.term(&m, c);
             for (m, c) in iter {
                 let t = self.term(&m, c);
@@ -424,7 +424,7 @@ mod tests {
         let c = |b| Poly::atom(Atom::cos(Angle::base(b)));
         let a123 = Angle::from_terms(&[(0, 1), (1, 1), (2, -1)]);
         let p = &(&(&a(0) * &c(0)) * &s(1)) + &(&(&a(0) * &s(1)) * &a(1));
-        let p = &(&p - &(&a(1) * &Poly::atom(Atom::sin(a123)))) + &Poly::atom(Atom::Slide(2)).scale(Rational::int(3));
+        let p = &(&p - &(&a(1) * &Poly::atom(Atom::sin(a123)))) + &Poly::atom(Atom::Slide(2)).scale(Number::int(3));
         let mut dag = Dag::default();
         let root = dag.poly(&p);
         let id = dag.resolve(root);

@@ -4,7 +4,7 @@
 use super::dag::{Dag, Id, Node, Ops};
 use crate::model::{AngleSource, Offset, Robot};
 use crate::symbolic::poly::TrigFn;
-use crate::symbolic::rational::Rational;
+use crate::symbolic::number::Number;
 use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::{format_ident, quote};
 
@@ -16,7 +16,7 @@ pub struct Body {
     pub ops: Ops,
 }
 
-pub fn lit_tokens(r: Rational) -> TokenStream {
+pub fn lit_tokens(r: Number) -> TokenStream {
     let value = Literal::f64_unsuffixed(r.to_f64());
     quote!(::jacobian::__private::lit::<T>(#value))
 }

@@ -11,7 +11,7 @@ use crate::kinematics::Derived;
 use crate::model::Robot;
 use crate::symbolic::matrix::{Factored, Matrix};
 use crate::symbolic::poly::{Atom, Poly};
-use crate::symbolic::rational::Rational;
+use crate::symbolic::number::Number;
 use crate::symbolic::trig::recombine;
 use crate::euler::Denom;
 use crate::task::{SquareTask, TaskAnalysis};
@@ -106,7 +106,7 @@ fn scale_node(dag: &mut Dag, p: &Poly) -> Id {
             Some(s) => dag.add_node(Node::Add(s, term)),
         });
     }
-    sum.unwrap_or_else(|| dag.lit(Rational::ONE))
+    sum.unwrap_or_else(|| dag.lit(Number::ONE))
 }
 
 fn factored_scale(dag: &mut Dag, f: &Factored) -> Id {
@@ -141,7 +141,7 @@ impl Denoms {
             dag.add_node(Node::Add(uu, vv))
         };
         let root = dag.add_node(Node::Sqrt(d));
-        let one = dag.lit(Rational::ONE);
+        let one = dag.lit(Number::ONE);
         let inv_d = dag.add_node(Node::Div(one, d));
         let inv_root = dag.add_node(Node::Div(one, root));
         Some(Denoms { d, root, inv_d, inv_root })
@@ -180,7 +180,7 @@ fn euler_entry(dag: &mut Dag, coefficients: &[Poly; 3], w: &[&Poly]) -> Id {
             Some(x) => dag.add_signed(x, t),
         });
     }
-    let s = acc.unwrap_or(Signed { id: dag.lit(Rational::ZERO), negated: false });
+    let s = acc.unwrap_or(Signed { id: dag.lit(Number::ZERO), negated: false });
     dag.resolve(s)
 }
 
@@ -315,7 +315,7 @@ impl Model<'_> {
                     Some(a) => dag.add_signed(a, t),
                 });
             }
-            let s = acc.unwrap_or(Signed { id: dag.lit(Rational::ZERO), negated: false });
+            let s = acc.unwrap_or(Signed { id: dag.lit(Number::ZERO), negated: false });
             roots.push(dag.resolve(s));
         }
         let b = body(self.robot, &dag, &roots, &[format_ident!("wrench")], false);
@@ -434,7 +434,7 @@ impl Model<'_> {
                 });
             }
         }
-        let one = dag.lit(Rational::ONE);
+        let one = dag.lit(Number::ONE);
         let d = denoms.as_ref().map(|d| d.d).unwrap_or(one);
         let mut all = vec![d, one];
         all.extend(&roots);
@@ -476,7 +476,7 @@ impl Model<'_> {
                 root = dag.mul(root, f);
             }
         }
-        let one = dag.lit(Rational::ONE);
+        let one = dag.lit(Number::ONE);
         let b = body(self.robot, &dag, &[denoms.d, one, root], &[], false);
         let guard = guard_tokens(&[(&b.outputs[0], &b.outputs[1])]);
         let (stmts, out) = (b.statements, &b.outputs[2]);
@@ -499,7 +499,7 @@ impl Model<'_> {
         let det = factored_node(&mut dag, &sq.det);
         let scale = factored_scale(&mut dag, &sq.det);
         let denoms = Denoms::new(&mut dag, task);
-        let one = dag.lit(Rational::ONE);
+        let one = dag.lit(Number::ONE);
         let d = denoms.as_ref().map(|d| d.d).unwrap_or(one);
         // |det(numerators)| and |D| (the representation's singularity) must not vanish.
         let guard_roots = [det, scale, d, one];
@@ -631,7 +631,7 @@ impl Model<'_> {
         };
         // The inverse column by column: the joint rates for each unit task velocity.
         let (stmts, guard, columns, iops) = build(&|dag: &mut Dag| {
-            (0..6).map(|m| std::array::from_fn(|i| if i == m { staged::constant(dag, Rational::ONE) } else { None })).collect()
+            (0..6).map(|m| std::array::from_fn(|i| if i == m { staged::constant(dag, Number::ONE) } else { None })).collect()
         });
         // columns is column-major (6 rates per unit vector): transpose to row-major.
         let row_major: Vec<TokenStream> = (0..6).flat_map(|r| (0..6).map(move |c| (r, c))).map(|(r, c)| columns[c * 6 + r].clone()).collect();
@@ -709,7 +709,7 @@ impl Model<'_> {
         }
         let root = match sum {
             Some(s) => dag.add_node(Node::Sqrt(s)),
-            None => dag.lit(Rational::ZERO),
+            None => dag.lit(Number::ZERO),
         };
         let b = body(self.robot, &dag, &[root], &[], false);
         let (stmts, out) = (b.statements, &b.outputs[0]);

@@ -15,13 +15,13 @@ use super::dag::{Dag, Signed};
 use crate::kinematics::{Derived, Frame};
 use crate::model::{JointKind, Robot};
 use crate::symbolic::poly::Poly;
-use crate::symbolic::rational::Rational;
+use crate::symbolic::number::Number;
 use crate::symbolic::trig::recombine;
 
 /// A staged scalar: `None` is exactly zero.
 pub(super) type S = Option<Signed>;
 
-pub(super) fn constant(dag: &mut Dag, c: Rational) -> S {
+pub(super) fn constant(dag: &mut Dag, c: Number) -> S {
     if c.is_zero() {
         return None;
     }
@@ -125,7 +125,7 @@ pub fn frames(dag: &mut Dag, robot: &Robot, derived: &Derived) -> (Vec<StagedFra
 pub(super) fn resolve(dag: &mut Dag, s: S) -> super::dag::Id {
     match s {
         Some(s) => dag.resolve(s),
-        None => dag.lit(Rational::ZERO),
+        None => dag.lit(Number::ZERO),
     }
 }
 

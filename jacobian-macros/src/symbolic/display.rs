@@ -1,7 +1,7 @@
 //! Printing polynomials the way the textbook writes them: `-l1*s1 - l2*s12`.
 
 use super::poly::{Angle, Atom, Monomial, Poly, TrigFn};
-use super::rational::Rational;
+use super::number::Number;
 
 /// What the atoms are called.
 #[derive(Clone, Debug, Default)]
@@ -78,7 +78,7 @@ impl Names {
     }
 
     /// One term with its coefficient, without the sign: `2*l1*s1`, `l2`, `0.5`.
-    fn term_magnitude(&self, m: &Monomial, c: Rational) -> String {
+    fn term_magnitude(&self, m: &Monomial, c: Number) -> String {
         let mag = c.abs();
         match (m.is_empty(), mag.is_one()) {
             (true, _) => mag.to_string(),
@@ -136,7 +136,7 @@ mod tests {
         let diff = Angle::base(0).combine_disjoint(&Angle::base(1), -1).unwrap();
         assert_eq!(n.trig(&diff, TrigFn::Cos), "cos(th1 - th2)");
         assert_eq!(n.atom(&Atom::sin(Angle::base(2))), "sin(alpha0)");
-        let half = Poly::constant(Rational::new(1, 2).unwrap());
+        let half = Poly::constant(Number::new(1, 2).unwrap());
         assert_eq!(n.poly(&(&half + &Poly::atom(Atom::Slide(2)))), "0.5 + d3");
         assert_eq!(n.poly(&Poly::zero()), "0");
     }

@@ -7,7 +7,7 @@
 //! and a2 * s5 * (elbow factor) * (shoulder factor) for the PUMA 560.
 
 use super::poly::{Atom, Poly};
-use super::rational::Rational;
+use super::number::Number;
 use super::trig::recombine;
 
 pub type Matrix = Vec<Vec<Poly>>;
@@ -16,13 +16,13 @@ pub type Matrix = Vec<Vec<Poly>>;
 /// and have no monomial content left; single atoms (l1, s2) are factors of their own.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Factored {
-    pub constant: Rational,
+    pub constant: Number,
     pub factors: Vec<(Poly, u32)>,
 }
 
 impl Factored {
     fn one() -> Factored {
-        Factored { constant: Rational::ONE, factors: Vec::new() }
+        Factored { constant: Number::ONE, factors: Vec::new() }
     }
 
     fn mul(mut self, other: Factored) -> Factored {
@@ -43,7 +43,7 @@ impl Factored {
     /// Splits a polynomial into constant * monomial atoms * the rest.
     pub fn of_poly(p: &Poly) -> Factored {
         if p.is_zero() {
-            return Factored { constant: Rational::ZERO, factors: Vec::new() };
+            return Factored { constant: Number::ZERO, factors: Vec::new() };
         }
         let (mut c, m) = p.content();
         let mut rest = recombine(&p.divide_monomial(c, &m));
@@ -51,14 +51,14 @@ impl Factored {
             // A table of decimals (0.4318): the gcd leaves integers such as 4318; shift them
             // back to the table's scale so that the factor reads 0.4318*c2 + ...
             let shift = decimal_shift(&rest);
-            rest = rest.scale(Rational::ONE / shift);
+            rest = rest.scale(Number::ONE / shift);
             c = c * shift;
         }
         let mut out = Factored { constant: c, factors: Vec::new() };
         for (atom, e) in m {
             out.push(Poly::atom(atom), e);
         }
-        if rest.as_constant() != Some(Rational::ONE) {
+        if rest.as_constant() != Some(Number::ONE) {
             // Recombination may expose a sign: keep the printed leading term positive.
             if rest.leading_is_negative() {
                 out.constant = -out.constant;
@@ -100,11 +100,11 @@ impl Factored {
 }
 
 /// The power of ten just above the largest coefficient magnitude (1 if all are below 1).
-fn decimal_shift(p: &Poly) -> Rational {
-    let max = p.terms().map(|(_, c)| c.abs()).max().unwrap_or(Rational::ONE);
-    let mut shift = Rational::ONE;
-    let ten = Rational::int(10);
-    while max >= shift && shift < Rational::int(1_000_000_000_000) {
+fn decimal_shift(p: &Poly) -> Number {
+    let max = p.terms().map(|(_, c)| c.abs()).max().unwrap_or(Number::ONE);
+    let mut shift = Number::ONE;
+    let ten = Number::int(10);
+    while max >= shift && shift < Number::int(1_000_000_000_000) {
         shift = shift * ten;
     }
     shift
@@ -179,7 +179,7 @@ pub fn det_factored(m: &Matrix) -> Factored {
     let other_rows: Vec<usize> = (0..n).filter(|r| !rows.contains(r)).collect();
     let other_cols: Vec<usize> = (0..n).filter(|c| !cols.contains(c)).collect();
     let parity = rows.iter().sum::<usize>() + cols.iter().sum::<usize>();
-    let sign = if parity % 2 == 0 { Rational::ONE } else { -Rational::ONE };
+    let sign = if parity % 2 == 0 { Number::ONE } else { -Number::ONE };
     let a = det_factored(&submatrix(m, &rows, &cols));
     let b = det_factored(&submatrix(m, &other_rows, &other_cols));
     let mut out = a.mul(b);
@@ -233,7 +233,7 @@ mod tests {
     #[test]
     fn det_of_2r_tool_jacobian_is_l1_l2_s2_factored() {
         let f = det_factored(&two_link_tool());
-        assert_eq!(f.constant, Rational::ONE);
+        assert_eq!(f.constant, Number::ONE);
         let factors: Vec<Poly> = f.factors.iter().map(|(p, _)| p.clone()).collect();
         assert_eq!(factors, vec![l(0), l(1), s(1)]);
         assert_eq!(f.expand(), &(&l(0) * &l(1)) * &s(1));

@@ -1,6 +1,7 @@
 //! The symbolic engine: exact polynomials over link parameters and sin/cos of joint angles.
 //!
-//! - `rational`: exact coefficients (0.4318 is 4318/10000, not a float);
+//! - `number`, `rational`: coefficients, exact (0.4318 is 4318/10000) or the f64 the user
+//!   wrote when exactness does not fit (17 digits, 1e-300, sin 13deg);
 //! - `poly`: polynomials in normal form (s^2 -> 1 - c^2), derivatives, evaluation;
 //! - `trig`: recombination into angle sums (c12, c123) for presentation;
 //! - `matrix`: determinants (factored along the zero pattern) and adjugates;
@@ -9,6 +10,7 @@
 pub mod display;
 pub mod matrix;
 pub mod poly;
+pub mod number;
 pub mod rational;
 pub mod trig;
 

@@ -9,7 +9,7 @@
 //! sums (c12) back into single-joint products. Presentation (recombining into c12, factoring)
 //! is a separate pass in `trig.rs`.
 
-use super::rational::Rational;
+use super::number::Number;
 use std::cmp::Ordering;
 use std::collections::BTreeMap;
 use std::ops::{Add, Mul, Neg, Sub};
@@ -141,7 +141,7 @@ pub type Monomial = Vec<(Atom, u32)>;
 /// A polynomial: monomial -> non-zero coefficient.
 #[derive(Clone, PartialEq, Eq, Hash, Debug, Default, PartialOrd, Ord)]
 pub struct Poly {
-    terms: BTreeMap<Monomial, Rational>,
+    terms: BTreeMap<Monomial, Number>,
 }
 
 fn mul_monomials(a: &Monomial, b: &Monomial) -> Monomial {
@@ -174,21 +174,21 @@ impl Poly {
         Poly::default()
     }
 
-    pub fn constant(c: Rational) -> Poly {
+    pub fn constant(c: Number) -> Poly {
         let mut p = Poly::zero();
         p.add_term(Vec::new(), c);
         p
     }
 
     pub fn int(n: i128) -> Poly {
-        Poly::constant(Rational::int(n))
+        Poly::constant(Number::int(n))
     }
 
     pub fn atom(a: Atom) -> Poly {
-        Poly::monomial(vec![(a, 1)], Rational::ONE)
+        Poly::monomial(vec![(a, 1)], Number::ONE)
     }
 
-    pub fn monomial(m: Monomial, c: Rational) -> Poly {
+    pub fn monomial(m: Monomial, c: Number) -> Poly {
         let mut p = Poly::zero();
         p.add_term(m, c);
         p
@@ -199,9 +199,9 @@ impl Poly {
     }
 
     /// The value when the polynomial is a constant.
-    pub fn as_constant(&self) -> Option<Rational> {
+    pub fn as_constant(&self) -> Option<Number> {
         match self.terms.len() {
-            0 => Some(Rational::ZERO),
+            0 => Some(Number::ZERO),
             1 => self.terms.get(&Vec::new()).copied(),
             _ => None,
         }
@@ -211,16 +211,16 @@ impl Poly {
         self.terms.len()
     }
 
-    pub fn terms(&self) -> impl Iterator<Item = (&Monomial, Rational)> + '_ {
+    pub fn terms(&self) -> impl Iterator<Item = (&Monomial, Number)> + '_ {
         self.terms.iter().map(|(m, &c)| (m, c))
     }
 
-    pub fn coefficient(&self, m: &Monomial) -> Rational {
-        self.terms.get(m).copied().unwrap_or(Rational::ZERO)
+    pub fn coefficient(&self, m: &Monomial) -> Number {
+        self.terms.get(m).copied().unwrap_or(Number::ZERO)
     }
 
     /// Adds `c * m`, keeping the map free of zero coefficients. Does not reduce `m`.
-    pub fn add_term(&mut self, m: Monomial, c: Rational) {
+    pub fn add_term(&mut self, m: Monomial, c: Number) {
         if c.is_zero() {
             return;
         }
@@ -241,7 +241,7 @@ impl Poly {
     }
 
     /// Adds `c * m` after rewriting every `sin(A)^2` in `m` as `1 - cos(A)^2`.
-    fn add_reduced(&mut self, m: Monomial, c: Rational) {
+    fn add_reduced(&mut self, m: Monomial, c: Number) {
         if !charge(1) {
             return;
         }
@@ -263,7 +263,7 @@ impl Poly {
         self.add_reduced(mul_monomials(&rest, &cos2), -c);
     }
 
-    pub fn scale(&self, c: Rational) -> Poly {
+    pub fn scale(&self, c: Number) -> Poly {
         let mut out = Poly::zero();
         for (m, k) in self.terms() {
             out.add_term(m.clone(), k * c);
@@ -328,9 +328,9 @@ impl Poly {
         for (m, c) in self.terms() {
             for (at, &(a, e)) in m.iter().enumerate() {
                 let (factor, replacement) = match a {
-                    Atom::Slide(j) if !revolute && j as usize == joint => (Rational::ONE, None),
+                    Atom::Slide(j) if !revolute && j as usize == joint => (Number::ONE, None),
                     Atom::Trig(angle, f) if revolute && angle.coefficient(joint) != 0 => {
-                        let k = Rational::int(i128::from(angle.coefficient(joint) * dphi_dq));
+                        let k = Number::int(i128::from(angle.coefficient(joint) * dphi_dq));
                         match f {
                             TrigFn::Sin => (k, Some(Atom::cos(angle))),
                             TrigFn::Cos => (-k, Some(Atom::sin(angle))),
@@ -343,7 +343,7 @@ impl Poly {
                 if rest[at].1 == 0 {
                     rest.remove(at);
                 }
-                let mut rest = Poly::monomial(rest, c * factor * Rational::int(i128::from(e)));
+                let mut rest = Poly::monomial(rest, c * factor * Number::int(i128::from(e)));
                 if let Some(r) = replacement {
                     rest = &rest * &Poly::atom(r);
                 }
@@ -362,10 +362,10 @@ impl Poly {
 
     /// The monomial that divides every term (lowest exponent of each atom) and the rational
     /// gcd of the coefficients, with the sign of the first term: `P = content * rest`.
-    pub fn content(&self) -> (Rational, Monomial) {
+    pub fn content(&self) -> (Number, Monomial) {
         let mut iter = self.terms();
         let Some((first_m, first_c)) = iter.next() else {
-            return (Rational::ONE, Vec::new());
+            return (Number::ONE, Vec::new());
         };
         let mut common: Monomial = first_m.clone();
         let mut g = first_c.abs();
@@ -379,12 +379,12 @@ impl Poly {
                 None => false,
             });
         }
-        let sign = if self.leading_is_negative() { -Rational::ONE } else { Rational::ONE };
+        let sign = if self.leading_is_negative() { -Number::ONE } else { Number::ONE };
         (g * sign, common)
     }
 
     /// Divides every term by `c * m`; `m` must divide every term (see [`Poly::content`]).
-    pub fn divide_monomial(&self, c: Rational, m: &Monomial) -> Poly {
+    pub fn divide_monomial(&self, c: Number, m: &Monomial) -> Poly {
         let mut out = Poly::zero();
         for (tm, tc) in self.terms() {
             let mut rest = tm.clone();
@@ -452,7 +452,7 @@ impl Sub for &Poly {
 impl Neg for &Poly {
     type Output = Poly;
     fn neg(self) -> Poly {
-        self.scale(-Rational::ONE)
+        self.scale(-Number::ONE)
     }
 }
 
@@ -558,12 +558,12 @@ mod tests {
     #[test]
     fn content_pulls_out_common_factors_with_the_sign() {
         // -2 l1 s2 - 4 l1 l2 s2 c3 = -2 l1 s2 (1 + 2 l2 c3)
-        let e = &(&p(0) * &s(1)).scale(Rational::int(-2))
-            - &(&(&p(0) * &p(1)) * &(&s(1) * &c(2))).scale(Rational::int(4));
+        let e = &(&p(0) * &s(1)).scale(Number::int(-2))
+            - &(&(&p(0) * &p(1)) * &(&s(1) * &c(2))).scale(Number::int(4));
         let (k, m) = e.content();
-        assert_eq!(k, Rational::int(-2));
+        assert_eq!(k, Number::int(-2));
         assert_eq!(m, vec![(Atom::Param(0), 1), (Atom::sin(Angle::base(1)), 1)]);
         let rest = e.divide_monomial(k, &m);
-        assert_eq!(rest, &Poly::int(1) + &(&p(1) * &c(2)).scale(Rational::int(2)));
+        assert_eq!(rest, &Poly::int(1) + &(&p(1) * &c(2)).scale(Number::int(2)));
     }
 }

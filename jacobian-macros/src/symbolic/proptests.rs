@@ -9,7 +9,7 @@
 //! - `Poly::diff` equals a central finite difference of `Poly::eval`.
 
 use super::poly::{Angle, Atom, Poly, TrigFn};
-use super::rational::Rational;
+use super::number::Number;
 use super::trig::recombine;
 use proptest::prelude::*;
 
@@ -81,10 +81,10 @@ fn atom(sums: bool) -> impl Strategy<Value = Atom> {
     ]
 }
 
-fn coefficient() -> impl Strategy<Value = Rational> {
+fn coefficient() -> impl Strategy<Value = Number> {
     (-12i128..=12, prop::sample::select(vec![1i128, 2, 3, 10, 100]))
         .prop_filter("non-zero", |(n, _)| *n != 0)
-        .prop_map(|(n, d)| Rational::new(n, d).unwrap_or(Rational::ONE))
+        .prop_map(|(n, d)| Number::new(n, d).unwrap_or(Number::ONE))
 }
 
 /// A random polynomial, built with the ring operations (so in normal form when `sums` is

@@ -1,27 +1,11 @@
-//! Exact rational numbers for the coefficients of the algebra.
+//! Exact rationals in `i128`, the exact half of [`super::number::Number`].
 //!
 //! DH tables hold short decimals (0.4318) and multiples of 90 degrees; products of a few of
-//! them fit in `i128` with room to spare. Arithmetic is checked: instead of panicking on
-//! overflow, an operation that overflows records it in a thread-local flag and yields zero,
-//! and the expansion reports a compile error when the flag is set (see [`take_overflow`]).
+//! them fit in `i128` with room to spare. Every operation is checked and returns `None` on
+//! overflow, never a wrong value or a panic; `Number` then carries on in f64.
 
-use std::cell::Cell;
 use std::cmp::Ordering;
 use std::fmt;
-
-thread_local! {
-    static OVERFLOWED: Cell<bool> = const { Cell::new(false) };
-}
-
-/// Whether exact arithmetic overflowed since the last call; resets the flag.
-pub fn take_overflow() -> bool {
-    OVERFLOWED.with(|f| f.replace(false))
-}
-
-fn overflow() -> Rational {
-    OVERFLOWED.with(|f| f.set(true));
-    Rational::ZERO
-}
 
 /// `num / den` in lowest terms, `den > 0`.
 #[derive(Clone, Copy, PartialEq, Eq, Hash, Debug)]
@@ -62,13 +46,6 @@ impl Rational {
             d = d.checked_neg()?;
         }
         Some(Rational { num: n, den: d })
-    }
-
-    fn make(num: Option<i128>, den: Option<i128>) -> Rational {
-        match (num, den) {
-            (Some(n), Some(d)) => Rational::new(n, d).unwrap_or_else(overflow),
-            _ => overflow(),
-        }
     }
 
     /// Parses a decimal literal such as `0.4318`, `15`, `1e-3` or `2.5E2` exactly.
@@ -118,8 +95,9 @@ impl Rational {
         self.num < 0
     }
     pub fn abs(self) -> Rational {
+        // `new` never makes i128::MIN, so the negation cannot overflow.
         if self.num < 0 {
-            -self
+            self.checked_neg().unwrap_or(self)
         } else {
             self
         }
@@ -141,11 +119,10 @@ impl Rational {
     }
 
     /// The greatest rational dividing both (gcd of numerators over lcm of denominators).
-    pub fn gcd(self, other: Rational) -> Rational {
+    pub fn gcd(self, other: Rational) -> Option<Rational> {
         let num = gcd(self.num, other.num);
         let g = gcd(self.den, other.den);
-        let den = (self.den / g).checked_mul(other.den);
-        Rational::make(Some(num), den)
+        Rational::new(num, (self.den / g).checked_mul(other.den)?)
     }
 
     /// The exact decimal expansion when the denominator is a product of 2s and 5s.
@@ -182,58 +159,28 @@ impl Default for Rational {
     }
 }
 
-impl std::ops::Add for Rational {
-    type Output = Rational;
-    fn add(self, o: Rational) -> Rational {
+impl Rational {
+    pub fn checked_add(self, o: Rational) -> Option<Rational> {
         if self.den == o.den {
-            return Rational::make(self.num.checked_add(o.num), Some(self.den));
+            return Rational::new(self.num.checked_add(o.num)?, self.den);
         }
         let g = gcd(self.den, o.den);
         let (a, b) = (self.den / g, o.den / g);
-        let num = match (self.num.checked_mul(b), o.num.checked_mul(a)) {
-            (Some(x), Some(y)) => x.checked_add(y),
-            _ => None,
-        };
-        Rational::make(num, self.den.checked_mul(b))
+        let num = self.num.checked_mul(b)?.checked_add(o.num.checked_mul(a)?)?;
+        Rational::new(num, self.den.checked_mul(b)?)
     }
-}
 
-impl std::ops::Sub for Rational {
-    type Output = Rational;
-    fn sub(self, o: Rational) -> Rational {
-        self + (-o)
+    pub fn checked_neg(self) -> Option<Rational> {
+        Some(Rational { num: self.num.checked_neg()?, den: self.den })
     }
-}
 
-impl std::ops::Neg for Rational {
-    type Output = Rational;
-    fn neg(self) -> Rational {
-        match self.num.checked_neg() {
-            Some(num) => Rational { num, den: self.den },
-            None => overflow(),
-        }
-    }
-}
-
-impl std::ops::Mul for Rational {
-    type Output = Rational;
-    fn mul(self, o: Rational) -> Rational {
+    pub fn checked_mul(self, o: Rational) -> Option<Rational> {
         // Cross-cancel first so that products of short decimals stay small.
         let g1 = gcd(self.num, o.den).max(1);
         let g2 = gcd(o.num, self.den).max(1);
-        let num = (self.num / g1).checked_mul(o.num / g2);
-        let den = (self.den / g2).checked_mul(o.den / g1);
-        Rational::make(num, den)
-    }
-}
-
-impl std::ops::Div for Rational {
-    type Output = Rational;
-    fn div(self, o: Rational) -> Rational {
-        match o.recip() {
-            Some(r) => self * r,
-            None => overflow(),
-        }
+        let num = (self.num / g1).checked_mul(o.num / g2)?;
+        let den = (self.den / g2).checked_mul(o.den / g1)?;
+        Rational::new(num, den)
     }
 }
 
@@ -245,8 +192,12 @@ impl PartialOrd for Rational {
 
 impl Ord for Rational {
     fn cmp(&self, other: &Self) -> Ordering {
-        // Compare by sign first, then by f64, then exactly when f64 cannot tell.
-        (*self - *other).num.cmp(&0)
+        // Exactly by cross-multiplication (denominators are positive); by f64 when that
+        // overflows, which only happens far beyond the magnitudes `Number` keeps exact.
+        match (self.num.checked_mul(other.den), other.num.checked_mul(self.den)) {
+            (Some(a), Some(b)) => a.cmp(&b),
+            _ => self.to_f64().total_cmp(&other.to_f64()),
+        }
     }
 }
 
@@ -281,9 +232,9 @@ mod tests {
     #[test]
     fn decimal_terms_cancel_exactly() {
         // 0.1 + 0.2 - 0.3 is 5.5e-17 in f64 and exactly zero here.
-        let x = Rational::parse_decimal("0.1").unwrap() + Rational::parse_decimal("0.2").unwrap()
-            - Rational::parse_decimal("0.3").unwrap();
-        assert!(x.is_zero());
+        let d = |s| Rational::parse_decimal(s).unwrap();
+        let x = d("0.1").checked_add(d("0.2")).and_then(|x| x.checked_add(d("0.3").checked_neg()?));
+        assert_eq!(x, Some(Rational::ZERO));
     }
 
     #[test]
@@ -295,19 +246,12 @@ mod tests {
     }
 
     #[test]
-    fn overflow_is_reported_not_panicked() {
+    fn overflow_is_none_not_a_panic() {
         let big = Rational::int(i128::MAX / 2);
-        let _ = big * big;
-        assert!(take_overflow());
-        assert!(!take_overflow());
-    }
-
-    #[test]
-    fn i128_min_is_overflow_not_a_panic() {
-        let _ = take_overflow();
-        let x = Rational::int(-(1 << 64)) * Rational::int(1 << 63);
-        assert!(x.is_zero());
-        assert!(take_overflow());
+        assert_eq!(big.checked_mul(big), None);
+        assert_eq!(big.checked_add(big).and_then(|x| x.checked_add(big)), None);
+        // i128::MIN has no absolute value: a product reaching it is overflow, not a gcd panic.
+        assert_eq!(Rational::int(-(1 << 64)).checked_mul(Rational::int(1 << 63)), None);
         assert_eq!(Rational::new(i128::MIN, 1), None);
     }
 
@@ -315,6 +259,6 @@ mod tests {
     fn ordering_and_gcd() {
         assert!(r(1, 3) < r(1, 2));
         assert!(r(-1, 2) < Rational::ZERO);
-        assert_eq!(r(2, 3).gcd(r(4, 9)), r(2, 9));
+        assert_eq!(r(2, 3).gcd(r(4, 9)), Some(r(2, 9)));
     }
 }

@@ -14,7 +14,7 @@
 //! so the result always has the same normal form as the input (tested below).
 
 use super::poly::{Angle, Atom, Monomial, Poly, TrigFn};
-use super::rational::Rational;
+use super::number::Number;
 
 #[derive(Clone, Copy, PartialEq)]
 enum Mode {
@@ -137,7 +137,7 @@ fn recombine_once(p: &Poly, mode: Mode) -> Option<Poly> {
 
 /// sin(-A) = -sin(A), cos(-A) = cos(A): angles are kept with a positive first coefficient,
 /// so that differences print as sin(th1 - th2), never sin(-th1 + th2).
-fn leading_positive(angle: Angle, f: TrigFn, coef: Rational) -> (Angle, Rational) {
+fn leading_positive(angle: Angle, f: TrigFn, coef: Number) -> (Angle, Number) {
     let negative = angle.terms().next().map(|(_, k)| k < 0).unwrap_or(false);
     if !negative {
         return (angle, coef);
@@ -153,10 +153,10 @@ fn rule(
     fx: TrigFn,
     ay: Angle,
     fy: TrigFn,
-    k: Rational,
-    kp: Rational,
+    k: Number,
+    kp: Number,
     mode: Mode,
-) -> Option<(Angle, TrigFn, Rational)> {
+) -> Option<(Angle, TrigFn, Number)> {
     if kp.is_zero() {
         return None;
     }

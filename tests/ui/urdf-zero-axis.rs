@@ -2,7 +2,7 @@
 // URDF path is relative to.
 jacobian::robot! {
     pub struct Arm;
-    urdf: "../../../../tests/ui/urdf/oblique-axis.urdf", base: "base", tip: "tip";
+    urdf: "../../../../tests/ui/urdf/zero-axis.urdf", base: "base", tip: "tip";
 }
 
 fn main() {}

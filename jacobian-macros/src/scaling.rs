@@ -1,0 +1,70 @@
+//! How the derivation's cost grows with the chain (issue #9): tables of planar and spatial
+//! chains of 2..=16 joints, with quarter-turn twists and with odd ones, and a 6-row task.
+//!
+//! `expansion_cost_per_dof` expands each of them once and asserts that it succeeds (no
+//! budget error, no panic). It prints each one's CPU time only when `JACOBIAN_SCALING=1`
+//! (`scripts/expansion-time.sh --scaling` runs it so); tests never assert on time.
+
+use std::fmt::Write;
+
+/// The shape of a generated chain.
+#[derive(Clone, Copy, Debug)]
+pub enum Shape {
+    /// Every axis parallel (alpha = 0): a planar arm.
+    Planar,
+    /// Twists alternating 0 and +-90 degrees, as industrial arms have.
+    Quarter,
+    /// Twists of 13..63 degrees and odd lengths, as a calibrated arm has.
+    Odd,
+}
+
+/// A modified-DH table of `n` revolute joints of the given shape, with `task` as its task.
+pub fn table(shape: Shape, n: usize, task: &str) -> String {
+    let mut rows = String::new();
+    for i in 0..n {
+        let alpha = match (shape, i) {
+            (_, 0) | (Shape::Planar, _) => "0".to_string(),
+            (Shape::Quarter, _) => ["90deg", "0", "-90deg"][i % 3].to_string(),
+            (Shape::Odd, _) => format!("{}deg", 13 + (i * 17) % 51),
+        };
+        let a = match shape {
+            Shape::Odd => format!("0.{}", 1000 + i * 37),
+            _ if i == 0 => "0".to_string(),
+            _ => format!("0.{}", 3 + i),
+        };
+        let d = if matches!(shape, Shape::Planar) { "0".to_string() } else { format!("0.0{}", 5 + i % 4) };
+        let _ = write!(rows, "({alpha}, {a}, {d}, q{}), ", i + 1);
+    }
+    format!("pub struct R; convention: modified; links: [(alpha, a, d, theta), {rows}]; {task}")
+}
+
+/// CPU seconds of one expansion of `source`, and whether it succeeded.
+fn time(source: &str) -> (f64, Result<(), String>) {
+    let start = std::time::Instant::now();
+    let result = crate::expand(source.parse().unwrap_or_default()).map(|_| ()).map_err(|e| e.to_string());
+    (start.elapsed().as_secs_f64(), result)
+}
+
+#[test]
+fn expansion_cost_per_dof() {
+    let print = std::env::var("JACOBIAN_SCALING").is_ok_and(|v| v == "1");
+    let all: &[usize] = if print { &[2, 4, 6, 7, 8, 10, 12, 14, 16] } else { &[2, 6, 10, 16] };
+    // `JACOBIAN_SCALING_ONLY=10` measures only chains of 10 joints.
+    let only: Option<usize> = std::env::var("JACOBIAN_SCALING_ONLY").ok().and_then(|v| v.parse().ok());
+    let sizes: Vec<usize> = all.iter().copied().filter(|&n| only.is_none_or(|m| m == n)).collect();
+    let mut report = String::from("| chain | task | ".to_string() + &sizes.iter().map(|n| format!("{n} |")).collect::<Vec<_>>().join(" ") + "\n");
+    for shape in [Shape::Planar, Shape::Quarter, Shape::Odd] {
+        for (task, label) in [("", "none"), ("task: [vx, vy, vz, wx, wy, wz] in base;", "6 rows")] {
+            let _ = write!(report, "| {shape:?} | {label} |");
+            for &n in &sizes {
+                let (seconds, result) = time(&table(shape, n, task));
+                assert!(result.is_ok(), "{shape:?} {n} joints, task {label}: {result:?}");
+                let _ = write!(report, " {seconds:.3} |");
+            }
+            report.push('\n');
+        }
+    }
+    if print {
+        println!("{report}");
+    }
+}

@@ -1,4 +1,0 @@
-<robot name="oblique">
-  <link name="base"/><link name="tip"/>
-  <joint name="j1" type="revolute"><parent link="base"/><child link="tip"/><axis xyz="0 0.6 0.8"/></joint>
-</robot>

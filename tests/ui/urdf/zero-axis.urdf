@@ -1,0 +1,4 @@
+<robot name="zero_axis">
+  <link name="base"/><link name="tip"/>
+  <joint name="j1" type="revolute"><parent link="base"/><child link="tip"/><axis xyz="0 0 0"/></joint>
+</robot>
