@@ -137,6 +137,7 @@ fn every_axis_direction_and_fixed_joints_match_the_urdf_specification() {
         assert!(pose_diff(&robot.forward(&q), &axes_forward(&q)) < 1e-12, "pose at {q:?}");
         assert!((robot.jacobian(&q) - Reference.jacobian(&q)).amax() < 1e-8);
     }
-    // 0.3, 0.2, -0.4 and 0.1 rad are not quarter turns: constant angle symbols.
-    assert!(Axes::SYMBOLIC.angles.iter().filter(|a| a.contains("k")).count() >= 4);
+    // 0.3, 0.2, -0.4 and 0.1 rad are not quarter turns: their sines and cosines are numbers
+    // of the closed forms, not symbols, so the only angles are the five revolute joints'.
+    assert_eq!(Axes::SYMBOLIC.angles.len(), 5, "{:?}", Axes::SYMBOLIC.angles);
 }

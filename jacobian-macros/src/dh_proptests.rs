@@ -301,9 +301,13 @@ impl TableSpec {
 /// emitted code's prologue computes from `q` and the parameters.
 fn atom_value(robot: &Robot, t: &TableSpec, a: Atom) -> f64 {
     let offset = |o: &Offset| o.radians.to_f64() + o.pi.to_f64() * PI + o.params.iter().map(|&(i, k)| k.to_f64() * t.params[i]).sum::<f64>();
-    let base = |b: usize| match robot.angles.get(b).map(|a| &a.source) {
+    let named = |a: usize| match robot.angles.get(a).map(|a| &a.source) {
         Some(AngleSource::Joint { joint, sign, offset: o }) => f64::from(*sign) * t.q[*joint] + offset(o),
         Some(AngleSource::Constant(o)) => offset(o),
+        None => f64::NAN,
+    };
+    let base = |b: usize| match robot.bases.get(b) {
+        Some(sum) => sum.terms.iter().map(|&(a, k)| f64::from(k) * named(a)).sum(),
         None => f64::NAN,
     };
     match a {
@@ -340,7 +344,7 @@ fn eval_frame(f: &Frame, robot: &Robot, t: &TableSpec) -> Matrix4<f64> {
 fn robot_of(t: &TableSpec) -> Result<Robot, String> {
     let tokens: proc_macro2::TokenStream = t.source().parse().map_err(|e| format!("{e:?}"))?;
     let input: crate::ast::RobotInput = syn::parse2(tokens).map_err(|e| e.to_string())?;
-    crate::check::check(&input).map_err(|e| e.into_iter().map(|e| e.to_string()).collect::<Vec<_>>().join("; "))
+    crate::check::check(&input).map(crate::lower::lower).map_err(|e| e.into_iter().map(|e| e.to_string()).collect::<Vec<_>>().join("; "))
 }
 
 fn assert_close(what: &str, symbolic: &DMatrix<f64>, reference: &DMatrix<f64>, tol: f64) -> Result<(), TestCaseError> {
@@ -416,7 +420,7 @@ fn negated_slide_flips_the_six_row_determinant() {
         (q1, d1, 0, -90deg), (q2, d2, 0, 90deg), (0, -q3, 0, 0), (q4, 0, 0, -90deg), (q5, 0, 0, 90deg), (q6, d6, 0, 0)]; \
         task: [vx, vy, vz, wx, wy, wz] in base;";
     let input: crate::ast::RobotInput = syn::parse2(source.parse().unwrap_or_default()).expect("parses");
-    let robot = crate::check::check(&input).map_err(|e| e.to_string()).expect("checks");
+    let robot = crate::lower::lower(crate::check::check(&input).map_err(|e| e.to_string()).expect("checks"));
     let derived = Derived::new(&robot);
     let analysis = TaskAnalysis::new(&robot, &derived).expect("a task");
     let t = TableSpec { standard: true, order: vec![0, 1, 2, 3], rows: Vec::new(), tool: None, base: None, task: None, params: [0.4, 0.2, 0.1], q: vec![0.3, -0.7, 0.5, 1.1, 0.4, -0.2] };

@@ -297,8 +297,10 @@ fn base_jacobian(robot: &Robot, frames: &[Frame], base: &Frame, pose: &Frame) ->
     for i in 0..n {
         let revolute = robot.joints[i].kind == JointKind::Revolute;
         let sign = robot.joint_sign(i);
+        let rates = if revolute { robot.angle_rates(i) } else { Vec::new() };
+        let variable = (!revolute).then_some(crate::symbolic::poly::Atom::Slide(i as u16));
         for r in 0..3 {
-            m[r][i] = pose.p[r].diff(robot.joint_angle(i).unwrap_or(i), revolute, sign);
+            m[r][i] = pose.p[r].derivative(variable, &rates);
         }
         if revolute {
             let z = base.compose(&frames[Derived::axis_frame(robot, i)]).z_axis();

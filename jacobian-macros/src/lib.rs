@@ -11,6 +11,7 @@ mod check;
 mod codegen;
 mod euler;
 mod kinematics;
+mod lower;
 mod model;
 mod parse;
 mod symbol;
@@ -87,7 +88,7 @@ const ALGEBRA_BUDGET: u64 = 250_000_000;
 /// panic.
 pub(crate) fn expand(input: TokenStream) -> syn::Result<TokenStream> {
     let parsed: ast::RobotInput = syn::parse2(input)?;
-    let robot = check::check(&parsed)?;
+    let robot = lower::lower(check::check(&parsed)?);
     symbolic::poly::set_budget(Some(ALGEBRA_BUDGET));
     let tokens = codegen::generate(&robot);
     if symbolic::poly::set_budget(None) {

@@ -1,7 +1,7 @@
 //! The checked robot: what `check.rs` produces and what the kinematics and code generation
 //! consume. Nothing here can be malformed: every joint has a variable, every cell a value.
 
-use crate::symbolic::poly::{Angle, Atom, Poly, TrigFn};
+use crate::symbolic::poly::{trig_of_sum, Angle, Atom, Poly, TrigFn};
 use crate::symbolic::number::Number;
 use syn::{Attribute, Ident, Visibility};
 
@@ -71,19 +71,33 @@ pub enum AngleSource {
     Constant(Offset),
 }
 
+/// An angle the robot names: a revolute joint's `theta` cell, or a constant angle that
+/// involves a parameter.
 pub struct BaseAngle {
     /// The short label the display uses ("2" prints as s2).
     pub label: String,
     pub source: AngleSource,
 }
 
-/// sin/cos of `base + quarter_turns * 90deg + fixed`: the quarter turns exact, `fixed` a
+/// An angle of the algebra: a sum of named angles. Where consecutive joint axes are
+/// parallel, the algebra's angle of the later joint is the sum theta_2 + theta_3 (the PUMA's
+/// shoulder and elbow), so that such chains stay as short as the textbook writes them
+/// (c23, c123) instead of expanding into products of single-joint sines and cosines (see
+/// `lower.rs`); elsewhere it is one named angle.
+#[derive(Clone, Debug, PartialEq)]
+pub struct AlgebraAngle {
+    /// (index into `Robot::angles`, coefficient).
+    pub terms: Vec<(usize, i8)>,
+}
+
+/// sin/cos of `angle + quarter_turns * 90deg + fixed`: the quarter turns exact, `fixed` a
 /// constant angle that is neither a quarter turn nor part of a base angle (a twist of 13
 /// degrees, a URDF's `1.5708`), whose sine and cosine are numbers of the algebra rather than
 /// symbols, so that such angles do not multiply the terms of every expression.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct TrigCell {
-    pub base: Option<usize>,
+    /// A combination of the algebra's angles (`Robot::bases`); zero for a constant cell.
+    pub angle: Angle,
     pub quarter_turns: u8,
     /// (sin, cos) of the constant part.
     pub fixed: Option<(Number, Number)>,
@@ -92,12 +106,12 @@ pub struct TrigCell {
 impl TrigCell {
     /// An exact multiple of 90 degrees.
     pub fn quarter(turns: u8) -> TrigCell {
-        TrigCell { base: None, quarter_turns: turns % 4, fixed: None }
+        TrigCell { angle: Angle::zero(), quarter_turns: turns % 4, fixed: None }
     }
 
     /// A base angle plus exact quarter turns.
     pub fn of_base(base: usize, quarter_turns: u8) -> TrigCell {
-        TrigCell { base: Some(base), quarter_turns: quarter_turns % 4, fixed: None }
+        TrigCell { angle: Angle::base(base), quarter_turns: quarter_turns % 4, fixed: None }
     }
 
     /// A constant angle: exact quarter turns when `pi_multiple` is a multiple of 1/2 and
@@ -118,12 +132,10 @@ impl TrigCell {
 
     /// (sin, cos) as polynomials: sin(x + 90deg) = cos x, and so on.
     pub fn sin_cos(&self) -> (Poly, Poly) {
-        let (s, c) = match self.base {
-            Some(b) => (
-                Poly::atom(Atom::Trig(Angle::base(b), TrigFn::Sin)),
-                Poly::atom(Atom::Trig(Angle::base(b), TrigFn::Cos)),
-            ),
-            None => (Poly::zero(), Poly::int(1)),
+        let (s, c) = match self.angle.as_base() {
+            _ if self.angle.is_zero() => (Poly::zero(), Poly::int(1)),
+            Some(b) => (Poly::atom(Atom::sin(Angle::base(b))), Poly::atom(Atom::cos(Angle::base(b)))),
+            None => (trig_of_sum(&self.angle, TrigFn::Sin), trig_of_sum(&self.angle, TrigFn::Cos)),
         };
         let (s, c) = match self.quarter_turns % 4 {
             0 => (s, c),
@@ -180,7 +192,11 @@ pub struct Robot {
     pub convention: Convention,
     pub params: Vec<Ident>,
     pub joints: Vec<Joint>,
+    /// The angles the robot names, one per revolute joint plus constant angles with
+    /// parameters; the display's labels.
     pub angles: Vec<BaseAngle>,
+    /// The algebra's angles, each a sum of named angles; `TrigCell`s and atoms index these.
+    pub bases: Vec<AlgebraAngle>,
     pub links: Vec<Link>,
     pub tool: Option<Link>,
     pub base: Option<Link>,
@@ -206,15 +222,33 @@ impl Robot {
         crate::symbolic::number::Number::int(i128::from(self.joint_sign(joint)))
     }
 
-    /// The base angle of a revolute joint.
+    /// The named angle of a revolute joint.
     pub fn joint_angle(&self, joint: usize) -> Option<usize> {
         self.angles.iter().position(|a| matches!(a.source, AngleSource::Joint { joint: j, .. } if j == joint))
+    }
+
+    /// d(base angle)/dq_joint for every base angle of the algebra: the joint's sign where the
+    /// base's sum holds the joint's angle, else 0.
+    pub fn angle_rates(&self, joint: usize) -> Vec<i8> {
+        let named = self.joint_angle(joint);
+        let sign = self.joint_sign(joint);
+        self.bases
+            .iter()
+            .map(|b| b.terms.iter().filter(|(a, _)| Some(*a) == named).map(|(_, k)| k * sign).sum())
+            .collect()
+    }
+
+    /// The algebra's angles as identity sums of the named ones (before `lower` merges
+    /// parallel axes).
+    pub fn identity_bases(angles: &[BaseAngle]) -> Vec<AlgebraAngle> {
+        (0..angles.len()).map(|i| AlgebraAngle { terms: vec![(i, 1)] }).collect()
     }
 
     pub fn names(&self) -> crate::symbolic::display::Names {
         crate::symbolic::display::Names {
             params: self.params.iter().map(|p| p.to_string()).collect(),
             angles: self.angles.iter().map(|a| a.label.clone()).collect(),
+            bases: self.bases.iter().map(|b| b.terms.clone()).collect(),
             joints: self.joints.iter().map(|j| j.name.to_string()).collect(),
         }
     }

@@ -188,8 +188,9 @@ fn square_task(robot: &Robot, derived: &Derived, jacobian: &Matrix, geometric: b
     let names = robot.names();
     let rational = euler.filter(|_| denoms.iter().any(|d| *d != Denom::One));
     let is_d = |f: &Poly| rational.map(|set| f.to_normal() == set.d).unwrap_or(false);
-    let mut singular: Vec<SingularFactor> =
-        det.configuration_factors().filter(|f| !is_d(f)).map(|f| singular_factor(robot, &names, f)).collect();
+    let mut factors: Vec<&Poly> = det.configuration_factors().filter(|f| !is_d(f)).collect();
+    factors.sort_by_cached_key(|f| names.factor_order(f));
+    let mut singular: Vec<SingularFactor> = factors.into_iter().map(|f| singular_factor(robot, &names, f)).collect();
     if let Some(set) = rational {
         let d = recombine(&set.d);
         let text = set.d_text.to_string();
@@ -204,9 +205,9 @@ fn singular_factor(robot: &Robot, names: &Names, f: &Poly) -> SingularFactor {
     let atoms: Vec<Atom> = f.atoms().into_iter().collect();
     let single = f.len() == 1 && atoms.len() == 1;
     let condition = match (single, atoms.first()) {
-        (true, Some(Atom::Trig(angle, func))) if angle.as_base().is_some() => {
-            let base = angle.as_base().unwrap_or(0);
-            let what = angle_meaning(robot, base);
+        (true, Some(Atom::Trig(angle, func))) if names.named(angle).as_base().is_some() => {
+            let named = names.named(angle).as_base().unwrap_or(0);
+            let what = angle_meaning(robot, named);
             match func {
                 TrigFn::Sin => format!("{text} = 0: {what} = 0 or pi"),
                 TrigFn::Cos => format!("{text} = 0: {what} = pi/2 or -pi/2"),
@@ -217,10 +218,11 @@ fn singular_factor(robot: &Robot, names: &Names, f: &Poly) -> SingularFactor {
     SingularFactor { factor: f.clone(), text, condition }
 }
 
-fn angle_meaning(robot: &Robot, base: usize) -> String {
-    match robot.angles.get(base).map(|a| &a.source) {
+/// What a named angle is, in the condition's words: `th2`, or a constant angle's label.
+fn angle_meaning(robot: &Robot, named: usize) -> String {
+    match robot.angles.get(named).map(|a| &a.source) {
         Some(AngleSource::Joint { joint, .. }) => format!("th{}", joint + 1),
-        _ => robot.angles.get(base).map(|a| a.label.clone()).unwrap_or_default(),
+        _ => robot.angles.get(named).map(|a| a.label.clone()).unwrap_or_default(),
     }
 }
 

@@ -20,7 +20,9 @@ pub fn factored_text(names: &Names, f: &Factored) -> String {
     if !c.abs().is_one() || f.factors.is_empty() {
         parts.push(c.abs().to_string());
     }
-    for (p, e) in &f.factors {
+    let mut factors: Vec<&(crate::symbolic::poly::Poly, u32)> = f.factors.iter().collect();
+    factors.sort_by_cached_key(|(p, _)| names.factor_order(p));
+    for (p, e) in factors {
         let base = names.factor(p);
         parts.push(if *e == 1 { base } else { format!("{base}^{e}") });
     }

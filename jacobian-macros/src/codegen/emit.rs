@@ -21,8 +21,28 @@ pub fn lit_tokens(r: Number) -> TokenStream {
     quote!(::jacobian::__private::lit::<T>(#value))
 }
 
+/// The named angles (and coefficients) a base angle of the algebra sums.
+fn base_terms(robot: &Robot, base: usize) -> &[(usize, i8)] {
+    robot.bases.get(base).map(|b| b.terms.as_slice()).unwrap_or(&[])
+}
+
+/// `s23` for sin(th2 + th3): the named angles' labels, joined by `_` when a label has more
+/// than one character (th10 + th11 is `s10_11`), `m` before a negative one.
+fn base_label(robot: &Robot, base: usize) -> String {
+    let terms = base_terms(robot, base);
+    let labels: Vec<String> = terms
+        .iter()
+        .map(|&(a, k)| {
+            let label = robot.angles.get(a).map(|a| a.label.clone()).unwrap_or_default();
+            if k < 0 { format!("m{label}") } else { label }
+        })
+        .collect();
+    let sep = if labels.iter().all(|l| l.len() == 1) { "" } else { "_" };
+    labels.join(sep)
+}
+
 fn trig_ident(robot: &Robot, base: u16, f: TrigFn) -> Ident {
-    let label = robot.angles.get(base as usize).map(|a| a.label.clone()).unwrap_or_default();
+    let label = base_label(robot, base as usize);
     match f {
         TrigFn::Sin => format_ident!("s{}", label),
         TrigFn::Cos => format_ident!("c{}", label),
@@ -49,9 +69,27 @@ fn offset_tokens(robot: &Robot, offset: &Offset) -> TokenStream {
     out
 }
 
-/// The run-time value of a base angle.
+/// The run-time value of a base angle of the algebra: the sum of its named angles.
 fn angle_tokens(robot: &Robot, base: usize) -> TokenStream {
-    match robot.angles.get(base).map(|a| &a.source) {
+    let mut out = TokenStream::new();
+    for (n, &(a, k)) in base_terms(robot, base).iter().enumerate() {
+        let value = named_angle_tokens(robot, a);
+        out.extend(match (n, k < 0) {
+            (0, false) => quote!(#value),
+            (0, true) => quote!(-(#value)),
+            (_, false) => quote!(+ (#value)),
+            (_, true) => quote!(- (#value)),
+        });
+    }
+    if out.is_empty() {
+        return quote!(::jacobian::__private::lit::<T>(0.0));
+    }
+    out
+}
+
+/// The run-time value of a named angle.
+fn named_angle_tokens(robot: &Robot, angle: usize) -> TokenStream {
+    match robot.angles.get(angle).map(|a| &a.source) {
         Some(AngleSource::Joint { joint, sign, offset }) => {
             let j = Literal::usize_unsuffixed(*joint);
             let q = if *sign < 0 { quote!(-q[#j]) } else { quote!(q[#j]) };
@@ -180,6 +218,24 @@ fn emit(robot: &Robot, dag: &Dag, roots: &[Id], inputs: &[Ident], given_trig: bo
     Body { statements, outputs, ops }
 }
 
+/// (sin, cos) of a joint's named angle from the caller's `sin_cos[joint]`, with a constant
+/// offset folded in by the addition formulas.
+fn given_named_sin_cos(robot: &Robot, angle: usize) -> TokenStream {
+    let Some(AngleSource::Joint { joint, sign, offset }) = robot.angles.get(angle).map(|a| &a.source) else {
+        return quote!((::jacobian::__private::lit::<T>(0.0), ::jacobian::__private::lit::<T>(1.0)));
+    };
+    let j = Literal::usize_unsuffixed(*joint);
+    let sq = if *sign < 0 { quote!(-sin_cos[#j].0) } else { quote!(sin_cos[#j].0) };
+    if offset.is_zero() {
+        return quote!((#sq, sin_cos[#j].1));
+    }
+    let off = offset_tokens(robot, offset);
+    quote!({
+        let (so, co) = ::jacobian::__private::sin_cos::<T>(::jacobian::__private::lit::<T>(0.0) #off);
+        (#sq * co + sin_cos[#j].1 * so, sin_cos[#j].1 * co - #sq * so)
+    })
+}
+
 /// The prologue of a `*_sin_cos` method: each joint angle's (s, c) from the caller's
 /// `sin_cos[joint]`, with a constant offset folded in by the addition formulas; constant
 /// angles are computed as usual.
@@ -201,22 +257,23 @@ pub fn given_sin_cos_statements(robot: &Robot, dag: &Dag, roots: &[Id]) -> Token
     for b in bases {
         let s = trig_ident(robot, b, TrigFn::Sin);
         let c = trig_ident(robot, b, TrigFn::Cos);
-        match robot.angles.get(b as usize).map(|a| &a.source) {
-            Some(AngleSource::Joint { joint, sign, offset }) => {
-                let j = Literal::usize_unsuffixed(*joint);
-                let sq = if *sign < 0 { quote!(-sin_cos[#j].0) } else { quote!(sin_cos[#j].0) };
-                if offset.is_zero() {
-                    out.extend(quote!(let (#s, #c) = (#sq, sin_cos[#j].1);));
-                } else {
-                    let off = offset_tokens(robot, offset);
-                    out.extend(quote! {
-                        let (so, co) = ::jacobian::__private::sin_cos::<T>(::jacobian::__private::lit::<T>(0.0) #off);
-                        let (#s, #c) = (#sq * co + sin_cos[#j].1 * so, sin_cos[#j].1 * co - #sq * so);
-                    });
-                }
-            }
-            _ => out.extend(sin_cos_statement(robot, b)),
+        let terms = base_terms(robot, b as usize);
+        let from_joints = terms.iter().all(|&(a, _)| matches!(robot.angles.get(a).map(|x| &x.source), Some(AngleSource::Joint { .. })));
+        if !from_joints || terms.is_empty() {
+            out.extend(sin_cos_statement(robot, b));
+            continue;
         }
+        // sin, cos of a sum by the addition formulas, term by term.
+        let mut acc: Option<TokenStream> = None;
+        for &(a, k) in terms {
+            let term = given_named_sin_cos(robot, a);
+            let term = if k < 0 { quote!({ let (s, c) = #term; (-s, c) }) } else { term };
+            acc = Some(match acc {
+                None => term,
+                Some(prev) => quote!({ let ((s1, c1), (s2, c2)) = (#prev, #term); (s1 * c2 + c1 * s2, c1 * c2 - s1 * s2) }),
+            });
+        }
+        out.extend(quote!(let (#s, #c): (T, T) = #acc;));
     }
     out
 }

@@ -45,8 +45,16 @@ impl Factored {
         if p.is_zero() {
             return Factored { constant: Number::ZERO, factors: Vec::new() };
         }
-        let (mut c, m) = p.content();
+        let (mut c, mut m) = p.content();
         let mut rest = recombine(&p.divide_monomial(c, &m));
+        // Recombination can expose content the expanded form hid: over running sums of
+        // parallel axes (`lower.rs`) s3 is s23*c2 - c23*s2 until it is recombined.
+        let (c2, m2) = rest.content();
+        if !m2.is_empty() {
+            rest = rest.divide_monomial(c2, &m2);
+            c = c * c2;
+            m.extend(m2);
+        }
         if !c.is_integer() && rest.as_constant().is_none() {
             // A table of decimals (0.4318): the gcd leaves integers such as 4318; shift them
             // back to the table's scale so that the factor reads 0.4318*c2 + ...

@@ -24,6 +24,10 @@ pub struct Angle {
 }
 
 impl Angle {
+    pub fn zero() -> Angle {
+        Angle { coef: [0; MAX_ANGLES] }
+    }
+
     pub fn base(index: usize) -> Angle {
         let mut coef = [0; MAX_ANGLES];
         coef[index] = 1;
@@ -321,16 +325,18 @@ impl Poly {
         out
     }
 
-    /// The partial derivative with respect to a joint variable q_j. A revolute joint's base
-    /// angle is `dphi_dq * q_j + offset`; a prismatic joint's variable is the atom `Slide(j)`.
-    pub fn diff(&self, joint: usize, revolute: bool, dphi_dq: i8) -> Poly {
+    /// The partial derivative with respect to a variable `x`: `atom` is the atom that is `x`
+    /// itself, if any (a prismatic joint's variable), and `angle_rates[b]` is d(base angle
+    /// b)/dx (a revolute joint moves every base angle whose sum holds its angle).
+    pub fn derivative(&self, atom: Option<Atom>, angle_rates: &[i8]) -> Poly {
+        let rate = |angle: &Angle| -> i32 { angle.terms().map(|(b, k)| i32::from(k) * i32::from(angle_rates.get(b).copied().unwrap_or(0))).sum() };
         let mut out = Poly::zero();
         for (m, c) in self.terms() {
             for (at, &(a, e)) in m.iter().enumerate() {
                 let (factor, replacement) = match a {
-                    Atom::Slide(j) if !revolute && j as usize == joint => (Number::ONE, None),
-                    Atom::Trig(angle, f) if revolute && angle.coefficient(joint) != 0 => {
-                        let k = Number::int(i128::from(angle.coefficient(joint) * dphi_dq));
+                    _ if Some(a) == atom => (Number::ONE, None),
+                    Atom::Trig(angle, f) if rate(&angle) != 0 => {
+                        let k = Number::int(i128::from(rate(&angle)));
                         match f {
                             TrigFn::Sin => (k, Some(Atom::cos(angle))),
                             TrigFn::Cos => (-k, Some(Atom::sin(angle))),
@@ -550,9 +556,11 @@ mod tests {
     #[test]
     fn derivative_of_sin_is_cos_and_of_a_slide_is_one() {
         let e = &(&p(0) * &s(0)) + &Poly::atom(Atom::Slide(1));
-        assert_eq!(e.diff(0, true, 1), &p(0) * &c(0));
-        assert_eq!(e.diff(1, false, 1), Poly::int(1));
-        assert_eq!(c(0).diff(0, true, -1), s(0));
+        assert_eq!(e.derivative(None, &[1]), &p(0) * &c(0));
+        assert_eq!(e.derivative(Some(Atom::Slide(1)), &[]), Poly::int(1));
+        assert_eq!(c(0).derivative(None, &[-1]), s(0));
+        // A base angle that is a sum of joints moves with each of them: d s(th1 + th2)/dq2.
+        assert_eq!(s(1).derivative(None, &[0, 1]), c(1));
     }
 
     #[test]

@@ -155,7 +155,9 @@ proptest! {
     ) {
         // Joints 0..3 are revolute (base angle = sign * q + offset), joint 3 is the slide.
         let revolute = joint < ANGLES;
-        let d = p.diff(joint, revolute, sign);
+        let mut rates = [0i8; ANGLES];
+        let atom = if revolute { rates[joint] = sign; None } else { Some(Atom::Slide(3)) };
+        let d = p.derivative(atom, &rates);
         let h = 1e-5;
         let shifted = |dq: f64| {
             let mut x = at.clone();

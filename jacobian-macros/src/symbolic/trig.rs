@@ -135,10 +135,13 @@ fn recombine_once(p: &Poly, mode: Mode) -> Option<Poly> {
     None
 }
 
-/// sin(-A) = -sin(A), cos(-A) = cos(A): angles are kept with a positive first coefficient,
-/// so that differences print as sin(th1 - th2), never sin(-th1 + th2).
+/// sin(-A) = -sin(A), cos(-A) = cos(A): angles are kept with a positive last coefficient,
+/// so that a difference prints as sin(th3 - th2), never sin(-th3 + th2). The last one (not
+/// the first) because a base angle may be a running sum over parallel axes (`lower.rs`):
+/// the last base angle of A is the only one holding A's last joint, so its sign is that
+/// joint's sign in A, and base 3 minus base 2 (th2 + th3 minus th2) stays +th3.
 fn leading_positive(angle: Angle, f: TrigFn, coef: Number) -> (Angle, Number) {
-    let negative = angle.terms().next().map(|(_, k)| k < 0).unwrap_or(false);
+    let negative = angle.terms().last().map(|(_, k)| k < 0).unwrap_or(false);
     if !negative {
         return (angle, coef);
     }
@@ -229,9 +232,9 @@ mod tests {
 
     #[test]
     fn differences_recombine_when_no_sum_applies() {
-        // c1 c2 + s1 s2 = c(1-2)
+        // c1 c2 + s1 s2 = c(2-1), the last angle positive
         let e = &(&c(0) * &c(1)) + &(&s(0) * &s(1));
-        let diff = Angle::base(0).combine_disjoint(&Angle::base(1), -1).unwrap();
+        let diff = Angle::base(1).combine_disjoint(&Angle::base(0), -1).unwrap();
         assert_eq!(recombine(&e), Poly::atom(Atom::cos(diff)));
     }
 
