@@ -12,6 +12,7 @@
 //! `DH_TRACE=1 cargo test -p jacobian-macros dh_proptests -- --nocapture` prints every table
 //! with the time its derivation took.
 
+use crate::budget::Budget;
 use crate::kinematics::{Derived, Frame};
 use crate::model::{AngleSource, Offset, Robot};
 use crate::symbolic::matrix::Matrix;
@@ -363,7 +364,7 @@ proptest! {
         let trace = std::env::var("DH_TRACE").is_ok();
         if trace { eprintln!("{}", t.source()); }
         let start = std::time::Instant::now();
-        let derived = Derived::new(&robot);
+        let derived = Derived::new(&robot, &crate::kinematics::Chain::new(&robot), &Budget::unlimited()).expect("closed forms");
         if trace { eprintln!("  derived in {:?}", start.elapsed()); }
         let n = t.rows.len();
         let q = &t.q[..n];
@@ -393,7 +394,7 @@ proptest! {
         // A square task: the factored determinant (computed in whichever frame and about
         // whichever point is sparsest) is the determinant of the task rows.
         let start = std::time::Instant::now();
-        let analysis = TaskAnalysis::new(&robot, &derived);
+        let analysis = TaskAnalysis::new(&robot, &derived, &Budget::unlimited());
         if trace { eprintln!("  task in {:?}", start.elapsed()); }
         if let Some(analysis) = analysis {
             let (rows, tool) = t.task.clone().unwrap_or_default();
@@ -421,8 +422,8 @@ fn negated_slide_flips_the_six_row_determinant() {
         task: [vx, vy, vz, wx, wy, wz] in base;";
     let input: crate::ast::RobotInput = syn::parse2(source.parse().unwrap_or_default()).expect("parses");
     let robot = crate::lower::lower(crate::check::check(&input).map_err(|e| e.to_string()).expect("checks"));
-    let derived = Derived::new(&robot);
-    let analysis = TaskAnalysis::new(&robot, &derived).expect("a task");
+    let derived = Derived::new(&robot, &crate::kinematics::Chain::new(&robot), &Budget::unlimited()).expect("closed forms");
+    let analysis = TaskAnalysis::new(&robot, &derived, &Budget::unlimited()).expect("a task");
     let t = TableSpec { standard: true, order: vec![0, 1, 2, 3], rows: Vec::new(), tool: None, base: None, task: None, params: [0.4, 0.2, 0.1], q: vec![0.3, -0.7, 0.5, 1.1, 0.4, -0.2] };
     let j = eval_matrix(&derived.jacobian, &robot, &t);
     let det = analysis.square.expect("square").det.expand().eval(&|a| atom_value(&robot, &t, a));

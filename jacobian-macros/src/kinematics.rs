@@ -3,6 +3,7 @@
 //! Frames are numbered as in the DH table: {0} is the table's base, {i} is attached to link
 //! i, {T} is the tool. The user's `base:` row, if any, places {0} in the base frame {B}.
 
+use crate::budget::{Budget, Spent};
 use crate::model::{Convention, JointKind, Link, Robot, Step};
 use crate::symbolic::matrix::{det_factored, Factored, Matrix};
 use crate::symbolic::poly::Poly;
@@ -61,6 +62,13 @@ impl Frame {
         let mut f = Frame::identity();
         f.p[axis] = amount;
         f
+    }
+
+    /// `self * o`, charged to the budget first.
+    pub fn compose_within(&self, o: &Frame, budget: &Budget) -> Result<Frame, Spent> {
+        let size = |f: &Frame| f.r.iter().flatten().chain(&f.p).map(|e| e.len() as u64).sum::<u64>();
+        budget.spend(size(self).saturating_mul(size(o)) / 3 + 1)?;
+        Ok(self.compose(o))
     }
 
     pub fn compose(&self, o: &Frame) -> Frame {
@@ -138,7 +146,49 @@ pub fn steps_transform(steps: &[Step]) -> Frame {
     })
 }
 
-/// Everything derived from the table, exact and in normal form.
+/// The chain's pieces, each small: the link transforms and the constant base and tool
+/// frames. Always derived, whatever the chain's length; the code generator composes them
+/// link by link when the closed forms are too large (see [`Derived::new`]).
+pub struct Chain {
+    /// The link transforms T_{i-1,i}.
+    pub links: Vec<Frame>,
+    /// {0} in {B}.
+    pub base: Frame,
+    /// {T} in {N}.
+    pub tool_offset: Frame,
+}
+
+impl Chain {
+    pub fn new(robot: &Robot) -> Chain {
+        let links: Vec<Frame> = match &robot.urdf {
+            Some(u) => u.links.iter().map(|s| steps_transform(s)).collect(),
+            None => robot.links.iter().map(|l| link_transform(robot.convention, l)).collect(),
+        };
+        let base = robot.base.as_ref().map(|l| link_transform(robot.convention, l)).unwrap_or_else(Frame::identity);
+        let tool_offset = match &robot.urdf {
+            Some(u) => steps_transform(&u.tool),
+            None => robot.tool.as_ref().map(|l| link_transform(robot.convention, l)).unwrap_or_else(Frame::identity),
+        };
+        Chain { links, base, tool_offset }
+    }
+}
+
+/// An entry of a closed form longer than this makes the closed forms not worth having: the
+/// emitted code is then composed link by link, and the description names the chain's
+/// quantities instead of printing pages. The gallery's longest entry (the Panda's tool-frame
+/// Jacobian) has 34 terms, a 6-joint arm with odd twists 89 (its tool Jacobian 135).
+pub const CLOSED_FORM_TERMS: usize = 160;
+
+/// `Err` when a frame has an entry longer than [`CLOSED_FORM_TERMS`].
+fn within_size(f: &Frame) -> Result<(), Spent> {
+    let longest = f.r.iter().flatten().chain(&f.p).map(Poly::len).max().unwrap_or(0);
+    if longest > CLOSED_FORM_TERMS {
+        return Err(Spent);
+    }
+    Ok(())
+}
+
+/// Everything derived from the table in closed form, exact and in normal form.
 pub struct Derived {
     /// The link transforms T_{i-1,i}.
     pub links: Vec<Frame>,
@@ -155,27 +205,23 @@ pub struct Derived {
 }
 
 impl Derived {
-    pub fn new(robot: &Robot) -> Derived {
-        let links: Vec<Frame> = match &robot.urdf {
-            Some(u) => u.links.iter().map(|s| steps_transform(s)).collect(),
-            None => robot.links.iter().map(|l| link_transform(robot.convention, l)).collect(),
-        };
+    /// The closed forms, or `Err` when they exceed the budget or [`CLOSED_FORM_TERMS`].
+    pub fn new(robot: &Robot, chain: &Chain, budget: &Budget) -> Result<Derived, Spent> {
+        let links = chain.links.clone();
         let mut frames = vec![Frame::identity()];
         for l in &links {
-            let next = frames.last().map(|f| f.compose(l)).unwrap_or_else(Frame::identity);
+            let next = frames.last().unwrap_or(&Frame::identity()).compose_within(l, budget)?;
+            within_size(&next)?;
             frames.push(next);
         }
-        let base = robot.base.as_ref().map(|l| link_transform(robot.convention, l)).unwrap_or_else(Frame::identity);
-        let tool_offset = match &robot.urdf {
-            Some(u) => steps_transform(&u.tool),
-            None => robot.tool.as_ref().map(|l| link_transform(robot.convention, l)).unwrap_or_else(Frame::identity),
-        };
+        let (base, tool_offset) = (&chain.base, chain.tool_offset.clone());
         let last = frames.last().cloned().unwrap_or_else(Frame::identity);
-        let pose = base.compose(&last.compose(&tool_offset));
-        let jacobian = base_jacobian(robot, &frames, &base, &pose);
-        let jacobian_tool = in_frame(&jacobian, &pose);
-        let frames_in_base = frames.iter().map(|f| base.compose(f)).collect();
-        Derived { links, frames_in_base, tool_offset, pose, jacobian, jacobian_tool }
+        let pose = base.compose_within(&last.compose_within(&tool_offset, budget)?, budget)?;
+        within_size(&pose)?;
+        let jacobian = base_jacobian(robot, &frames, base, &pose, budget)?;
+        let jacobian_tool = tool_jacobian(robot, &links, &tool_offset, budget)?;
+        let frames_in_base = frames.iter().map(|f| base.compose_within(f, budget)).collect::<Result<_, _>>()?;
+        Ok(Derived { links, frames_in_base, tool_offset, pose, jacobian, jacobian_tool })
     }
 
     /// The frame whose z axis is joint i's axis: {i} (modified) or {i-1} (standard), 0-based i.
@@ -186,53 +232,72 @@ impl Derived {
         }
     }
 
-    /// T_{k,j} from the link transforms directly (small polynomials, no inverse products of
-    /// long ones); k, j in 0..=N.
-    fn relative(&self, k: usize, j: usize) -> Frame {
-        if k <= j {
-            self.links[k..j].iter().fold(Frame::identity(), |acc, l| acc.compose(l))
-        } else {
-            self.relative(j, k).inverse()
-        }
-    }
-
-    /// The 6 x N Jacobian about point `point` (a frame origin 0..=N, or N+1 for the tool
-    /// origin), expressed in frame {k}. Same determinant as the base one (both changes have
-    /// determinant 1), and often much sparser.
-    pub fn jacobian_at(&self, robot: &Robot, k: usize, point: usize) -> Matrix {
-        let n = robot.dof();
-        let p = if point <= n { self.relative(k, point).p } else { self.relative(k, n).compose(&self.tool_offset).p };
-        let mut m: Matrix = vec![vec![Poly::zero(); n]; 6];
-        for i in 0..n {
-            let axis = self.relative(k, Derived::axis_frame(robot, i));
-            let z = axis.z_axis();
-            let sign = robot.joint_scale(i);
-            let (lin, ang) = match robot.joints[i].kind {
-                JointKind::Revolute => (cross(&z, &sub3(&p, &axis.p)), z),
-                JointKind::Prismatic => (z, zero3()),
-            };
-            for r in 0..3 {
-                m[r][i] = lin[r].scale(sign);
-                m[r + 3][i] = ang[r].scale(sign);
+    /// T_{k,j} for all k, j in 0..=N, from the link transforms directly (small polynomials,
+    /// no inverse products of long ones): `out[k][j]`.
+    fn relatives(&self, budget: &Budget) -> Result<Vec<Vec<Frame>>, Spent> {
+        let n = self.links.len();
+        let mut out = vec![vec![Frame::identity(); n + 1]; n + 1];
+        for k in 0..=n {
+            for j in k + 1..=n {
+                out[k][j] = out[k][j - 1].compose_within(&self.links[j - 1], budget)?;
             }
         }
-        m
+        for k in 0..=n {
+            for j in 0..k {
+                out[k][j] = out[j][k].inverse();
+            }
+        }
+        Ok(out)
+    }
+
+    /// The 6 x N Jacobian about every point (a frame origin 0..=N, or N+1 for the tool
+    /// origin), expressed in every frame {k}: (k, point, J). Each has the base Jacobian's
+    /// determinant (both changes have determinant 1), and some are much sparser.
+    pub fn jacobians_everywhere(&self, robot: &Robot, budget: &Budget) -> Result<Vec<(usize, usize, Matrix)>, Spent> {
+        let n = robot.dof();
+        let rel = self.relatives(budget)?;
+        let mut out = Vec::new();
+        for (k, rel_k) in rel.iter().enumerate() {
+            let tool = rel_k[n].compose_within(&self.tool_offset, budget)?;
+            for point in 0..=n + 1 {
+                let p = if point <= n { &rel_k[point].p } else { &tool.p };
+                let mut m: Matrix = vec![vec![Poly::zero(); n]; 6];
+                for i in 0..n {
+                    let axis = &rel_k[Derived::axis_frame(robot, i).min(n)];
+                    let z = axis.z_axis();
+                    let sign = robot.joint_scale(i);
+                    let (lin, ang) = match robot.joints[i].kind {
+                        JointKind::Revolute => {
+                            let lever = sub3(p, &axis.p);
+                            budget.spend(z.iter().chain(&lever).map(|e| e.len() as u64).sum::<u64>().pow(2))?;
+                            (cross(&z, &lever), z)
+                        }
+                        JointKind::Prismatic => (z, zero3()),
+                    };
+                    for r in 0..3 {
+                        m[r][i] = lin[r].scale(sign);
+                        m[r + 3][i] = ang[r].scale(sign);
+                    }
+                }
+                out.push((k, point, m));
+            }
+        }
+        Ok(out)
     }
 
     /// The determinant of the full 6 x 6 Jacobian, computed in the frame and about the point
     /// where the matrix is sparsest (for the PUMA 560: about the wrist centre in {3}, where it
-    /// is block-triangular), factored.
-    pub fn full_determinant(&self, robot: &Robot) -> (Factored, usize, usize) {
-        let n = robot.dof();
-        let mut candidates: Vec<(usize, usize, usize, Matrix)> = Vec::new();
-        for k in 0..=n {
-            for point in 0..=n + 1 {
-                let m = self.jacobian_at(robot, k, point);
+    /// is block-triangular), factored; with the frame and the point.
+    pub fn full_determinant(&self, everywhere: &[(usize, usize, Matrix)], budget: &Budget) -> Result<(Factored, usize, usize), Spent> {
+        let mut candidates: Vec<(usize, usize, usize, &Matrix)> = everywhere
+            .iter()
+            .enumerate()
+            .map(|(id, (_, _, m))| {
                 let zeros = m.iter().flatten().filter(|e| e.is_zero()).count();
                 let size: usize = m.iter().flatten().map(Poly::len).sum();
-                candidates.push((zeros, size, k * (n + 2) + point, m));
-            }
-        }
+                (zeros, size, id, m)
+            })
+            .collect();
         candidates.sort_by(|a, b| b.0.cmp(&a.0).then(a.1.cmp(&b.1)).then(a.2.cmp(&b.2)));
         let best_zeros = candidates.first().map(|c| c.0).unwrap_or(0);
         let mut best: Option<(usize, Factored, usize, usize)> = None;
@@ -240,15 +305,15 @@ impl Derived {
             if zeros < best_zeros {
                 break;
             }
-            let f = det_factored(&m);
+            let f = det_factored(m, budget)?;
             let cost: usize = f.factors.iter().map(|(p, _)| p.len()).sum();
             if best.as_ref().map(|b| cost < b.0).unwrap_or(true) {
-                best = Some((cost, f, id / (n + 2), id % (n + 2)));
+                best = Some((cost, f, everywhere[id].0, everywhere[id].1));
             }
         }
         match best {
-            Some((_, f, k, point)) => (f, k, point),
-            None => (det_factored(&self.jacobian), 0, n + 1),
+            Some((_, f, k, point)) => Ok((f, k, point)),
+            None => Ok((det_factored(&self.jacobian, budget)?, 0, self.links.len() + 1)),
         }
     }
 }
@@ -258,26 +323,22 @@ impl Derived {
     /// 6 x 6 Jacobian is block lower-triangular, [[A, 0], [B, C]] with 3 x 3 blocks: the
     /// spherical wrist's case (PUMA 560: about the wrist centre, in {3}). The sparsest such
     /// candidate, or `None`.
-    pub fn wrist_partition(&self, robot: &Robot) -> Option<(usize, usize, Matrix)> {
-        let n = robot.dof();
-        if n != 6 {
+    pub fn wrist_partition(robot: &Robot, everywhere: &[(usize, usize, Matrix)]) -> Option<(usize, usize, Matrix)> {
+        if robot.dof() != 6 {
             return None;
         }
-        let mut best: Option<(usize, usize, usize, Matrix)> = None;
-        for k in 0..=n {
-            for point in 0..=n + 1 {
-                let m = self.jacobian_at(robot, k, point);
-                let split = (0..3).all(|r| (3..6).all(|c| m[r][c].is_zero()));
-                if !split {
-                    continue;
-                }
-                let size: usize = m.iter().flatten().map(Poly::len).sum();
-                if best.as_ref().map(|b| size < b.0).unwrap_or(true) {
-                    best = Some((size, k, point, m));
-                }
+        let mut best: Option<(usize, usize, usize, &Matrix)> = None;
+        for (k, point, m) in everywhere {
+            let split = (0..3).all(|r| (3..6).all(|c| m[r][c].is_zero()));
+            if !split {
+                continue;
+            }
+            let size: usize = m.iter().flatten().map(Poly::len).sum();
+            if best.as_ref().map(|b| size < b.0).unwrap_or(true) {
+                best = Some((size, *k, *point, m));
             }
         }
-        best.map(|(_, k, point, m)| (k, point, m))
+        best.map(|(_, k, point, m)| (k, point, m.clone()))
     }
 
     /// The origin of frame `point` (or the tool origin for N+1) in {B}.
@@ -291,7 +352,7 @@ impl Derived {
 
 /// Whitney's geometric Jacobian in {B}: linear rows by differentiating the tool position,
 /// angular rows the joint axes (revolute) or zero (prismatic).
-fn base_jacobian(robot: &Robot, frames: &[Frame], base: &Frame, pose: &Frame) -> Matrix {
+fn base_jacobian(robot: &Robot, frames: &[Frame], base: &Frame, pose: &Frame, budget: &Budget) -> Result<Matrix, Spent> {
     let n = robot.dof();
     let mut m: Matrix = vec![vec![Poly::zero(); n]; 6];
     for i in 0..n {
@@ -300,6 +361,7 @@ fn base_jacobian(robot: &Robot, frames: &[Frame], base: &Frame, pose: &Frame) ->
         let rates = if revolute { robot.angle_rates(i) } else { Vec::new() };
         let variable = (!revolute).then_some(crate::symbolic::poly::Atom::Slide(i as u16));
         for r in 0..3 {
+            budget.spend(4 * pose.p[r].len() as u64)?;
             m[r][i] = pose.p[r].derivative(variable, &rates);
         }
         if revolute {
@@ -309,21 +371,36 @@ fn base_jacobian(robot: &Robot, frames: &[Frame], base: &Frame, pose: &Frame) ->
             }
         }
     }
-    m
+    Ok(m)
 }
 
-/// The Jacobian expressed in the frame `pose` (blockdiag(R^T, R^T) J).
-fn in_frame(j: &Matrix, pose: &Frame) -> Matrix {
-    let n = j.first().map(Vec::len).unwrap_or(0);
-    let mut out: Matrix = vec![vec![Poly::zero(); n]; 6];
-    for c in 0..n {
-        for block in [0, 3] {
-            let v: Vec3 = std::array::from_fn(|r| j[block + r][c].clone());
-            let w = pose.rotate_inverse(&v);
-            for r in 0..3 {
-                out[block + r][c] = w[r].clone();
+/// The Jacobian in the tool frame, column by column from the tail of the chain: with
+/// T_{a,T} = (R, p) the tool in joint i's axis frame {a}, the column is
+/// [R^T (z x p); R^T z] for a revolute joint and [R^T z; 0] for a prismatic one. The tails
+/// hold only the joints after i, so these products stay small (forming R_BT^T J from the
+/// base Jacobian multiplies the two longest expressions of the chain and cancels most of it).
+fn tool_jacobian(robot: &Robot, links: &[Frame], tool: &Frame, budget: &Budget) -> Result<Matrix, Spent> {
+    let n = robot.dof();
+    let mut tails = vec![tool.clone(); links.len() + 1];
+    for k in (0..links.len()).rev() {
+        tails[k] = links[k].compose_within(&tails[k + 1], budget)?;
+    }
+    let mut m: Matrix = vec![vec![Poly::zero(); n]; 6];
+    for i in 0..n {
+        let tail = &tails[Derived::axis_frame(robot, i).min(links.len())];
+        let (r, p) = (&tail.r, &tail.p);
+        let scale = robot.joint_scale(i);
+        for c in 0..3 {
+            match robot.joints[i].kind {
+                JointKind::Revolute => {
+                    // z x p = (-p_y, p_x, 0)
+                    let lin = &budget.product(&r[1][c], &p[0])? - &budget.product(&r[0][c], &p[1])?;
+                    m[c][i] = lin.scale(scale);
+                    m[c + 3][i] = r[2][c].scale(scale);
+                }
+                JointKind::Prismatic => m[c][i] = r[2][c].scale(scale),
             }
         }
     }
-    out
+    Ok(m)
 }

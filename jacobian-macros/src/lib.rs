@@ -1,14 +1,18 @@
 //! The `robot!` macro of the `jacobian` crate. Use it through `jacobian::robot!`; the
 //! runtime crate's documentation and the README describe the input.
 //!
-//! Layout: `parse` (tokens -> `ast`), `check` (rules -> `model`), `kinematics` and `task`
-//! (exact algebra on the model, with the engine in `symbolic`), `codegen` (tokens out).
+//! The stages, each a module taking the previous one's value (see [`expand`]):
+//! `parse` (tokens -> `ast`), `check` (rules -> the checked `model::Robot`), `lower` (the
+//! algebra's angles: running sums over parallel axes), `derive` (`kinematics` and `task`:
+//! exact algebra with the engine in `symbolic`, within a `budget`), `codegen` (tokens out).
 //! Everything below `lib.rs` works on `proc_macro2`, so it can be tested and fuzzed.
 
 mod ast;
+mod budget;
 mod cell;
 mod check;
 mod codegen;
+mod derive;
 mod euler;
 mod kinematics;
 mod lower;
@@ -78,28 +82,19 @@ pub fn robot(input: proc_macro::TokenStream) -> proc_macro::TokenStream {
     }
 }
 
-/// Work one expansion may spend, in monomial products, sums and recombination steps: the
-/// gallery's robots need 2,000 (2R) to 600,000 (UR5), a URDF with four constant angles
-/// that are not quarter turns 113 million (seconds); a 7-joint table with five such angles
-/// needs billions (minutes), so it is stopped with an error instead.
-const ALGEBRA_BUDGET: u64 = 250_000_000;
-
 /// The whole macro as a function on `proc_macro2` tokens: `Ok` or a `syn::Error`, never a
-/// panic.
+/// panic. The stages in order: parse -> check -> lower -> derive -> emit.
 pub(crate) fn expand(input: TokenStream) -> syn::Result<TokenStream> {
+    expand_within(input, &budget::Budget::new(derive::ALGEBRA_WORK, derive::ALGEBRA_TIME))
+}
+
+/// [`expand`] with the algebra's budget given (the tests give small ones).
+pub(crate) fn expand_within(input: TokenStream, budget: &budget::Budget) -> syn::Result<TokenStream> {
     let parsed: ast::RobotInput = syn::parse2(input)?;
-    let robot = lower::lower(check::check(&parsed)?);
-    symbolic::poly::set_budget(Some(ALGEBRA_BUDGET));
-    let tokens = codegen::generate(&robot);
-    if symbolic::poly::set_budget(None) {
-        return Err(syn::Error::new(
-            robot.name.span(),
-            format!(
-                "the closed forms of this table are too large to derive (more than {ALGEBRA_BUDGET} products): constant angles that are not multiples of 90 degrees multiply the terms of every expression; write them as multiples of 90 degrees where the robot allows it, or use a `jacobian::DhChain` at run time"
-            ),
-        ));
-    }
-    Ok(tokens)
+    let robot = check::check(&parsed)?;
+    let robot = lower::lower(robot);
+    let model = derive::derive(&robot, budget)?;
+    Ok(codegen::generate(&model))
 }
 
 /// What the stub needs, read from the raw tokens so that it works whatever failed to parse.
@@ -233,20 +228,5 @@ fn stub(input: &TokenStream) -> TokenStream {
         }
 
         #methods
-    }
-}
-
-#[cfg(test)]
-mod budget_tests {
-    /// Found by the property tests: seven joints with five constant angles that are not
-    /// quarter turns took minutes of algebra; now it is an error after a bounded amount.
-    #[test]
-    fn a_table_too_large_to_derive_is_an_error_not_a_hang() {
-        let src = "pub struct R; convention: standard; params: l1, l2, l3; links: [(a, theta, d, alpha), (0, -q1, 0, 270deg), (0, -q2, 0, 360deg), (-1.977, -q3 + 5*pi/2, -1*l1, -10deg), (0, -q4, 1.835, l3 + 0.05), (50, q5, 2*l1 + 0.05, 162deg), (l2 + -0.3, -q6 + 0.5, 0, l3 + 0.05), (308, -q7, 2*l2 + -0.3, -13deg)];";
-        let err = super::expand(src.parse().unwrap()).unwrap_err().to_string();
-        assert!(err.contains("too large to derive"), "{err}");
-        // The budget is lifted afterwards: an ordinary robot still expands.
-        let ok = "pub struct T; convention: modified; params: l1; links: [(alpha, a, d, theta), (0, 0, 0, q1), (0, l1, 0, q2)];";
-        assert!(super::expand(ok.parse().unwrap()).is_ok());
     }
 }

@@ -52,19 +52,25 @@ fn expansion_cost_per_dof() {
     // `JACOBIAN_SCALING_ONLY=10` measures only chains of 10 joints.
     let only: Option<usize> = std::env::var("JACOBIAN_SCALING_ONLY").ok().and_then(|v| v.parse().ok());
     let sizes: Vec<usize> = all.iter().copied().filter(|&n| only.is_none_or(|m| m == n)).collect();
-    let mut report = String::from("| chain | task | ".to_string() + &sizes.iter().map(|n| format!("{n} |")).collect::<Vec<_>>().join(" ") + "\n");
+    if print {
+        println!("| chain | task | {} |", sizes.iter().map(|n| format!("{n} joints")).collect::<Vec<_>>().join(" | "));
+        println!("|---|---|{}", "---:|".repeat(sizes.len()));
+    }
+    let mut failures = Vec::new();
     for shape in [Shape::Planar, Shape::Quarter, Shape::Odd] {
         for (task, label) in [("", "none"), ("task: [vx, vy, vz, wx, wy, wz] in base;", "6 rows")] {
-            let _ = write!(report, "| {shape:?} | {label} |");
+            let mut row = format!("| {shape:?} | {label} |");
             for &n in &sizes {
                 let (seconds, result) = time(&table(shape, n, task));
-                assert!(result.is_ok(), "{shape:?} {n} joints, task {label}: {result:?}");
-                let _ = write!(report, " {seconds:.3} |");
+                if let Err(e) = result {
+                    failures.push(format!("{shape:?} {n} joints, task {label}: {e}"));
+                }
+                let _ = write!(row, " {seconds:.3} |");
             }
-            report.push('\n');
+            if print {
+                println!("{row}");
+            }
         }
     }
-    if print {
-        println!("{report}");
-    }
+    assert!(failures.is_empty(), "{failures:#?}");
 }

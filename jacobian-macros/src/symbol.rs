@@ -41,10 +41,13 @@ pub const JOINT_RATES: &str = "joint_rates";
 pub const SINGULARITY: &str = "singularity";
 pub const OUTPUTS: [&str; 4] = [DET, INVERSE, JOINT_RATES, SINGULARITY];
 
-/// The largest robot the macro accepts (the engine's angle table has room for this many
-/// joints plus constant angles; nalgebra's fixed-size matrices and the cost of the algebra
-/// grow beyond it).
-pub const MAX_JOINTS: usize = 12;
+/// The largest robot the macro accepts: a humanoid's foot-to-hand chain has 14 to 16 joints,
+/// a snake arm a few more. The limit is the engine's angle table (`symbolic::poly::MAX_ANGLES`:
+/// one angle per revolute joint plus constant angles with parameters) and the generated
+/// fixed-size matrices, which live on the stack (a 6 x 20 Jacobian is 960 bytes of f64, the
+/// inverse of a 20-row task 3.2 KB); the derivation's cost is not the limit (it falls back to
+/// composing the chain link by link, linear in the joints).
+pub const MAX_JOINTS: usize = 20;
 
 /// The nearest candidate within edit distance 2 (a transposition counts 1), for "did you
 /// mean" hints.

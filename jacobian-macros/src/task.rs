@@ -1,6 +1,7 @@
 //! The declared task: its Jacobian, and for square tasks the factored determinant, the
 //! adjugate and the singular conditions.
 
+use crate::budget::{Budget, Spent};
 use crate::euler::{euler_set, Denom, EulerSet};
 use crate::kinematics::Derived;
 use crate::model::{AngleSource, Robot};
@@ -30,13 +31,13 @@ pub struct TaskAnalysis {
 pub const MAX_MANIPULABILITY_ROWS: usize = 3;
 
 /// The M x M minors of an M x N matrix, over column subsets in lexicographic order.
-fn minors(jacobian: &Matrix, n: usize) -> Vec<Factored> {
+fn minors(jacobian: &Matrix, n: usize, budget: &Budget) -> Result<Vec<Factored>, Spent> {
     let m = jacobian.len();
     let mut out = Vec::new();
     let mut cols: Vec<usize> = (0..m).collect();
     loop {
         let sub: Matrix = jacobian.iter().map(|row| cols.iter().map(|&c| row[c].clone()).collect()).collect();
-        out.push(det_factored(&sub));
+        out.push(det_factored(&sub, budget)?);
         // next combination
         let Some(i) = (0..m).rev().find(|&i| cols[i] < n - m + i) else { break };
         cols[i] += 1;
@@ -44,7 +45,7 @@ fn minors(jacobian: &Matrix, n: usize) -> Vec<Factored> {
             cols[j] = cols[j - 1] + 1;
         }
     }
-    out
+    Ok(out)
 }
 
 impl TaskAnalysis {
@@ -89,12 +90,9 @@ fn block(m: &Matrix, rows: std::ops::Range<usize>, cols: std::ops::Range<usize>)
     m[rows].iter().map(|r| r[cols.clone()].to_vec()).collect()
 }
 
-fn block_inverse(robot: &Robot, derived: &Derived) -> Option<BlockInverse> {
-    let task = robot.task.as_ref()?;
-    if task.rows != [0, 1, 2, 3, 4, 5] {
-        return None;
-    }
-    let (k, point, m) = derived.wrist_partition(robot)?;
+fn block_inverse(robot: &Robot, derived: &Derived, everywhere: &[(usize, usize, Matrix)], budget: &Budget) -> Result<Option<BlockInverse>, Spent> {
+    let Some(task) = robot.task.as_ref().filter(|t| t.rows == [0, 1, 2, 3, 4, 5]) else { return Ok(None) };
+    let Some((k, point, m)) = Derived::wrist_partition(robot, everywhere) else { return Ok(None) };
     let (a, b, c) = (block(&m, 0..3, 0..3), block(&m, 3..6, 0..3), block(&m, 3..6, 3..6));
     let present = |x: &Matrix| -> Matrix { x.iter().map(|r| r.iter().map(recombine).collect()).collect() };
     let frame = &derived.frames_in_base[k];
@@ -114,19 +112,19 @@ fn block_inverse(robot: &Robot, derived: &Derived) -> Option<BlockInverse> {
             (rot, rt.rotate_inverse(&d_base))
         }
     };
-    Some(BlockInverse {
+    Ok(Some(BlockInverse {
         k,
         point,
-        adj_a: present(&adjugate(&a)),
-        adj_c: present(&adjugate(&c)),
-        det_a: det_factored(&a),
-        det_c: det_factored(&c),
+        adj_a: present(&adjugate(&a, budget)?),
+        adj_c: present(&adjugate(&c, budget)?),
+        det_a: det_factored(&a, budget)?,
+        det_c: det_factored(&c, budget)?,
         a: present(&a),
         b: present(&b),
         c: present(&c),
         rot: rot.map(|r| r.map(|e| recombine(&e))),
         offset: offset.map(|e| recombine(&e)),
-    })
+    }))
 }
 
 pub struct SingularFactor {
@@ -135,8 +133,14 @@ pub struct SingularFactor {
     pub condition: String,
 }
 
+/// What the task's closed forms may spend beyond the kinematics: a 6 x 6 determinant of a
+/// generic arm (odd twists) has too many terms to be worth deriving, and gets LU at run time
+/// instead. The gallery's largest (the UR5's) needs about 300,000.
+const TASK_WORK: u64 = 1_500_000;
+const TASK_TIME: std::time::Duration = std::time::Duration::from_millis(200);
+
 impl TaskAnalysis {
-    pub fn new(robot: &Robot, derived: &Derived) -> Option<TaskAnalysis> {
+    pub fn new(robot: &Robot, derived: &Derived, budget: &Budget) -> Option<TaskAnalysis> {
         let task = robot.task.as_ref()?;
         let source = match task.frame {
             crate::model::TaskFrame::Base => &derived.jacobian,
@@ -163,28 +167,40 @@ impl TaskAnalysis {
             }
         }
         let geometric = euler.is_none();
-        let square = (jacobian.len() == robot.dof()).then(|| square_task(robot, derived, &jacobian, geometric, euler.as_ref(), &denoms));
+        let square_rows = jacobian.len() == robot.dof();
+        let square = square_rows
+            .then(|| budget.attempt(TASK_WORK, TASK_TIME, |b| square_task(robot, derived, &jacobian, geometric, euler.as_ref(), &denoms, b)).ok())
+            .flatten();
         let redundant = jacobian.len() < robot.dof() && jacobian.len() <= MAX_MANIPULABILITY_ROWS && geometric;
-        let minors = redundant.then(|| minors(&jacobian, robot.dof()));
+        let minors = redundant.then(|| budget.attempt(TASK_WORK, TASK_TIME, |b| minors(&jacobian, robot.dof(), b)).ok()).flatten();
+        // A square task whose determinant has no closed form within the budget gets det,
+        // inverse and joint rates from LU at run time (`codegen/numeric.rs`).
         Some(TaskAnalysis { jacobian, denoms, euler, square, minors })
     }
 }
 
-fn square_task(robot: &Robot, derived: &Derived, jacobian: &Matrix, geometric: bool, euler: Option<&EulerSet>, denoms: &[Denom]) -> SquareTask {
+fn square_task(robot: &Robot, derived: &Derived, jacobian: &Matrix, geometric: bool, euler: Option<&EulerSet>, denoms: &[Denom], budget: &Budget) -> Result<SquareTask, Spent> {
     let n = robot.dof();
-    let split = euler.and_then(|set| euler_block_det(robot, derived, set));
+    let six = jacobian.len() == 6;
+    let everywhere = if six { derived.jacobians_everywhere(robot, budget)? } else { Vec::new() };
+    let split = match euler {
+        Some(set) => euler_block_det(robot, derived, set, &everywhere, budget)?,
+        None => None,
+    };
     let (det, det_where) = if let Some(f) = split {
         (f, "computed as det(E^-1 block) * det(geometric J), the latter in the frame and about the point where J is sparsest".to_string())
     } else if jacobian.len() == 6 && geometric {
         // All six rows: det is the same in every frame and about every point.
-        let (f, k, point) = derived.full_determinant(robot);
+        let (f, k, point) = derived.full_determinant(&everywhere, budget)?;
         let at = if point <= n { format!("the origin of frame {{{point}}}") } else { "the tool origin".to_string() };
         (f, format!("computed in frame {{{k}}} about {at}, where the Jacobian is sparsest (the determinant does not depend on the frame or the reference point)"))
     } else {
-        (det_factored(jacobian), "computed directly from the task Jacobian".to_string())
+        (det_factored(jacobian, budget)?, "computed directly from the task Jacobian".to_string())
     };
-    let adjugate = (jacobian.len() <= MAX_ADJUGATE)
-        .then(|| adjugate(jacobian).iter().map(|row| row.iter().map(recombine).collect()).collect());
+    let adjugate = match jacobian.len() <= MAX_ADJUGATE {
+        true => Some(adjugate(jacobian, budget)?.iter().map(|row| row.iter().map(recombine).collect()).collect()),
+        false => None,
+    };
     let names = robot.names();
     let rational = euler.filter(|_| denoms.iter().any(|d| *d != Denom::One));
     let is_d = |f: &Poly| rational.map(|set| f.to_normal() == set.d).unwrap_or(false);
@@ -196,8 +212,8 @@ fn square_task(robot: &Robot, derived: &Derived, jacobian: &Matrix, geometric: b
         let text = set.d_text.to_string();
         singular.push(SingularFactor { condition: format!("D = {text} = 0: the {} angles' own singularity, {}", set.name, set.singular_when), text, factor: d });
     }
-    let block = if geometric && adjugate.is_none() { block_inverse(robot, derived) } else { None };
-    SquareTask { det, block, det_where, adjugate, singular }
+    let block = if geometric && adjugate.is_none() { block_inverse(robot, derived, &everywhere, budget)? } else { None };
+    Ok(SquareTask { det, block, det_where, adjugate, singular })
 }
 
 fn singular_factor(robot: &Robot, names: &Names, f: &Poly) -> SingularFactor {
@@ -229,29 +245,26 @@ fn angle_meaning(robot: &Robot, named: usize) -> String {
 /// det of a task made of vx, vy, vz and all three rates of one Euler set, as
 /// det(M) * det(J): M is the 3 x 3 block mapping (wx, wy, wz) to the rates' numerators, and
 /// J the geometric Jacobian (factored in its sparsest frame). `None` for other tasks.
-fn euler_block_det(robot: &Robot, derived: &Derived, set: &EulerSet) -> Option<Factored> {
-    let task = robot.task.as_ref()?;
-    if task.rows.len() != 6 || robot.dof() != 6 {
-        return None;
-    }
+fn euler_block_det(robot: &Robot, derived: &Derived, set: &EulerSet, everywhere: &[(usize, usize, Matrix)], budget: &Budget) -> Result<Option<Factored>, Spent> {
+    let Some(task) = robot.task.as_ref().filter(|t| t.rows.len() == 6 && robot.dof() == 6) else { return Ok(None) };
     let linear: Vec<usize> = task.rows.iter().copied().filter(|&r| r < 3).collect();
     let euler: Vec<usize> = task.rows.iter().copied().filter(|&r| r >= 6).collect();
     if linear.len() != 3 || euler.len() != 3 {
-        return None;
+        return Ok(None);
     }
     // G: the task with its Euler rows replaced by wx, wy, wz in order; N = B G.
     let mut w = 3..6;
     let g_rows: Vec<usize> = task.rows.iter().map(|&r| if r >= 6 { w.next().unwrap_or(5) } else { r }).collect();
     let m: Matrix = euler.iter().map(|&r| set.coefficients[(r - 6) % 3].to_vec()).collect();
-    let det_m = crate::symbolic::matrix::det(&m);
+    let det_m = crate::symbolic::matrix::det(&m, budget)?;
     let mut block = match (1..=3).find(|&k| det_m == set.d.pow(k) || det_m == -&set.d.pow(k)) {
         Some(k) => Factored { constant: if det_m == set.d.pow(k) { Number::ONE } else { -Number::ONE }, factors: vec![(recombine(&set.d), k)] },
         None => Factored::of_poly(&det_m),
     };
-    let (geo, _, _) = derived.full_determinant(robot);
+    let (geo, _, _) = derived.full_determinant(everywhere, budget)?;
     block.constant = block.constant * geo.constant * Number::int(permutation_sign(&g_rows));
     block.factors.extend(geo.factors);
-    Some(block)
+    Ok(Some(block))
 }
 
 /// The sign of the permutation taking `rows` to sorted order.

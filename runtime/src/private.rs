@@ -98,3 +98,64 @@ pub fn lu_solve<T: Real, const N: usize>(j: SMatrix<T, N, N>, v: &SVector<T, N>)
 pub fn lu_inverse<T: Real, const N: usize>(j: SMatrix<T, N, N>) -> Option<SMatrix<T, N, N>> {
     lu_solve_many(j, SMatrix::<T, N, N>::identity())
 }
+
+/// det(J) by Gaussian elimination with partial pivoting, and Hadamard's bound on it, the
+/// product of J's column norms (|det J| <= that product, with equality for orthogonal
+/// columns): the scale a numeric determinant's singularity tolerance is relative to, for
+/// tasks whose determinant has no closed form. Fixed size, allocation-free; a NaN in J gives
+/// a NaN determinant (which `is_negligible` counts as singular).
+#[inline]
+pub fn det_and_scale<T: Real, const N: usize>(j: &SMatrix<T, N, N>) -> (T, T) {
+    let scale = j.column_iter().fold(T::one(), |acc, c| acc * c.norm());
+    let mut a = *j;
+    let mut det = T::one();
+    for k in 0..N {
+        let (pivot, value) = (k..N)
+            .map(|r| (r, a[(r, k)].abs()))
+            .fold((k, -T::one()), |best, c| if c.1 > best.1 { c } else { best });
+        #[allow(clippy::neg_cmp_op_on_partial_ord)] // a NaN pivot makes a NaN determinant
+        if !(value > T::zero()) {
+            let zero_or_nan = if value.is_finite() { T::zero() } else { value };
+            return (zero_or_nan, scale);
+        }
+        if pivot != k {
+            a.swap_rows(k, pivot);
+            det = -det;
+        }
+        let akk = a[(k, k)];
+        det *= akk;
+        for r in k + 1..N {
+            let f = a[(r, k)] / akk;
+            for c in k..N {
+                let akc = a[(k, c)];
+                a[(r, c)] -= f * akc;
+            }
+        }
+    }
+    (det, scale)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::Matrix3;
+
+    #[test]
+    fn lu_determinant_equals_the_cofactor_expansion() {
+        let j = Matrix3::<f64>::new(0.3, -1.2, 2.0, 4.0, 0.5, -0.7, 1.1, 2.2, 0.9);
+        let (det, scale) = det_and_scale(&j);
+        assert!((det - j.determinant()).abs() < 1e-12);
+        assert!(det.abs() <= scale);
+        // Rows swapped: the sign flips.
+        let (d2, _) = det_and_scale(&Matrix3::<f64>::new(4.0, 0.5, -0.7, 0.3, -1.2, 2.0, 1.1, 2.2, 0.9));
+        assert!((d2 + det).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_singular_or_nan_matrix_has_a_negligible_determinant() {
+        let (d, s) = det_and_scale(&Matrix3::<f64>::new(1.0, 2.0, 3.0, 2.0, 4.0, 6.0, 0.0, 1.0, 1.0));
+        assert!(is_negligible(d, s, 1e-12));
+        let (d, s) = det_and_scale(&Matrix3::<f64>::new(f64::NAN, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0));
+        assert!(is_negligible(d, s, 1e-12));
+    }
+}

@@ -151,7 +151,8 @@ pub fn symbolic(model: &Model, costs: &[(String, Ops)]) -> TokenStream {
     };
     let joints: Vec<String> = model.robot.joints.iter().map(|j| j.name.to_string()).collect();
     let angles = angle_definitions(model, &names);
-    let pose = &model.derived.pose;
+    let Some(derived) = &model.derived else { return chain_symbolic(model, &name, convention, &joints, &angles, costs.collect()) };
+    let pose = &derived.pose;
     let position: Vec<String> = pose.p.iter().map(|p| names.poly(&recombine(p))).collect();
     let rotation: Vec<TokenStream> = pose
         .r
@@ -161,10 +162,10 @@ pub fn symbolic(model: &Model, costs: &[(String, Ops)]) -> TokenStream {
             quote!([#(#row),*])
         })
         .collect();
-    let jacobian = rows_tokens(&matrix_text(&names, &model.derived.jacobian));
-    let jacobian_tool = rows_tokens(&matrix_text(&names, &model.derived.jacobian_tool));
-    let torques = torques_text(&names, &model.derived.jacobian);
-    let torques_tool = torques_text(&names, &model.derived.jacobian_tool);
+    let jacobian = rows_tokens(&matrix_text(&names, &derived.jacobian));
+    let jacobian_tool = rows_tokens(&matrix_text(&names, &derived.jacobian_tool));
+    let torques = torques_text(&names, &derived.jacobian);
+    let torques_tool = torques_text(&names, &derived.jacobian_tool);
     let task = match (&model.task, &model.robot.task) {
         (Some(t), Some(decl)) => {
             let rows = task_rows(model);
@@ -215,6 +216,55 @@ pub fn symbolic(model: &Model, costs: &[(String, Ops)]) -> TokenStream {
     })
 }
 
+/// What a chain without closed forms prints: each quantity in terms of the chain's own
+/// (Whitney's column z_i x (p - o_i), with z_i and o_i joint i's axis and its frame's origin
+/// in {B}, and p the tool origin), which the generated code computes link by link.
+fn chain_symbolic(model: &Model, name: &str, convention: &str, joints: &[String], angles: &[String], costs: Vec<TokenStream>) -> TokenStream {
+    let n = model.robot.dof();
+    let note = format!("not in closed form: the closed forms of this {n}-joint chain are too long to print; the code composes T = T_01 T_12 ... T_N-1,N T_NT link by link");
+    let position = [note.clone(), note.clone(), note.clone()];
+    let rotation: Vec<TokenStream> = (0..3).map(|_| quote!([#note, #note, #note])).collect();
+    let revolute: Vec<bool> = model.robot.joints.iter().map(|j| j.kind == crate::model::JointKind::Revolute).collect();
+    let column = |r: usize, i: usize, tool: bool| {
+        let axis = ["x", "y", "z"][r % 3];
+        let base = match (r < 3, revolute[i]) {
+            (true, true) => format!("(z{0} x (p - o{0})).{axis}", i + 1),
+            (true, false) | (false, true) => format!("z{}.{axis}", i + 1),
+            (false, false) => "0".to_string(),
+        };
+        if tool && base != "0" { format!("(R_BT^T {base})") } else { base }
+    };
+    let rows = |tool: bool| -> Vec<Vec<String>> { (0..6).map(|r| (0..n).map(|i| column(r, i, tool)).collect()).collect() };
+    let jacobian = rows_tokens(&rows(false));
+    let jacobian_tool = rows_tokens(&rows(true));
+    let torques: Vec<String> = (0..n).map(|i| format!("J[:, {i}] . [fx, fy, fz, nx, ny, nz]")).collect();
+    let task = match &model.robot.task {
+        Some(decl) => {
+            let rows = task_rows(model);
+            let frame = if decl.frame == TaskFrame::Tool { "tool" } else { "base" };
+            let square = decl.rows.len() == n;
+            let (det, method, sing) = if square {
+                (quote!(Some("det J, by LU at run time")), "LU decomposition with partial pivoting (fixed size, no allocation); singular when |det J| <= tol * product of the column norms", quote!(&[::jacobian::__private::SymbolicSingularity { factor: "det J", condition: "det J = 0" }]))
+            } else {
+                (quote!(None), "none: the task is not square; use jacobian::redundancy for the pseudo-inverse", quote!(&[]))
+            };
+            let jac = rows_tokens(&decl.rows.iter().map(|&r| (0..n).map(|i| column(r, i, decl.frame == TaskFrame::Tool)).collect()).collect::<Vec<_>>());
+            quote!(Some(::jacobian::__private::SymbolicTask {
+                rows: &[#(#rows),*], frame: #frame, jacobian: #jac, det: #det, adjugate: None,
+                inverse_method: #method, singularities: #sing, manipulability: None,
+            }))
+        }
+        None => quote!(None),
+    };
+    quote!(::jacobian::__private::Symbolic {
+        name: #name, convention: #convention, joints: &[#(#joints),*], angles: &[#(#angles),*],
+        position: [#(#position),*], rotation: [#(#rotation),*],
+        jacobian: #jacobian, jacobian_tool: #jacobian_tool,
+        joint_torques: &[#(#torques),*], joint_torques_tool: &[#(#torques),*], task: #task,
+        costs: &[#(#costs),*],
+    })
+}
+
 fn inverse_method_text(sq: &SquareTask) -> String {
     if let Some(b) = &sq.block {
         let at = if b.point <= 6 { format!("the origin of {{{}}}", b.point) } else { "the tool origin".to_string() };
@@ -245,7 +295,10 @@ fn code_block(lines: &[String]) -> String {
 
 pub fn forward_doc(model: &Model, ops: Ops) -> String {
     let names = model.robot.names();
-    let pose = &model.derived.pose;
+    let Some(derived) = &model.derived else {
+        return format!("The pose of the tool frame {{T}} in the base frame {{B}} at joint positions `q`, composed link by link (the closed forms of this chain are too long to print).\n\n{}\n\n{}", angles_text(model), ops_text(ops));
+    };
+    let pose = &derived.pose;
     let mut lines = Vec::new();
     for (axis, p) in ["px", "py", "pz"].iter().zip(&pose.p) {
         lines.push(format!("{axis} = {}", names.poly(&recombine(p))));
@@ -262,11 +315,12 @@ pub fn forward_doc(model: &Model, ops: Ops) -> String {
     )
 }
 
-pub fn jacobian_doc(model: &Model, m: &Matrix, frame: &str, ops: Ops) -> String {
+pub fn jacobian_doc(model: &Model, m: Option<&Matrix>, frame: &str, ops: Ops) -> String {
     let names = model.robot.names();
-    let text = match (&model.task, frame) {
-        (Some(t), "task") => task_text(&names, t),
-        _ => matrix_text(&names, m),
+    let text = match (&model.task, frame, m) {
+        (Some(t), "task", _) => task_text(&names, t),
+        (_, _, Some(m)) => matrix_text(&names, m),
+        _ => Vec::new(),
     };
     let row_names: Vec<&str> = if frame == "task" { task_rows(model) } else { TASK_ROWS.to_vec() };
     let lines: Vec<String> = row_names.iter().zip(&text).map(|(r, row)| format!("{r}: [{}]", row.join(", "))).collect();
@@ -278,6 +332,9 @@ pub fn jacobian_doc(model: &Model, m: &Matrix, frame: &str, ops: Ops) -> String 
             format!("The task Jacobian: rows [{}] of the tool origin's velocity, in the {frame}.", row_names.join(", "))
         }
     };
+    if lines.is_empty() {
+        return format!("{what} Composed link by link: column i is [z_i x (p - o_i); z_i] (revolute) or [z_i; 0] (prismatic), with z_i and o_i joint i's axis and its frame's origin and p the tool origin (the closed forms of this chain are too long to print).\n\n{}\n\n{}", angles_text(model), ops_text(ops));
+    }
     format!("{what}\n\n{}\n\n{}\n\n{}", code_block(&lines), angles_text(model), ops_text(ops))
 }
 
@@ -317,9 +374,12 @@ pub fn torques_text(names: &Names, m: &Matrix) -> Vec<String> {
         .collect()
 }
 
-pub fn torques_doc(model: &Model, m: &Matrix, frame: &str, ops: Ops) -> String {
+pub fn torques_doc(model: &Model, m: Option<&Matrix>, frame: &str, ops: Ops) -> String {
     let names = model.robot.names();
-    let lines: Vec<String> = torques_text(&names, m).iter().enumerate().map(|(i, t)| format!("tau{} = {t}", i + 1)).collect();
+    let lines: Vec<String> = match m {
+        Some(m) => torques_text(&names, m).iter().enumerate().map(|(i, t)| format!("tau{} = {t}", i + 1)).collect(),
+        None => vec!["tau = J^T F, J composed link by link".to_string()],
+    };
     let frame = if frame == "tool" { "the tool frame {T}" } else { "the base frame {B}" };
     format!(
         "The static joint torques (forces, for prismatic joints) that balance a wrench `[fx, fy, fz, nx, ny, nz]` exerted by the tool on its environment at the tool origin, expressed in {frame}: tau = J^T F (principle of virtual work).\n\n{}\n\n{}\n\n{}",

@@ -1,14 +1,17 @@
-//! Checked robot + derived expressions -> the generated struct, its methods and its
-//! symbolic description.
+//! Derived model -> the generated struct, its methods and its symbolic description. The
+//! mathematics arrives finished (see `derive.rs`): this stage lowers expressions to an
+//! arena (`dag`), chooses between the closed forms and the link-by-link chain (`staged`),
+//! and emits tokens (`emit`).
 
 mod block;
 pub(crate) mod dag;
 mod describe;
 mod emit;
+mod numeric;
 mod staged;
 
-use crate::kinematics::Derived;
-use crate::model::Robot;
+pub use crate::derive::Model;
+use crate::model::TaskFrame;
 use crate::symbolic::matrix::{Factored, Matrix};
 use crate::symbolic::poly::{Atom, Poly};
 use crate::symbolic::number::Number;
@@ -20,21 +23,6 @@ use dag::{Dag, Id, Node, Signed};
 use emit::body;
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
-
-/// Everything the generated code is made from.
-pub struct Model<'a> {
-    pub robot: &'a Robot,
-    pub derived: Derived,
-    pub task: Option<TaskAnalysis>,
-}
-
-impl<'a> Model<'a> {
-    pub fn new(robot: &'a Robot) -> Model<'a> {
-        let derived = Derived::new(robot);
-        let task = TaskAnalysis::new(robot, &derived);
-        Model { robot, derived, task }
-    }
-}
 
 fn present(m: &Matrix) -> Matrix {
     m.iter().map(|row| row.iter().map(recombine).collect()).collect()
@@ -196,7 +184,7 @@ fn guard_tokens(pairs: &[(&TokenStream, &TokenStream)]) -> TokenStream {
     quote!(#(#checks)*)
 }
 
-struct Method {
+pub(crate) struct Method {
     name: String,
     doc: String,
     tokens: TokenStream,
@@ -224,20 +212,42 @@ impl Model<'_> {
         (dag, choice)
     }
 
+    /// The cheaper of the closed forms (when the model has them) and the staged chain.
+    fn closed_or_staged(&self, expanded: impl Fn(&mut Dag) -> Vec<Id>, staged: impl Fn(&mut Dag) -> Vec<Id>, given_trig: bool) -> (Dag, Vec<Id>) {
+        if self.derived.is_some() {
+            return self.cheaper(expanded, staged, given_trig);
+        }
+        let mut dag = Dag::default();
+        let roots = staged(&mut dag);
+        (dag, roots)
+    }
+
+    /// The staged rows of the base or tool Jacobian (row-major, N per row).
+    fn staged_rows(&self, dag: &mut Dag, frame: TaskFrame, rows: &[usize]) -> Vec<Id> {
+        let n = self.robot.dof();
+        let all = match frame {
+            TaskFrame::Base => staged::jacobian(dag, self.robot, &self.chain, self.derived.as_ref()),
+            TaskFrame::Tool => staged::jacobian_tool(dag, self.robot, &self.chain, self.derived.as_ref()),
+        };
+        rows.iter().flat_map(|&r| all.get(r * n..(r + 1) * n).unwrap_or(&[]).to_vec()).collect()
+    }
+
     fn pose_roots(&self, dag: &mut Dag) -> Vec<Id> {
-        let pose = &self.derived.pose;
+        let Some(derived) = &self.derived else { return Vec::new() };
+        let pose = &derived.pose;
         let mut polys: Vec<Poly> = pose.p.iter().map(recombine).collect();
         polys.extend(pose.r.iter().flatten().map(recombine));
         roots_of(dag, &polys)
     }
 
     fn jacobian_roots(&self, dag: &mut Dag) -> Vec<Id> {
-        let polys: Vec<Poly> = present(&self.derived.jacobian).into_iter().flatten().collect();
+        let Some(derived) = &self.derived else { return Vec::new() };
+        let polys: Vec<Poly> = present(&derived.jacobian).into_iter().flatten().collect();
         roots_of(dag, &polys)
     }
 
     fn forward(&self) -> Method {
-        let (dag, roots) = self.cheaper(|d| self.pose_roots(d), |d| staged::pose(d, self.robot, &self.derived), false);
+        let (dag, roots) = self.closed_or_staged(|d| self.pose_roots(d), |d| staged::pose(d, self.robot, &self.chain, self.derived.as_ref()), false);
         let b = body(self.robot, &dag, &roots, &[], false);
         let (stmts, o) = (b.statements, &b.outputs);
         let n = self.n_lit();
@@ -256,35 +266,30 @@ impl Model<'_> {
         Method { name: "forward".into(), doc: describe::forward_doc(self, b.ops), tokens, ops: Some(b.ops) }
     }
 
-    fn jacobian_method(&self, name: &str, m: &Matrix, frame: &str) -> Method {
+    /// `jacobian`, `jacobian_tool` or `task_jacobian` (geometric rows `rows` in `frame`);
+    /// `m` the closed forms when the model has them.
+    fn jacobian_method(&self, name: &str, m: Option<&Matrix>, frame: TaskFrame, rows: &[usize]) -> Method {
         let expanded = |dag: &mut Dag| {
-            let polys: Vec<Poly> = present(m).into_iter().flatten().collect();
+            let polys: Vec<Poly> = m.map(present).unwrap_or_default().into_iter().flatten().collect();
             roots_of(dag, &polys)
         };
-        // The staged chain gives the base-frame Jacobian: for it, and for a task of its rows.
-        let base_rows: Option<Vec<usize>> = match (name, &self.robot.task) {
-            ("jacobian", _) => Some((0..6).collect()),
-            ("task_jacobian", Some(t)) if t.frame == crate::model::TaskFrame::Base && t.rows.iter().all(|&r| r < 6) => Some(t.rows.clone()),
-            _ => None,
-        };
-        let (dag, roots) = if let Some(rows) = base_rows {
-            let n = self.robot.dof();
-            let staged = |d: &mut Dag| {
-                let all = staged::jacobian(d, self.robot, &self.derived);
-                rows.iter().flat_map(|&r| all[r * n..(r + 1) * n].to_vec()).collect()
-            };
-            self.cheaper(expanded, staged, false)
-        } else {
-            let mut dag = Dag::default();
-            let roots = expanded(&mut dag);
-            (dag, roots)
+        let staged = |dag: &mut Dag| self.staged_rows(dag, frame, rows);
+        // Euler-rate rows (6..) exist only as closed forms.
+        let geometric = rows.iter().all(|&r| r < 6);
+        let (dag, roots) = match (m, geometric) {
+            (Some(_), true) => self.closed_or_staged(expanded, staged, false),
+            (Some(_), false) => {
+                let mut dag = Dag::default();
+                let roots = expanded(&mut dag);
+                (dag, roots)
+            }
+            (None, _) => self.closed_or_staged(|_| Vec::new(), staged, false),
         };
         let b = body(self.robot, &dag, &roots, &[], false);
         let stmts = b.statements;
         let n = self.n_lit();
-        let rows = m.len();
-        let rows_lit = Literal::usize_unsuffixed(rows);
-        let value = matrix_tokens(&b.outputs, rows, self.robot.dof());
+        let rows_lit = Literal::usize_unsuffixed(rows.len());
+        let value = matrix_tokens(&b.outputs, rows.len(), self.robot.dof());
         let ident = format_ident!("{}", name);
         let tokens = quote! {
             pub fn #ident(&self, q: &[T; #n]) -> ::jacobian::__private::SMatrix<T, #rows_lit, #n> {
@@ -292,22 +297,34 @@ impl Model<'_> {
                 #value
             }
         };
-        Method { name: name.into(), doc: describe::jacobian_doc(self, m, frame, b.ops), tokens, ops: Some(b.ops) }
+        let frame_name = match (name, frame) {
+            ("task_jacobian", _) => "task",
+            (_, TaskFrame::Base) => "base",
+            (_, TaskFrame::Tool) => "tool",
+        };
+        Method { name: name.into(), doc: describe::jacobian_doc(self, m, frame_name, b.ops), tokens, ops: Some(b.ops) }
     }
 
     /// tau = J^T F for a wrench F = [f; n] at the tool origin, in the frame of `m`.
-    fn torques_method(&self, name: &str, m: &Matrix, frame: &str) -> Method {
+    fn torques_method(&self, name: &str, m: Option<&Matrix>, frame: TaskFrame) -> Method {
         let mut dag = Dag::default();
         let dof = self.robot.dof();
-        let present = present(m);
+        // Each entry of J: the closed form, or (without closed forms) the staged chain's node.
+        let entries: Vec<Vec<Signed>> = match m {
+            Some(m) => present(m).iter().map(|row| row.iter().map(|e| dag.poly(e)).collect()).collect(),
+            None => {
+                let ids = self.staged_rows(&mut dag, frame, &[0, 1, 2, 3, 4, 5]);
+                ids.chunks(dof).map(|row| row.iter().map(|&id| Signed { id, negated: false }).collect()).collect()
+            }
+        };
         let mut roots = Vec::new();
         for c in 0..dof {
             let mut acc: Option<Signed> = None;
-            for (r, row) in present.iter().enumerate() {
-                if row[c].is_zero() {
+            for (r, row) in entries.iter().enumerate() {
+                if matches!(dag.nodes[row[c].id], Node::Lit(x) if x.is_zero()) {
                     continue;
                 }
-                let e = dag.poly(&row[c]);
+                let e = row[c];
                 let w = dag.add_node(Node::Input(0, r as u16));
                 let t = Signed { id: dag.mul(e.id, w), negated: e.negated };
                 acc = Some(match acc {
@@ -328,6 +345,7 @@ impl Model<'_> {
                 ::jacobian::__private::SVector::from_array_storage(::jacobian::__private::ArrayStorage([[#(#outs),*]]))
             }
         };
+        let frame = if frame == TaskFrame::Base { "base" } else { "tool" };
         Method { name: name.into(), doc: describe::torques_doc(self, m, frame, b.ops), tokens, ops: Some(b.ops) }
     }
 
@@ -342,15 +360,15 @@ impl Model<'_> {
             }
             roots
         };
-        let (dag, roots) = self.cheaper(
+        let (dag, roots) = self.closed_or_staged(
             |d| {
                 let mut r = self.pose_roots(d);
                 r.extend(self.jacobian_roots(d));
                 with_det(d, r)
             },
             |d| {
-                let mut r = staged::pose(d, self.robot, &self.derived);
-                r.extend(staged::jacobian(d, self.robot, &self.derived));
+                let mut r = staged::pose(d, self.robot, &self.chain, self.derived.as_ref());
+                r.extend(staged::jacobian(d, self.robot, &self.chain, self.derived.as_ref()));
                 with_det(d, r)
             },
             false,
@@ -391,7 +409,7 @@ impl Model<'_> {
     /// The base Jacobian from sines and cosines the caller already has: `sin_cos[i]` is
     /// (sin q_i, cos q_i) for each revolute joint (ignored for prismatic ones).
     fn jacobian_sin_cos_method(&self) -> Method {
-        let (dag, roots) = self.cheaper(|d| self.jacobian_roots(d), |d| staged::jacobian(d, self.robot, &self.derived), true);
+        let (dag, roots) = self.closed_or_staged(|d| self.jacobian_roots(d), |d| staged::jacobian(d, self.robot, &self.chain, self.derived.as_ref()), true);
         let b = body(self.robot, &dag, &roots, &[], true);
         let prologue = emit::given_sin_cos_statements(self.robot, &dag, &roots);
         let stmts = b.statements;
@@ -420,7 +438,7 @@ impl Model<'_> {
                     // Euler rows are emitted as c . w from the rotation and the angular rows,
                     // which the method computes anyway, instead of their expanded products.
                     (Some(set), 6..) if e.as_constant().is_none() => {
-                        let w: Vec<&Poly> = (3..6).map(|r| &self.derived.jacobian[r][col]).collect();
+                        let w: Vec<&Poly> = (3..6).map(|r| self.derived.as_ref().map(|d| &d.jacobian[r][col]).unwrap_or(e)).collect();
                         euler_entry(&mut dag, &set.coefficients[(which - 6) % 3], &w)
                     }
                     _ => {
@@ -452,7 +470,7 @@ impl Model<'_> {
                 Some(#value)
             }
         };
-        Method { name: "task_jacobian".into(), doc: describe::jacobian_doc(self, &task.jacobian, "task", b.ops), tokens, ops: Some(b.ops) }
+        Method { name: "task_jacobian".into(), doc: describe::jacobian_doc(self, Some(&task.jacobian), "task", b.ops), tokens, ops: Some(b.ops) }
     }
 
     fn det_method(&self, task: &TaskAnalysis, sq: &SquareTask) -> Method {
@@ -724,48 +742,48 @@ impl Model<'_> {
     }
 
     fn methods(&self) -> Vec<Method> {
+        let derived = self.derived.as_ref();
         let mut out = vec![
             self.forward(),
-            self.jacobian_method("jacobian", &self.derived.jacobian, "base"),
-            self.jacobian_method("jacobian_tool", &self.derived.jacobian_tool, "tool"),
+            self.jacobian_method("jacobian", derived.map(|d| &d.jacobian), TaskFrame::Base, &[0, 1, 2, 3, 4, 5]),
+            self.jacobian_method("jacobian_tool", derived.map(|d| &d.jacobian_tool), TaskFrame::Tool, &[0, 1, 2, 3, 4, 5]),
             self.combined_method(),
             self.jacobian_sin_cos_method(),
-            self.torques_method("joint_torques", &self.derived.jacobian, "base"),
-            self.torques_method("joint_torques_tool", &self.derived.jacobian_tool, "tool"),
+            self.torques_method("joint_torques", derived.map(|d| &d.jacobian), TaskFrame::Base),
+            self.torques_method("joint_torques_tool", derived.map(|d| &d.jacobian_tool), TaskFrame::Tool),
         ];
-        if let Some(task) = &self.task {
-            if task.is_rational() {
-                out.push(self.rational_task_jacobian(task));
-            } else {
-                out.push(self.jacobian_method("task_jacobian", &task.jacobian, "task"));
-            }
-            if let Some(minors) = &task.minors {
-                out.push(self.manipulability_method(minors));
-            }
-            if let Some(sq) = &task.square {
-                let wanted = self.robot.outputs;
-                if wanted.det {
-                    out.push(self.det_method(task, sq));
-                }
+        let Some(decl) = &self.robot.task else { return out };
+        match &self.task {
+            Some(task) if task.is_rational() => out.push(self.rational_task_jacobian(task)),
+            task => out.push(self.jacobian_method("task_jacobian", task.as_ref().map(|t| &t.jacobian), decl.frame, &decl.rows)),
+        }
+        if let Some(minors) = self.task.as_ref().and_then(|t| t.minors.as_ref()) {
+            out.push(self.manipulability_method(minors));
+        }
+        let wanted = self.robot.outputs;
+        let methods = match self.task.as_ref().map(|t| (t, t.square.as_ref())) {
+            Some((task, Some(sq))) => {
                 let [inverse, joint_rates] = self.inverse_methods(task, sq);
-                if wanted.inverse {
-                    out.push(inverse);
-                }
-                if wanted.joint_rates {
-                    out.push(joint_rates);
-                }
-                if wanted.singularity {
-                    out.extend(self.singularity_methods(sq));
-                }
+                let [singularity, factors] = self.singularity_methods(sq);
+                [self.det_method(task, sq), inverse, joint_rates, singularity, factors]
             }
+            // A square task without a closed-form determinant (within the budget, or without
+            // closed forms at all): LU at run time.
+            _ if decl.rows.len() == self.robot.dof() => numeric::methods(self),
+            _ => return out,
+        };
+        let [det, inverse, joint_rates, singularity, factors] = methods;
+        out.extend([(wanted.det, det), (wanted.inverse, inverse), (wanted.joint_rates, joint_rates)].into_iter().filter(|w| w.0).map(|w| w.1));
+        if wanted.singularity {
+            out.extend([singularity, factors]);
         }
         out
     }
 }
 
 /// The whole expansion for a checked robot.
-pub fn generate(robot: &Robot) -> TokenStream {
-    let model = Model::new(robot);
+pub fn generate(model: &Model) -> TokenStream {
+    let robot = model.robot;
     let name = &robot.name;
     let vis = &robot.vis;
     let attrs = &robot.attrs;

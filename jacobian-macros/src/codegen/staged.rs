@@ -12,7 +12,7 @@
 //! `codegen` builds both versions of a method and emits the one with fewer operations.
 
 use super::dag::{Dag, Signed};
-use crate::kinematics::{Derived, Frame};
+use crate::kinematics::{Chain, Derived, Frame};
 use crate::model::{JointKind, Robot};
 use crate::symbolic::poly::Poly;
 use crate::symbolic::number::Number;
@@ -52,9 +52,10 @@ pub(super) fn neg(a: S) -> S {
     a.map(|s| Signed { negated: !s.negated, ..s })
 }
 
-/// `exact` if the quantity's normal form is a constant, else `build()`.
-fn exact_or(dag: &mut Dag, normal: &Poly, build: impl FnOnce(&mut Dag) -> S) -> S {
-    match normal.as_constant() {
+/// The quantity's constant value if its normal form is known and constant, else `build()`
+/// (without closed forms every quantity is built, which is correct if not always minimal).
+fn exact_or(dag: &mut Dag, normal: Option<&Poly>, build: impl FnOnce(&mut Dag) -> S) -> S {
+    match normal.and_then(Poly::as_constant) {
         Some(c) => constant(dag, c),
         None => build(dag),
     }
@@ -65,12 +66,12 @@ pub struct StagedFrame {
     pub p: [S; 3],
 }
 
-/// `prev * link`, entry by entry, with `normal` the product's exact normal form.
-fn compose(dag: &mut Dag, prev: &StagedFrame, link: &Frame, normal: &Frame) -> StagedFrame {
+/// `prev * link`, entry by entry, with `normal` the product's exact normal form if known.
+fn compose(dag: &mut Dag, prev: &StagedFrame, link: &Frame, normal: Option<&Frame>) -> StagedFrame {
     let mut r: [[S; 3]; 3] = Default::default();
     for a in 0..3 {
         for b in 0..3 {
-            r[a][b] = exact_or(dag, &normal.r[a][b], |dag| {
+            r[a][b] = exact_or(dag, normal.map(|f| &f.r[a][b]), |dag| {
                 (0..3).fold(None, |acc, k| {
                     let l = small(dag, &link.r[k][b]);
                     let t = mul(dag, prev.r[a][k], l);
@@ -81,7 +82,7 @@ fn compose(dag: &mut Dag, prev: &StagedFrame, link: &Frame, normal: &Frame) -> S
     }
     let mut p: [S; 3] = Default::default();
     for a in 0..3 {
-        p[a] = exact_or(dag, &normal.p[a], |dag| {
+        p[a] = exact_or(dag, normal.map(|f| &f.p[a]), |dag| {
             let offset = rotate(dag, prev, a, &link.p);
             add(dag, prev.p[a], offset)
         });
@@ -111,14 +112,14 @@ fn from_frame(dag: &mut Dag, f: &Frame) -> StagedFrame {
 }
 
 /// Every link frame in {B} (index 0 = the base), then the tool.
-pub fn frames(dag: &mut Dag, robot: &Robot, derived: &Derived) -> (Vec<StagedFrame>, StagedFrame) {
-    let mut out = vec![from_frame(dag, &derived.frames_in_base[0])];
-    for (i, link) in derived.links.iter().enumerate() {
-        let next = compose(dag, &out[i], link, &derived.frames_in_base[i + 1]);
+pub fn frames(dag: &mut Dag, robot: &Robot, chain: &Chain, exact: Option<&Derived>) -> (Vec<StagedFrame>, StagedFrame) {
+    let mut out = vec![from_frame(dag, &chain.base)];
+    for (i, link) in chain.links.iter().enumerate() {
+        let next = compose(dag, &out[i], link, exact.map(|d| &d.frames_in_base[i + 1]));
         out.push(next);
     }
     let n = robot.dof();
-    let tool = compose(dag, &out[n], &derived.tool_offset, &derived.pose);
+    let tool = compose(dag, &out[n], &chain.tool_offset, exact.map(|d| &d.pose));
     (out, tool)
 }
 
@@ -130,29 +131,57 @@ pub(super) fn resolve(dag: &mut Dag, s: S) -> super::dag::Id {
 }
 
 /// [px, py, pz, r00 .. r22] of the tool in {B}.
-pub fn pose(dag: &mut Dag, robot: &Robot, derived: &Derived) -> Vec<super::dag::Id> {
-    let (_, tool) = frames(dag, robot, derived);
+pub fn pose(dag: &mut Dag, robot: &Robot, chain: &Chain, exact: Option<&Derived>) -> Vec<super::dag::Id> {
+    let (_, tool) = frames(dag, robot, chain, exact);
     let mut out: Vec<S> = tool.p.to_vec();
     out.extend(tool.r.iter().flatten().copied());
     out.into_iter().map(|s| resolve(dag, s)).collect()
 }
 
 /// The base Jacobian, row-major 6 x N.
-pub fn jacobian(dag: &mut Dag, robot: &Robot, derived: &Derived) -> Vec<super::dag::Id> {
+pub fn jacobian(dag: &mut Dag, robot: &Robot, chain: &Chain, exact: Option<&Derived>) -> Vec<super::dag::Id> {
+    base_jacobian(dag, robot, chain, exact).0.into_iter().map(|s| resolve(dag, s)).collect()
+}
+
+/// The tool-frame Jacobian, row-major 6 x N: blockdiag(R^T, R^T) of the base one, with R
+/// the tool's rotation in {B}.
+pub fn jacobian_tool(dag: &mut Dag, robot: &Robot, chain: &Chain, exact: Option<&Derived>) -> Vec<super::dag::Id> {
     let n = robot.dof();
-    let (frames, _) = frames(dag, robot, derived);
+    let (base, tool) = base_jacobian(dag, robot, chain, exact);
+    let mut out = vec![None; 6 * n];
+    for block in [0, 3] {
+        for c in 0..3 {
+            for i in 0..n {
+                let normal = exact.map(|d| &d.jacobian_tool[block + c][i]);
+                out[(block + c) * n + i] = exact_or(dag, normal, |dag| {
+                    (0..3).fold(None, |acc, r| {
+                        let t = mul(dag, tool.r[r][c], base[(block + r) * n + i]);
+                        add(dag, acc, t)
+                    })
+                });
+            }
+        }
+    }
+    out.into_iter().map(|s| resolve(dag, s)).collect()
+}
+
+/// The base Jacobian as staged scalars (row-major 6 x N), and the tool frame.
+fn base_jacobian(dag: &mut Dag, robot: &Robot, chain: &Chain, exact: Option<&Derived>) -> (Vec<S>, StagedFrame) {
+    let n = robot.dof();
+    let (frames, tool) = frames(dag, robot, chain, exact);
     // Levers r_k = p_T - o_k for k = N down to 0, accumulated from the tip.
+    let lever_normal = |k: usize, a: usize| exact.map(|d| &d.pose.p[a] - &d.frames_in_base[k].p[a]);
     let mut levers: Vec<[S; 3]> = vec![[None, None, None]; n + 1];
     let tip: [S; 3] = std::array::from_fn(|a| {
-        let normal = &derived.pose.p[a] - &derived.frames_in_base[n].p[a];
-        exact_or(dag, &normal, |dag| rotate(dag, &frames[n], a, &derived.tool_offset.p))
+        let normal = lever_normal(n, a);
+        exact_or(dag, normal.as_ref(), |dag| rotate(dag, &frames[n], a, &chain.tool_offset.p))
     });
     levers[n] = tip;
     for k in (0..n).rev() {
         for a in 0..3 {
-            let normal = &derived.pose.p[a] - &derived.frames_in_base[k].p[a];
-            let (next, link_p) = (levers[k + 1][a], &derived.links[k].p);
-            levers[k][a] = exact_or(dag, &normal, |dag| {
+            let normal = lever_normal(k, a);
+            let (next, link_p) = (levers[k + 1][a], &chain.links[k].p);
+            levers[k][a] = exact_or(dag, normal.as_ref(), |dag| {
                 let segment = rotate(dag, &frames[k], a, link_p);
                 add(dag, next, segment)
             });
@@ -168,7 +197,7 @@ pub fn jacobian(dag: &mut Dag, robot: &Robot, derived: &Derived) -> Vec<super::d
                 let r = &levers[a];
                 let lin = std::array::from_fn(|row| {
                     let (j, k) = ((row + 1) % 3, (row + 2) % 3);
-                    let normal = &derived.jacobian[row][i];
+                    let normal = exact.map(|d| &d.jacobian[row][i]);
                     exact_or(dag, normal, |dag| {
                         let x = mul(dag, z[j], r[k]);
                         let y = mul(dag, z[k], r[j]);
@@ -183,7 +212,7 @@ pub fn jacobian(dag: &mut Dag, robot: &Robot, derived: &Derived) -> Vec<super::d
                 // The variable's coefficient in the d cell (-1 for `-q3 + 0.5`).
                 let k = robot.joint_scale(i);
                 let lin = std::array::from_fn(|row| {
-                    let normal = &derived.jacobian[row][i];
+                    let normal = exact.map(|d| &d.jacobian[row][i]);
                     exact_or(dag, normal, |dag| {
                         let k = constant(dag, k);
                         mul(dag, z[row], k)
@@ -197,5 +226,5 @@ pub fn jacobian(dag: &mut Dag, robot: &Robot, derived: &Derived) -> Vec<super::d
             m[r + 3][i] = ang[r];
         }
     }
-    m.into_iter().flatten().map(|s| resolve(dag, s)).collect()
+    (m.into_iter().flatten().collect(), tool)
 }

@@ -9,6 +9,7 @@
 use super::poly::{Atom, Poly};
 use super::number::Number;
 use super::trig::recombine;
+use crate::budget::{Budget, Spent};
 
 pub type Matrix = Vec<Vec<Poly>>;
 
@@ -119,11 +120,11 @@ fn decimal_shift(p: &Poly) -> Number {
 }
 
 /// Cofactor expansion along the row with the fewest non-zero entries, in normal form.
-pub fn det(m: &Matrix) -> Poly {
+pub fn det(m: &Matrix, budget: &Budget) -> Result<Poly, Spent> {
     let n = m.len();
     match n {
-        0 => return Poly::int(1),
-        1 => return m[0][0].clone(),
+        0 => return Ok(Poly::int(1)),
+        1 => return Ok(m[0][0].clone()),
         _ => {}
     }
     let row = (0..n).min_by_key(|&r| m[r].iter().filter(|e| !e.is_zero()).count()).unwrap_or(0);
@@ -132,11 +133,11 @@ pub fn det(m: &Matrix) -> Poly {
         if m[row][col].is_zero() {
             continue;
         }
-        let minor = det(&minor(m, row, col));
-        let term = &m[row][col] * &minor;
+        let minor = det(&minor(m, row, col), budget)?;
+        let term = budget.product(&m[row][col], &minor)?;
         out = if (row + col) % 2 == 0 { &out + &term } else { &out - &term };
     }
-    out
+    Ok(out)
 }
 
 pub fn minor(m: &Matrix, row: usize, col: usize) -> Matrix {
@@ -172,46 +173,42 @@ fn find_split(m: &Matrix) -> Option<(Vec<usize>, Vec<usize>)> {
 }
 
 /// The determinant as a product of factors, splitting along the zero pattern first.
-pub fn det_factored(m: &Matrix) -> Factored {
+pub fn det_factored(m: &Matrix, budget: &Budget) -> Result<Factored, Spent> {
     let n = m.len();
     if n == 0 {
-        return Factored::one();
+        return Ok(Factored::one());
     }
     // A row or column of zeros: the determinant is exactly zero.
     if m.iter().any(|row| row.iter().all(Poly::is_zero)) || (0..n).any(|c| m.iter().all(|row| row[c].is_zero())) {
-        return Factored::of_poly(&Poly::zero());
+        return Ok(Factored::of_poly(&Poly::zero()));
     }
     let Some((rows, cols)) = find_split(m) else {
-        return Factored::of_poly(&det(m));
+        return Ok(Factored::of_poly(&det(m, budget)?));
     };
     let other_rows: Vec<usize> = (0..n).filter(|r| !rows.contains(r)).collect();
     let other_cols: Vec<usize> = (0..n).filter(|c| !cols.contains(c)).collect();
     let parity = rows.iter().sum::<usize>() + cols.iter().sum::<usize>();
     let sign = if parity % 2 == 0 { Number::ONE } else { -Number::ONE };
-    let a = det_factored(&submatrix(m, &rows, &cols));
-    let b = det_factored(&submatrix(m, &other_rows, &other_cols));
+    let a = det_factored(&submatrix(m, &rows, &cols), budget)?;
+    let b = det_factored(&submatrix(m, &other_rows, &other_cols), budget)?;
     let mut out = a.mul(b);
     out.constant = out.constant * sign;
     out.sort();
-    out
+    Ok(out)
 }
 
 /// adj(M)[j][i] = (-1)^(i+j) det(minor(i, j)), so that M * adj(M) = det(M) * I.
-pub fn adjugate(m: &Matrix) -> Matrix {
+pub fn adjugate(m: &Matrix, budget: &Budget) -> Result<Matrix, Spent> {
     let n = m.len();
     if n == 1 {
-        return vec![vec![Poly::int(1)]];
+        return Ok(vec![vec![Poly::int(1)]]);
     }
     (0..n)
         .map(|j| {
             (0..n)
                 .map(|i| {
-                    let d = det(&minor(m, i, j));
-                    if (i + j) % 2 == 0 {
-                        d
-                    } else {
-                        -&d
-                    }
+                    let d = det(&minor(m, i, j), budget)?;
+                    Ok(if (i + j) % 2 == 0 { d } else { -&d })
                 })
                 .collect()
         })
@@ -240,7 +237,7 @@ mod tests {
 
     #[test]
     fn det_of_2r_tool_jacobian_is_l1_l2_s2_factored() {
-        let f = det_factored(&two_link_tool());
+        let f = det_factored(&two_link_tool(), &Budget::unlimited()).unwrap();
         assert_eq!(f.constant, Number::ONE);
         let factors: Vec<Poly> = f.factors.iter().map(|(p, _)| p.clone()).collect();
         assert_eq!(factors, vec![l(0), l(1), s(1)]);
@@ -254,8 +251,8 @@ mod tests {
             vec![s(0), c(0), l(1)],
             vec![Poly::zero(), &l(0) * &s(1), Poly::int(1)],
         ];
-        let adj = adjugate(&m);
-        let d = det(&m);
+        let adj = adjugate(&m, &Budget::unlimited()).unwrap();
+        let d = det(&m, &Budget::unlimited()).unwrap();
         for i in 0..3 {
             for j in 0..3 {
                 let mut e = Poly::zero();
@@ -276,14 +273,14 @@ mod tests {
             vec![&l(1) * &s(1), Poly::zero(), Poly::zero()],
             vec![c(1), s(0), &c(2) * &l(0)],
         ];
-        let f = det_factored(&m);
-        assert_eq!(f.expand(), det(&m));
+        let f = det_factored(&m, &Budget::unlimited()).unwrap();
+        assert_eq!(f.expand(), det(&m, &Budget::unlimited()).unwrap());
         assert!(f.factors.len() >= 3, "split into factors: {f:?}");
     }
 
     #[test]
     fn singular_pattern_gives_zero() {
         let m = vec![vec![l(0), l(1)], vec![Poly::zero(), Poly::zero()]];
-        assert!(det_factored(&m).is_zero());
+        assert!(det_factored(&m, &Budget::unlimited()).unwrap().is_zero());
     }
 }

@@ -15,7 +15,7 @@ use std::collections::BTreeMap;
 use std::ops::{Add, Mul, Neg, Sub};
 
 /// How many base angles (joint angles plus constant non-quarter-turn angles) one robot may use.
-pub const MAX_ANGLES: usize = 16;
+pub const MAX_ANGLES: usize = 24;
 
 /// An integer combination of base angles, e.g. theta2 + theta3.
 #[derive(Clone, Copy, PartialEq, Eq, Hash, Debug)]
@@ -246,9 +246,6 @@ impl Poly {
 
     /// Adds `c * m` after rewriting every `sin(A)^2` in `m` as `1 - cos(A)^2`.
     fn add_reduced(&mut self, m: Monomial, c: Number) {
-        if !charge(1) {
-            return;
-        }
         let squared = m.iter().enumerate().find_map(|(i, &(a, e))| match a {
             Atom::Trig(angle, TrigFn::Sin) if e >= 2 => Some((i, angle)),
             _ => None,
@@ -434,7 +431,6 @@ pub fn trig_of_sum(angle: &Angle, f: TrigFn) -> Poly {
 impl Add for &Poly {
     type Output = Poly;
     fn add(self, o: &Poly) -> Poly {
-        charge((self.len() + o.len()) as u64);
         let mut out = self.clone();
         for (m, c) in o.terms() {
             out.add_term(m.clone(), c);
@@ -446,7 +442,6 @@ impl Add for &Poly {
 impl Sub for &Poly {
     type Output = Poly;
     fn sub(self, o: &Poly) -> Poly {
-        charge((self.len() + o.len()) as u64);
         let mut out = self.clone();
         for (m, c) in o.terms() {
             out.add_term(m.clone(), -c);
@@ -462,43 +457,10 @@ impl Neg for &Poly {
     }
 }
 
-thread_local! {
-    /// Monomial products left before the expansion gives up (`None`: no limit).
-    static BUDGET: std::cell::Cell<Option<u64>> = const { std::cell::Cell::new(None) };
-    static EXHAUSTED: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
-}
-
-/// Limits the work of the algebra to `products` monomial products (the macro's expansion
-/// arms it so that no table, however unlucky, makes the compiler hang); `None` lifts it.
-/// Returns whether the previous budget had run out.
-pub fn set_budget(products: Option<u64>) -> bool {
-    BUDGET.with(|b| b.set(products));
-    EXHAUSTED.with(|e| e.replace(false))
-}
-
-/// Charges `n` products to the budget; false (and products come out as zero) once spent.
-pub fn charge(n: u64) -> bool {
-    BUDGET.with(|b| match b.get() {
-        None => true,
-        Some(left) if left >= n => {
-            b.set(Some(left - n));
-            true
-        }
-        Some(_) => {
-            b.set(Some(0));
-            EXHAUSTED.with(|e| e.set(true));
-            false
-        }
-    })
-}
-
 impl Mul for &Poly {
     type Output = Poly;
     fn mul(self, o: &Poly) -> Poly {
         let mut out = Poly::zero();
-        if !charge((self.len() * o.len()) as u64) {
-            return out;
-        }
         for (a, ca) in self.terms() {
             for (b, cb) in o.terms() {
                 out.add_reduced(mul_monomials(a, b), ca * cb);

@@ -22,8 +22,15 @@ enum Mode {
     Differences,
 }
 
+/// Polynomials longer than this are presented as they are: each pass of recombination scans
+/// every pair of terms, and a closed form this long is not read for its c123s anyway.
+const RECOMBINE_LIMIT: usize = 256;
+
 /// Rewrites `p` (any form) into recombined angle sums, to a fixed point.
 pub fn recombine(p: &Poly) -> Poly {
+    if p.len() > RECOMBINE_LIMIT {
+        return p.clone();
+    }
     let mut p = p.clone();
     loop {
         if let Some(next) = recombine_once(&p, Mode::Sums) {
@@ -97,12 +104,15 @@ fn partner_of(m: &Monomial, x: usize, y: usize) -> Monomial {
     out
 }
 
+/// One pass: every rewrite whose two terms no earlier rewrite of the pass has taken, in
+/// term order (one rewrite per pass made long expressions quadratic in their length).
 fn recombine_once(p: &Poly, mode: Mode) -> Option<Poly> {
-    // Each pass scans every term's pairs: charged to the algebra's budget like products.
-    if !super::poly::charge((p.len() * p.len()) as u64) {
-        return None;
-    }
+    let mut taken: std::collections::BTreeSet<Monomial> = std::collections::BTreeSet::new();
+    let mut out = p.clone();
     for (m, k) in p.terms() {
+        if taken.contains(m) {
+            continue;
+        }
         for pair in candidate_pairs(m) {
             let (Atom::Trig(ax, fx), Atom::Trig(ay, fy)) = (m[pair.x].0, m[pair.y].0) else {
                 continue;
@@ -112,6 +122,9 @@ fn recombine_once(p: &Poly, mode: Mode) -> Option<Poly> {
                 continue;
             }
             let partner = partner_of(m, pair.x, pair.y);
+            if taken.contains(&partner) {
+                continue;
+            }
             let kp = p.coefficient(&partner);
             let Some((angle, f, coef)) = rule(ax, fx, ay, fy, k, kp, mode) else {
                 continue;
@@ -123,16 +136,17 @@ fn recombine_once(p: &Poly, mode: Mode) -> Option<Poly> {
                 .filter(|&(i, _)| i != pair.x && i != pair.y)
                 .map(|(_, &t)| t)
                 .collect();
-            let mut out = p.clone();
             out.add_term(m.clone(), -k);
-            out.add_term(partner, -kp);
+            out.add_term(partner.clone(), -kp);
             rest.push((Atom::Trig(angle, f), 1));
             rest.sort_by(|a, b| a.0.cmp(&b.0));
             out.add_term(rest, coef);
-            return Some(out);
+            taken.insert(m.clone());
+            taken.insert(partner);
+            break;
         }
     }
-    None
+    (!taken.is_empty()).then_some(out)
 }
 
 /// sin(-A) = -sin(A), cos(-A) = cos(A): angles are kept with a positive last coefficient,

@@ -1,0 +1,81 @@
+//! det, inverse, joint rates and singularity checks of a square task whose determinant has
+//! no closed form (too large to derive within the budget: a generic arm with odd twists, or
+//! a chain without closed forms): LU with partial pivoting on the generated task Jacobian at
+//! run time, singular when |det| <= tol * (product of the columns' norms), Hadamard's bound.
+
+use super::{Method, Model};
+use proc_macro2::{Literal, TokenStream};
+use quote::quote;
+
+const CONDITION: &str = "det J = 0 (the determinant has no closed form for this robot; it is computed by LU and measured against the product of the Jacobian's column norms)";
+
+/// [det, inverse, joint_rates, singularity, singular_factors].
+pub(super) fn methods(model: &Model) -> [Method; 5] {
+    let n = Literal::usize_unsuffixed(model.robot.dof());
+    let p = quote!(::jacobian::__private);
+    let rational = model.task.as_ref().is_some_and(|t| t.is_rational());
+    let j = if rational { quote!(self.task_jacobian(q)?) } else { quote!(self.task_jacobian(q)) };
+    let det_and_scale = quote!(let (det, scale) = #p::det_and_scale(&j););
+    let det_tokens = if rational {
+        quote! {
+            pub fn det(&self, q: &[T; #n]) -> Option<T> {
+                let j = #j;
+                Some(#p::det_and_scale(&j).0)
+            }
+        }
+    } else {
+        quote! {
+            pub fn det(&self, q: &[T; #n]) -> T {
+                let j = #j;
+                #p::det_and_scale(&j).0
+            }
+        }
+    };
+    let guard = quote! {
+        let j = #j;
+        #det_and_scale
+        if #p::is_negligible(det, scale, #p::default_tolerance::<T>()) {
+            return None;
+        }
+    };
+    let inverse = quote! {
+        pub fn inverse(&self, q: &[T; #n]) -> Option<#p::SMatrix<T, #n, #n>> {
+            #guard
+            #p::lu_inverse(j)
+        }
+    };
+    let joint_rates = quote! {
+        pub fn joint_rates(&self, q: &[T; #n], v: &#p::SVector<T, #n>) -> Option<#p::SVector<T, #n>> {
+            #guard
+            #p::lu_solve(j, v)
+        }
+    };
+    let relative = quote!(if scale > T::zero() { det / scale } else { T::zero() });
+    let singularity = quote! {
+        pub fn singularity(&self, q: &[T; #n], tol: T) -> Option<#p::Singularity<T>> {
+            let j = #j;
+            #det_and_scale
+            if #p::is_negligible(det, scale, tol) {
+                return Some(#p::Singularity { index: 0, factor: "det J", condition: #CONDITION, relative_value: #relative });
+            }
+            None
+        }
+    };
+    let factors = quote! {
+        pub fn singular_factors(&self, q: &[T; #n]) -> [T; 1] {
+            let j = #j;
+            #det_and_scale
+            [#relative]
+        }
+    };
+    let doc = |what: &str| format!("{what}\n\nThe determinant of this task has no closed form within the macro's budget, so this method factors the task Jacobian by LU with partial pivoting at run time (fixed size, no allocation). A configuration is singular when |det J| <= tol * scale, with scale the product of the Jacobian's column norms (Hadamard's bound, so the relative value is at most 1); tol is sqrt(epsilon) of T where not given. Never returns inf or NaN in `Some`.");
+    let method = |name: &str, what: &str, tokens: TokenStream| Method { name: name.into(), doc: doc(what), tokens, ops: None };
+    [
+        method("det", "The determinant of the square task Jacobian.", det_tokens),
+        method("inverse", "The inverse of the square task Jacobian, or `None` at a singular configuration.", inverse),
+        method("joint_rates", "The joint rates that produce the task velocity `v`: J^-1 v, or `None` at a singular configuration.", joint_rates),
+        method("singularity", "`Some` when the configuration is singular to within `tol` (relative).", singularity),
+        method("singular_factors", "det J divided by its scale (Hadamard's bound), in [-1, 1]: 0 at a singularity.", factors),
+    ]
+}
+

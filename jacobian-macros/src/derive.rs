@@ -1,0 +1,128 @@
+//! Lowered robot -> [`Model`]: every quantity the generated code is made from, derived
+//! before a single token exists, so that a derivation's failure is an error or a fallback
+//! chosen here and never a poisoned expression found after emission.
+//!
+//! Three tiers, each chosen by what fits the [`Budget`]:
+//! - the closed forms of the kinematics (pose, both Jacobians) in normal form, which the
+//!   textbook's arms and every chain of moderate size get;
+//! - on top of them, the task's closed forms (factored determinant, adjugate or block
+//!   inverse, singular conditions); a determinant too large for them (a 6-joint arm with
+//!   odd twists) is left to LU at run time (`TaskAnalysis::numeric_square`);
+//! - for a chain whose closed forms are too large (long chains with twists that are not
+//!   parallel), only the link transforms: the emitted code composes them link by link, as
+//!   Khalil and Kleinfinger's generators do, and its cost grows linearly with the joints.
+
+use crate::budget::Budget;
+use crate::kinematics::{Chain, Derived};
+use crate::model::Robot;
+use crate::task::TaskAnalysis;
+use std::time::Duration;
+
+/// Work one expansion may spend, in monomial products: the gallery's robots need 2,000 (2R)
+/// to 1.5 million (the UR5 with its 6 x 6 determinant).
+pub const ALGEBRA_WORK: u64 = 60_000_000;
+/// Time one expansion may spend on algebra before it falls back (or, with nothing left to
+/// fall back to, stops with an error).
+pub const ALGEBRA_TIME: Duration = Duration::from_secs(4);
+/// The share of the budget the closed forms of the kinematics may take before the chain is
+/// composed link by link instead.
+const CLOSED_FORM_WORK: u64 = 10_000_000;
+const CLOSED_FORM_TIME: Duration = Duration::from_millis(400);
+
+/// Everything the generated code is made from.
+pub struct Model<'a> {
+    pub robot: &'a Robot,
+    /// The link transforms and constant frames: always.
+    pub chain: Chain,
+    /// The closed forms, unless they are too large (then the code composes `chain`).
+    pub derived: Option<Derived>,
+    /// The declared task's analysis, when it has closed forms.
+    pub task: Option<TaskAnalysis>,
+}
+
+/// Derives the model of `robot` within `budget`.
+pub fn derive<'a>(robot: &'a Robot, budget: &Budget) -> syn::Result<Model<'a>> {
+    let chain = Chain::new(robot);
+    let derived = budget.attempt(CLOSED_FORM_WORK, CLOSED_FORM_TIME, |b| Derived::new(robot, &chain, b)).ok();
+    let task = derived.as_ref().and_then(|d| TaskAnalysis::new(robot, d, budget));
+    if derived.is_none() {
+        check_chain_task(robot)?;
+    }
+    // What the code generator still does with the model is linear in the chain; a budget
+    // already spent here means even the link-by-link form did not fit.
+    if budget.is_spent() {
+        return Err(too_large(robot, budget));
+    }
+    Ok(Model { robot, chain, derived, task })
+}
+
+/// Rule: Euler-angle task rows need the closed-form rotation (their denominators are
+/// polynomials in its entries), which a chain too large for closed forms does not have.
+fn check_chain_task(robot: &Robot) -> syn::Result<()> {
+    match &robot.task {
+        Some(t) if t.rows.iter().any(|&r| r >= 6) => Err(syn::Error::new(
+            robot.name.span(),
+            format!(
+                "Euler-angle task rows need the closed-form rotation, and the closed forms of this {}-joint chain are too large to derive: use the geometric rows `wx, wy, wz` (and `jacobian::transform` at run time)",
+                robot.dof()
+            ),
+        )),
+        _ => Ok(()),
+    }
+}
+
+/// The error for a chain that did not fit the budget even link by link.
+fn too_large(robot: &Robot, budget: &Budget) -> syn::Error {
+    let advice = match robot.urdf {
+        Some(_) => "choose a `tip` nearer the `base`, or use a numeric chain at run time",
+        None => "split the table, or use a `jacobian::DhChain` at run time",
+    };
+    syn::Error::new(
+        robot.name.span(),
+        format!(
+            "the kinematics of this {}-joint chain are too large to derive: the algebra spent its budget ({} products in at most {} s); {advice}",
+            robot.dof(),
+            budget.spent(),
+            ALGEBRA_TIME.as_secs()
+        ),
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::budget::Budget;
+    use std::time::Duration;
+
+    const TWO_LINK: &str = "pub struct T; convention: modified; params: l1; links: [(alpha, a, d, theta), (0, 0, 0, q1), (0, l1, 0, q2)];";
+
+    /// Found by the property tests: seven joints with five constant angles that are not
+    /// quarter turns took minutes of algebra and then hit the old budget. Such angles are now
+    /// numbers of the algebra, and the table derives.
+    #[test]
+    fn seven_joints_with_five_odd_angles_derive() {
+        let src = "pub struct R; convention: standard; params: l1, l2, l3; links: [(a, theta, d, alpha), (0, -q1, 0, 270deg), (0, -q2, 0, 360deg), (-1.977, -q3 + 5*pi/2, -1*l1, -10deg), (0, -q4, 1.835, l3 + 0.05), (50, q5, 2*l1 + 0.05, 162deg), (l2 + -0.3, -q6 + 0.5, 0, l3 + 0.05), (308, -q7, 2*l2 + -0.3, -13deg)];";
+        assert!(crate::expand(src.parse().unwrap()).is_ok());
+    }
+
+    #[test]
+    fn a_spent_budget_is_an_error_that_names_the_chain() {
+        for budget in [Budget::new(0, Duration::from_secs(60)), Budget::new(u64::MAX, Duration::ZERO)] {
+            let err = crate::expand_within(TWO_LINK.parse().unwrap(), &budget).unwrap_err().to_string();
+            assert!(err.contains("2-joint chain are too large to derive"), "{err}");
+            assert!(err.contains("DhChain"), "{err}");
+        }
+        // The budget is a value: the next expansion has its own.
+        assert!(crate::expand(TWO_LINK.parse().unwrap()).is_ok());
+    }
+
+    #[test]
+    fn closed_forms_too_large_fall_back_to_the_chain_not_to_an_error() {
+        // Enough work for the link transforms but not for a single closed-form product.
+        let robot = crate::lower::lower(crate::check::check(&syn::parse_str(TWO_LINK).unwrap()).unwrap());
+        let model = super::derive(&robot, &Budget::new(u64::MAX, Duration::from_secs(60))).unwrap();
+        assert!(model.derived.is_some());
+        let tight = Budget::new(u64::MAX, Duration::from_secs(60));
+        let derived = tight.attempt(1, Duration::from_secs(60), |b| crate::kinematics::Derived::new(&robot, &model.chain, b));
+        assert!(derived.is_err());
+    }
+}
