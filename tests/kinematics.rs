@@ -4,39 +4,8 @@
 
 mod support;
 
-use jacobian::kinematics::finite_difference_jacobian;
-use jacobian::{DhChain, Kinematics};
 use jacobian_suite::*;
 use support::*;
-
-const CONFIGS: usize = 100;
-
-/// Generated code == numeric chain, and == finite differences, at random configurations;
-/// the chain's velocity propagation == J qdot.
-fn agree<const N: usize, K: Kinematics<f64, N>>(robot: &K, chain: &DhChain<f64, N>, prismatic: &[usize], seed: u64) {
-    let mut rng = Rng::new(seed);
-    let (mut worst_pose, mut worst_j, mut worst_jt, mut worst_fd, mut worst_vel) = (0f64, 0f64, 0f64, 0f64, 0f64);
-    for _ in 0..CONFIGS {
-        let q: [f64; N] = rng.config(prismatic);
-        let qd: [f64; N] = std::array::from_fn(|_| rng.uniform(-1.0, 1.0));
-        worst_pose = worst_pose.max(pose_diff(&robot.forward(&q), &chain.forward(&q)));
-        let j = robot.jacobian(&q);
-        worst_j = worst_j.max(max_abs_diff(&j, &chain.jacobian(&q)));
-        worst_jt = worst_jt.max(max_abs_diff(&robot.jacobian_tool(&q), &chain.jacobian_tool(&q)));
-        let fd = finite_difference_jacobian(robot, &q, 1e-6);
-        worst_fd = worst_fd.max(max_abs_diff(&j, &fd));
-        let v = chain.velocities(&q, &qd);
-        let twist = j * jacobian::nalgebra::SVector::<f64, N>::from_column_slice(&qd);
-        let propagated = v.tool_base.to_vector();
-        worst_vel = worst_vel.max((twist - propagated).amax());
-    }
-    assert!(worst_pose < 1e-9, "pose differs from the chain by {worst_pose:e}");
-    assert!(worst_j < 1e-9, "base Jacobian differs from the chain by {worst_j:e}");
-    assert!(worst_jt < 1e-9, "tool Jacobian differs from the chain by {worst_jt:e}");
-    // Central differences with h = 1e-6 are accurate to about 1e-10 here.
-    assert!(worst_fd < 1e-8, "Jacobian differs from finite differences of forward by {worst_fd:e}");
-    assert!(worst_vel < 1e-9, "velocity propagation differs from J qdot by {worst_vel:e}");
-}
 
 #[test]
 fn two_link_matches_chain_and_finite_differences() {

@@ -176,8 +176,9 @@ impl Chain {
 /// An entry of a closed form longer than this makes the closed forms not worth having: the
 /// emitted code is then composed link by link, and the description names the chain's
 /// quantities instead of printing pages. The gallery's longest entry (the Panda's tool-frame
-/// Jacobian) has 34 terms, a 6-joint arm with odd twists 89 (its tool Jacobian 135).
-pub const CLOSED_FORM_TERMS: usize = 160;
+/// Jacobian) has 34 terms; a 6-joint arm with odd twists has 89 (its tool Jacobian 135), a
+/// 10-joint arm with quarter-turn twists several hundred.
+pub const CLOSED_FORM_TERMS: usize = 64;
 
 /// `Err` when a frame has an entry longer than [`CLOSED_FORM_TERMS`].
 fn within_size(f: &Frame) -> Result<(), Spent> {
