@@ -9,6 +9,11 @@
 //! geometric Jacobian by central differences of that forward kinematics. The reference reads
 //! the generator's own numbers, never the macro's model.
 //!
+//! `random_long_tables_emit_what_the_numeric_chain_computes` takes 2 to 16 joints with any
+//! twists and numbers as programs print them through the whole derivation, and compares the
+//! staged chain the code generator emits (and the closed forms, where the model has them)
+//! with the same reference.
+//!
 //! `DH_TRACE=1 cargo test -p jacobian-macros dh_proptests -- --nocapture` prints every table
 //! with the time its derivation took.
 
@@ -300,17 +305,22 @@ impl TableSpec {
 
 /// The value of an atom of the robot's algebra at the table's configuration: what the
 /// emitted code's prologue computes from `q` and the parameters.
-fn atom_value(robot: &Robot, t: &TableSpec, a: Atom) -> f64 {
+/// The value of base angle `b` of the algebra (a sum of named angles).
+fn base_value(robot: &Robot, t: &TableSpec, b: usize) -> f64 {
     let offset = |o: &Offset| o.radians.to_f64() + o.pi.to_f64() * PI + o.params.iter().map(|&(i, k)| k.to_f64() * t.params[i]).sum::<f64>();
     let named = |a: usize| match robot.angles.get(a).map(|a| &a.source) {
         Some(AngleSource::Joint { joint, sign, offset: o }) => f64::from(*sign) * t.q[*joint] + offset(o),
         Some(AngleSource::Constant(o)) => offset(o),
         None => f64::NAN,
     };
-    let base = |b: usize| match robot.bases.get(b) {
+    match robot.bases.get(b) {
         Some(sum) => sum.terms.iter().map(|&(a, k)| f64::from(k) * named(a)).sum(),
         None => f64::NAN,
-    };
+    }
+}
+
+fn atom_value(robot: &Robot, t: &TableSpec, a: Atom) -> f64 {
+    let base = |b: usize| base_value(robot, t, b);
     match a {
         Atom::Param(i) => t.params[i as usize],
         Atom::Slide(j) => t.q[j as usize],
@@ -407,6 +417,113 @@ proptest! {
                 let scale: f64 = task.column_iter().map(|c| 1.0 + c.norm()).product();
                 prop_assert!((det - reference).abs() <= 1e-6 * scale, "det {det} but the chain's is {reference}\n{}", t.source());
             }
+        }
+    }
+}
+
+/// A length as programs print them: short decimals, f64s printed in full (up to 17 digits),
+/// exponents from 1e-12 to 1e2, and 1e-300.
+fn wild_length() -> impl Strategy<Value = Cell> {
+    prop_oneof![
+        3 => length_cell(),
+        1 => (-2.0..2.0f64).prop_map(|v| Cell::new(format!("{v}"), v)),
+        1 => (-3.0..3.0f64, -12i32..=0).prop_map(|(m, e)| {
+            let text = format!("{m:.4}e{e}");
+            let v = text.parse().unwrap_or(0.0);
+            Cell::new(text, v)
+        }),
+        1 => Just(Cell::new("1e-300", 1e-300)),
+    ]
+}
+
+/// A row of a long chain: any twist (quarter turns, odd degrees, odd radians), any length.
+fn long_row() -> impl Strategy<Value = RowSpec> {
+    (0..5u8, angle_cell(), wild_length(), wild_length(), prop::sample::select(vec![1.0f64, -1.0]), angle_cell()).prop_map(
+        |(kind, alpha, a, length, sign, angle)| {
+            let revolute = kind > 0;
+            let (fixed, offset) = if revolute { (length, Cell::new("0", 0.0)) } else { (angle, Cell::new("0", 0.0)) };
+            RowSpec { alpha, a, fixed, revolute, sign, offset }
+        },
+    )
+}
+
+/// Tables of 2 to 16 joints without the limit on odd angles of [`table`]: long ones are
+/// emitted link by link.
+fn long_table() -> impl Strategy<Value = TableSpec> {
+    prop::collection::vec(long_row(), 2..=16).prop_flat_map(|rows| {
+        let n = rows.len();
+        (any::<bool>(), Just(rows), frame_row(), prop::array::uniform3(0.2..1.5f64), prop::collection::vec(-3.1..3.1f64, n)).prop_map(
+            |(standard, rows, tool, params, q)| TableSpec { standard, order: vec![0, 1, 2, 3], rows, tool, base: None, task: None, params, q },
+        )
+    })
+}
+
+/// The emitted arithmetic of the staged chain (what a chain without closed forms runs, and
+/// one of the two forms the code generator chooses between otherwise), evaluated in f64.
+fn eval_staged(robot: &Robot, t: &TableSpec, model: &crate::derive::Model) -> (Matrix4<f64>, DMatrix<f64>, DMatrix<f64>) {
+    use crate::codegen::dag::{Dag, Node};
+    use crate::codegen::staged;
+    let n = robot.dof();
+    let mut dag = Dag::default();
+    let pose = staged::pose(&mut dag, robot, &model.chain, model.derived.as_ref());
+    let jacobian = staged::jacobian(&mut dag, robot, &model.chain, model.derived.as_ref());
+    let tool = staged::jacobian_tool(&mut dag, robot, &model.chain, model.derived.as_ref());
+    let leaf = |node: &Node| match *node {
+        Node::Param(i) => t.params[i as usize],
+        Node::Joint(j) => t.q[j as usize],
+        Node::Trig(b, f) if f == TrigFn::Sin => base_value(robot, t, b as usize).sin(),
+        Node::Trig(b, _) => base_value(robot, t, b as usize).cos(),
+        _ => f64::NAN,
+    };
+    let v = |id| dag.eval(id, &leaf);
+    let mut m = Matrix4::identity();
+    for i in 0..3 {
+        m[(i, 3)] = v(pose[i]);
+        for j in 0..3 {
+            m[(i, j)] = v(pose[3 + 3 * i + j]);
+        }
+    }
+    let matrix = |ids: &[crate::codegen::dag::Id]| DMatrix::from_fn(6, n, |r, c| v(ids[r * n + c]));
+    (m, matrix(&jacobian), matrix(&tool))
+}
+
+fn tool_frame(fd: &DMatrix<f64>, pose: &Matrix4<f64>) -> DMatrix<f64> {
+    let r: Matrix3<f64> = pose.fixed_view::<3, 3>(0, 0).into();
+    let mut out = fd.clone();
+    for c in 0..fd.ncols() {
+        for block in [0, 3] {
+            let w = r.transpose() * Vector3::new(fd[(block, c)], fd[(block + 1, c)], fd[(block + 2, c)]);
+            for k in 0..3 {
+                out[(block + k, c)] = w[k];
+            }
+        }
+    }
+    out
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    /// Issue #9's tables: 2 to 16 joints, any twists, numbers as programs print them. The
+    /// emitted staged chain equals the reference, and where the model has closed forms they
+    /// equal the staged chain (the two forms the generator picks from agree).
+    #[test]
+    fn random_long_tables_emit_what_the_numeric_chain_computes(t in long_table()) {
+        let robot = robot_of(&t).map_err(|e| TestCaseError::fail(format!("{e}\n{}", t.source())))?;
+        let budget = Budget::new(crate::derive::ALGEBRA_WORK, crate::derive::ALGEBRA_TIME);
+        let model = crate::derive::derive(&robot, &budget).map_err(|e| TestCaseError::fail(format!("{e}\n{}", t.source())))?;
+        let n = t.rows.len();
+        let reference = t.forward(&t.q[..n]);
+        let fd = t.jacobian_fd();
+        let (pose, jacobian, tool) = eval_staged(&robot, &t, &model);
+        let flat = |m: &Matrix4<f64>| DMatrix::from_column_slice(4, 4, m.as_slice());
+        assert_close("staged pose", &flat(&pose), &flat(&reference), 1e-12)?;
+        assert_close("staged jacobian", &jacobian, &fd, 1e-6)?;
+        assert_close("staged jacobian_tool", &tool, &tool_frame(&fd, &reference), 1e-6)?;
+        if let Some(derived) = &model.derived {
+            assert_close("closed-form pose = staged", &flat(&eval_frame(&derived.pose, &robot, &t)), &flat(&pose), 1e-12)?;
+            assert_close("closed-form jacobian = staged", &eval_matrix(&derived.jacobian, &robot, &t), &jacobian, 1e-12)?;
+            assert_close("closed-form jacobian_tool = staged", &eval_matrix(&derived.jacobian_tool, &robot, &t), &tool, 1e-12)?;
         }
     }
 }

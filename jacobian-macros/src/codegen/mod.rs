@@ -8,7 +8,7 @@ pub(crate) mod dag;
 mod describe;
 mod emit;
 mod numeric;
-mod staged;
+pub(crate) mod staged;
 
 pub use crate::derive::Model;
 use crate::model::TaskFrame;
