@@ -14,7 +14,14 @@
 # With NIGHTLY=1 it also reports rustc's own `expand_crate` time (`-Z time-passes`, nightly
 # only): the expansion alone. CI never needs this script.
 #
+# With --scaling it measures how the cost grows with the chain (issue #9) instead: planar
+# chains, spatial chains with 0/+-90 degree twists and with twists of 13..63 degrees, from 2
+# to 16 joints, without a task and with a 6-row task. First the macro's own CPU time per
+# expansion (the `scaling` test of jacobian-macros, optimised as in a user's build), then what
+# `cargo check` of a crate holding only that robot! adds (best of $REPEAT, default 5 here too).
+#
 # Usage: scripts/expansion-time.sh [ROBOT...]     (default: every robot of the gallery)
+#        scripts/expansion-time.sh --scaling
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 repeat="${REPEAT:-5}"
@@ -52,7 +59,16 @@ awk -v dir="$blocks" '
     inside && /^\}/ { printf "%s", text > (dir "/" name ".rs"); close(dir "/" name ".rs"); inside = 0 }
 ' "$root/src/lib.rs"
 
-if [ "$#" -gt 0 ]; then robots=("$@"); else
+scaling=0
+if [ "${1:-}" = "--scaling" ]; then
+    scaling=1
+    shift
+    rm -rf "$blocks" && mkdir -p "$blocks"
+    echo "The macro's CPU time per expansion [s] (jacobian-macros' scaling test):"
+    (cd "$root" && JACOBIAN_SCALING=1 JACOBIAN_SCALING_SOURCES="$blocks" CARGO_TARGET_DIR="$root/target" \
+        cargo test --quiet -p jacobian-macros --lib scaling -- --nocapture 2>/dev/null | grep '^|')
+    robots=(); for f in "$blocks"/*.rs; do robots+=("$(basename "$f" .rs)"); done
+elif [ "$#" -gt 0 ]; then robots=("$@"); else
     robots=(); for f in "$blocks"/*.rs; do robots+=("$(basename "$f" .rs)"); done
     cat "$blocks"/*.rs > "$work/gallery.rs"
     mv "$work/gallery.rs" "$blocks/gallery.rs"

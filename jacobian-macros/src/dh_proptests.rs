@@ -374,7 +374,9 @@ proptest! {
         let trace = std::env::var("DH_TRACE").is_ok();
         if trace { eprintln!("{}", t.source()); }
         let start = std::time::Instant::now();
-        let derived = Derived::new(&robot, &crate::kinematics::Chain::new(&robot), &Budget::unlimited()).expect("closed forms");
+        // Closed forms too long to keep (CLOSED_FORM_TERMS) are not derived: the emitted code
+        // composes the chain instead, which `random_long_tables_emit_...` checks.
+        let Ok(derived) = Derived::new(&robot, &crate::kinematics::Chain::new(&robot), &Budget::unlimited()) else { return Ok(()) };
         if trace { eprintln!("  derived in {:?}", start.elapsed()); }
         let n = t.rows.len();
         let q = &t.q[..n];

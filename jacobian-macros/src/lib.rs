@@ -76,7 +76,7 @@ pub fn robot(input: proc_macro::TokenStream) -> proc_macro::TokenStream {
         Ok(tokens) => tokens.into(),
         Err(e) => {
             let mut out = e.into_compile_error();
-            out.extend(stub(&input));
+            out.extend(codegen::absolute_paths(stub(&input)));
             out.into()
         }
     }
@@ -202,7 +202,7 @@ fn stub(input: &TokenStream) -> TokenStream {
             impl #name<f64> {
                 pub const DOF: usize = #n;
             }
-            impl<T: ::jacobian::Real> #name<T> {
+            impl<T: ::jacobian::__private::Real> #name<T> {
                 pub fn forward(&self, _q: &[T; #n]) -> #p::IsometryMatrix3<T> { ::core::unreachable!("robot! reported an error above") }
                 pub fn jacobian_sin_cos(&self, _q: &[T; #n], _sin_cos: &[(T, T); #n]) -> #p::SMatrix<T, 6, #n> { ::core::unreachable!("robot! reported an error above") }
                 pub fn joint_torques(&self, _q: &[T; #n], _wrench: &#p::SVector<T, 6>) -> #p::SVector<T, #n> { ::core::unreachable!("robot! reported an error above") }
@@ -211,7 +211,7 @@ fn stub(input: &TokenStream) -> TokenStream {
                 pub fn jacobian_tool(&self, _q: &[T; #n]) -> #p::SMatrix<T, 6, #n> { ::core::unreachable!("robot! reported an error above") }
                 #task
             }
-            impl<T: ::jacobian::Real> #p::Kinematics<T, #n> for #name<T> {
+            impl<T: ::jacobian::__private::Real> #p::Kinematics<T, #n> for #name<T> {
                 fn forward(&self, _q: &[T; #n]) -> #p::IsometryMatrix3<T> { ::core::unreachable!("robot! reported an error above") }
                 fn jacobian(&self, _q: &[T; #n]) -> #p::SMatrix<T, 6, #n> { ::core::unreachable!("robot! reported an error above") }
             }
@@ -219,11 +219,11 @@ fn stub(input: &TokenStream) -> TokenStream {
     });
     quote! {
         #[allow(dead_code)]
-        #[derive(Clone, Copy, Debug, PartialEq)]
+        #[derive(::core::clone::Clone, ::core::marker::Copy, ::core::fmt::Debug, ::core::cmp::PartialEq)]
         #vis struct #name<T = f64> #fields
 
         #[allow(dead_code)]
-        impl<T: ::jacobian::Real> #name<T> {
+        impl<T: ::jacobian::__private::Real> #name<T> {
             pub const fn new(#(#params: T),*) -> Self { #init }
         }
 

@@ -3,7 +3,9 @@
 //!
 //! `expansion_cost_per_dof` expands each of them once and asserts that it succeeds (no
 //! budget error, no panic). It prints each one's CPU time only when `JACOBIAN_SCALING=1`
-//! (`scripts/expansion-time.sh --scaling` runs it so); tests never assert on time.
+//! (`scripts/expansion-time.sh --scaling` runs it so, and with `JACOBIAN_SCALING_SOURCES=dir`
+//! has it write each table as a `robot!` block there, to time `cargo check` of it); tests
+//! never assert on time.
 
 use std::fmt::Write;
 
@@ -61,7 +63,12 @@ fn expansion_cost_per_dof() {
         for (task, label) in [("", "none"), ("task: [vx, vy, vz, wx, wy, wz] in base;", "6 rows")] {
             let mut row = format!("| {shape:?} | {label} |");
             for &n in &sizes {
-                let (seconds, result) = time(&table(shape, n, task));
+                let source = table(shape, n, task);
+                if let Ok(dir) = std::env::var("JACOBIAN_SCALING_SOURCES") {
+                    let file = format!("{dir}/{shape:?}-{n}-{}.rs", if task.is_empty() { "none" } else { "task" });
+                    let _ = std::fs::write(file, format!("jacobian::robot! {{ {source} }}\n"));
+                }
+                let (seconds, result) = time(&source);
                 if let Err(e) = result {
                     failures.push(format!("{shape:?} {n} joints, task {label}: {e}"));
                 }

@@ -7,10 +7,12 @@ mod block;
 pub(crate) mod dag;
 mod describe;
 mod emit;
+mod hygiene;
 mod numeric;
 pub(crate) mod staged;
 
 pub use crate::derive::Model;
+pub use hygiene::absolute_paths;
 use crate::model::TaskFrame;
 use crate::symbolic::matrix::{Factored, Matrix};
 use crate::symbolic::poly::{Atom, Poly};
@@ -810,7 +812,7 @@ pub fn generate(model: &Model) -> TokenStream {
     let symbolic = describe::symbolic(&model, &costs);
     let default_impl = params.is_empty().then(|| {
         quote! {
-            impl<T: ::jacobian::Real> ::core::default::Default for #name<T> {
+            impl<T: ::jacobian::__private::Real> ::core::default::Default for #name<T> {
                 fn default() -> Self { Self::new() }
             }
         }
@@ -826,7 +828,7 @@ pub fn generate(model: &Model) -> TokenStream {
         });
         let doc = format!("Each joint's (lower, upper) position limit from `{file}` [rad, or m for prismatic joints]; `None` for continuous joints and joints without a <limit>.");
         (
-            quote! { const _: &[u8] = include_bytes!(#file); },
+            quote! { const _: &[u8] = ::core::include_bytes!(#file); },
             quote! { #[doc = #doc] pub const JOINT_LIMITS: [Option<(f64, f64)>; #n] = [#(#limits),*]; },
         )
     });
@@ -834,12 +836,12 @@ pub fn generate(model: &Model) -> TokenStream {
         Some((a, b)) => (a, b),
         None => (TokenStream::new(), TokenStream::new()),
     };
-    quote! {
+    let tokens = quote! {
         #(#attrs)*
-        #[derive(Clone, Copy, Debug, PartialEq)]
+        #[derive(::core::clone::Clone, ::core::marker::Copy, ::core::fmt::Debug, ::core::cmp::PartialEq)]
         #vis struct #name<T = f64> #fields
 
-        impl<T: ::jacobian::Real> #name<T> {
+        impl<T: ::jacobian::__private::Real> #name<T> {
 
             #[doc = #new_doc]
             pub const fn new(#(#params: T),*) -> Self {
@@ -859,7 +861,7 @@ pub fn generate(model: &Model) -> TokenStream {
             pub const SYMBOLIC: ::jacobian::__private::Symbolic = #symbolic;
         }
 
-        impl<T: ::jacobian::Real> ::jacobian::__private::Kinematics<T, #n> for #name<T> {
+        impl<T: ::jacobian::__private::Real> ::jacobian::__private::Kinematics<T, #n> for #name<T> {
             fn forward(&self, q: &[T; #n]) -> ::jacobian::__private::IsometryMatrix3<T> {
                 #name::forward(self, q)
             }
@@ -874,6 +876,7 @@ pub fn generate(model: &Model) -> TokenStream {
         #default_impl
 
         #urdf_dependency
-    }
+    };
+    hygiene::absolute_paths(tokens)
 }
 
