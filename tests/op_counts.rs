@@ -10,7 +10,7 @@ use jacobian::{Cost, Symbolic};
 use jacobian_suite::*;
 
 /// The PUMA 560 (Craig's numbers): 6x6 base-frame Jacobian of the tool point.
-const PUMA_JACOBIAN_TARGET: usize = 80;
+const PUMA_JACOBIAN_TARGET: usize = 72;
 /// The Panda to its flange: 6x7 base-frame Jacobian of the flange point. Issue #6 asks for
 /// 160; the generator reaches 168 (SymForce 172), so this holds the line where it is: a change
 /// that makes it worse fails, one that reaches 160 should lower this bound.
@@ -58,7 +58,7 @@ fn every_gallery_robot_reports_its_costs() {
 }
 
 #[test]
-fn puma_560_jacobian_costs_at_most_80_ops() {
+fn puma_560_jacobian_costs_at_most_72_ops() {
     let cost = jacobian_cost(&Puma560Numeric::SYMBOLIC);
     println!("Puma560Numeric::jacobian: {cost:?}, total {}", cost.total());
     assert!(

@@ -1,0 +1,423 @@
+//! [`RobotInput`] -> [`Robot`]: the rules across cells and rows. Every rule is a small
+//! `check_*` function; errors are collected in a [`Ctxt`] so that a user sees every bad cell
+//! of a table at once, each pointing at its own tokens. A rule that depends on another part
+//! of the input (the generate entry on the task, a row on the header) is skipped when that
+//! part is already in error, so that one mistake gives one message.
+
+use crate::ast::{Cell, RobotInput, Row, Table, TaskInput, Value};
+use crate::cell::{self, Linear};
+use crate::model::*;
+use crate::symbol::{self, column_alias, letters, nearest, typo_of};
+use crate::symbolic::poly::{Atom, Poly, MAX_ANGLES};
+use crate::symbolic::number::Number;
+use proc_macro2::{Span, TokenStream, TokenTree};
+use std::collections::BTreeMap;
+use syn::Ident;
+
+mod rows;
+mod task;
+
+use rows::*;
+use task::*;
+
+/// Collects errors; [`Ctxt::finish`] combines them into one `syn::Error`.
+#[derive(Default)]
+pub struct Ctxt {
+    errors: Vec<syn::Error>,
+}
+
+impl Ctxt {
+    pub fn error(&mut self, span: Span, message: impl std::fmt::Display) {
+        self.errors.push(syn::Error::new(span, message));
+    }
+
+    pub fn push(&mut self, e: syn::Error) {
+        self.errors.push(e);
+    }
+
+    fn count(&self) -> usize {
+        self.errors.len()
+    }
+
+    fn append(&mut self, other: Ctxt) {
+        self.errors.extend(other.errors);
+    }
+
+    pub fn finish(self) -> syn::Result<()> {
+        let mut iter = self.errors.into_iter();
+        match iter.next() {
+            None => Ok(()),
+            Some(mut first) => {
+                first.extend(iter);
+                Err(first)
+            }
+        }
+    }
+}
+
+/// An error covering the source from `first` to `last` (several rows or cells).
+fn error_from_to(first: Span, last: Span, message: impl std::fmt::Display) -> syn::Error {
+    let tokens: TokenStream = [first, last].iter().map(|&s| TokenTree::Ident(Ident::new("x", s))).collect();
+    syn::Error::new_spanned(tokens, message)
+}
+
+/// An identifier for a name taken from a cell (raw identifiers keep their `r#`).
+fn ident(name: &str, span: Span) -> Ident {
+    match name.strip_prefix("r#") {
+        Some(raw) => Ident::new_raw(raw, span),
+        None => Ident::new(name, span),
+    }
+}
+
+fn list(names: &[&str]) -> String {
+    names.iter().map(|n| format!("`{n}`")).collect::<Vec<_>>().join(", ")
+}
+
+/// The entries of the input, each at most once.
+#[derive(Default)]
+struct Entries<'a> {
+    convention: Option<&'a Ident>,
+    params: Option<&'a [Ident]>,
+    links: Option<&'a Table>,
+    tool: Option<&'a Row>,
+    base: Option<&'a Row>,
+    task: Option<&'a TaskInput>,
+    generate: Option<&'a [Ident]>,
+    urdf: Option<&'a crate::urdf::UrdfInput>,
+    /// Keys whose entry did not parse (already reported).
+    broken: Vec<&'static str>,
+}
+
+/// Rule: each entry is given at most once (`links: [...]; links: [...];` is an error at the
+/// second `links`). Entries that did not parse are reported here, once.
+fn collect_entries<'a>(input: &'a RobotInput, cx: &mut Ctxt) -> Entries<'a> {
+    let mut out = Entries::default();
+    for (key, e) in &input.broken {
+        cx.push(e.clone());
+        out.broken.extend(key);
+    }
+    let mut seen: Vec<&'static str> = Vec::new();
+    for entry in &input.entries {
+        let key = entry.key();
+        if seen.contains(&key) || out.broken.contains(&key) {
+            cx.error(entry.key.span(), format!("`{key}` is given twice; keep one"));
+            continue;
+        }
+        seen.push(key);
+        match &entry.value {
+            Value::Convention(c) => out.convention = Some(c),
+            Value::Params(p) => out.params = Some(p),
+            Value::Links(t) => out.links = Some(t),
+            Value::Tool(r) => out.tool = Some(r),
+            Value::Base(r) => out.base = Some(r),
+            Value::Task(t) => out.task = Some(t),
+            Value::Generate(g) => out.generate = Some(g),
+            Value::Urdf(u) => out.urdf = Some(u),
+        }
+    }
+    out
+}
+
+/// Rule: the convention is named, and is `modified` (Craig) or `standard`.
+/// `convention: craig;` -> "unknown convention `craig`: ... write `modified`".
+fn check_convention(input: &RobotInput, e: &Entries, cx: &mut Ctxt) -> Convention {
+    let Some(c) = e.convention else {
+        if !e.broken.contains(&symbol::CONVENTION) {
+            cx.error(
+                input.name.span(),
+                "missing the convention: add `convention: modified;` (Craig's alpha_{i-1}, a_{i-1}, d_i, theta_i) or `convention: standard;` after the struct",
+            );
+        }
+        return Convention::Modified;
+    };
+    let name = c.to_string();
+    match name.as_str() {
+        symbol::MODIFIED => return Convention::Modified,
+        symbol::STANDARD => return Convention::Standard,
+        _ => {}
+    }
+    let modified = "`modified` (Craig's: Rx(alpha) Tx(a) Rz(theta) Tz(d))";
+    let standard = "`standard` (Rz(theta) Tz(d) Tx(a) Rx(alpha))";
+    let lower = name.to_lowercase();
+    let message = match lower.as_str() {
+        "craig" | "proximal" | "mdh" | "modified_dh" => {
+            format!("unknown convention `{name}`: that is {modified}; write `convention: modified;`")
+        }
+        "classic" | "classical" | "distal" | "dh" | "spong" | "paul" => {
+            format!("unknown convention `{name}`: that is {standard}; write `convention: standard;`")
+        }
+        _ => match nearest(&lower, [symbol::MODIFIED, symbol::STANDARD]) {
+            Some(k) => format!("unknown convention `{name}`: did you mean `convention: {k};`?"),
+            None => format!("unknown convention `{name}`: write {modified} or {standard}"),
+        },
+    };
+    cx.error(c.span(), message);
+    Convention::Modified
+}
+
+/// Rule: parameters are declared once, are not `pi`, and can name a field (not a keyword).
+/// `params: l1, l1;` -> "parameter `l1` is declared twice" at the second `l1`.
+fn check_params(params: &[Ident], cx: &mut Ctxt) -> Vec<Ident> {
+    let mut out: Vec<Ident> = Vec::new();
+    for p in params {
+        let name = p.to_string();
+        if out.iter().any(|q| *q == name) {
+            cx.error(p.span(), format!("parameter `{name}` is declared twice: remove this `{name}`"));
+        } else if name == symbol::PI {
+            cx.error(p.span(), "`pi` is the constant 3.14159...; name the parameter differently");
+        } else if syn::parse_str::<Ident>(&name).is_err() {
+            cx.error(p.span(), format!("`{name}` is a Rust keyword and cannot name the parameter's field; write `r#{name}` or another name"));
+        } else {
+            out.push(p.clone());
+        }
+    }
+    out
+}
+
+/// Rule: the table is not empty and has at most `MAX_JOINTS` rows.
+fn check_table_size(table: &Table, cx: &mut Ctxt) {
+    if table.rows.is_empty() {
+        let message = match table.header {
+            None => "the DH table is empty: write a header row and one row per joint, e.g. `links: [(alpha, a, d, theta), (0, 0, 0, q1)];`",
+            Some(_) => "the DH table has a header but no rows: add one row per joint, e.g. `(0, 0, 0, q1),`",
+        };
+        cx.error(table.bracket_span, message);
+    }
+    let n = table.rows.len();
+    if n > symbol::MAX_JOINTS {
+        let (first, last) = (table.rows[symbol::MAX_JOINTS].span, table.rows[n - 1].span);
+        cx.push(error_from_to(
+            first,
+            last,
+            format!(
+                "this table has {n} joints and the macro supports at most {}: for a longer chain, build a `jacobian::DhChain` at run time",
+                symbol::MAX_JOINTS
+            ),
+        ));
+    }
+}
+
+/// The table's rows and the tool and base rows, checked and built.
+#[derive(Default)]
+struct Built {
+    links: Vec<Link>,
+    tool: Option<Link>,
+    base: Option<Link>,
+}
+
+fn check_table(table: &Table, e: &Entries, b: &mut Builder, cx: &mut Ctxt) -> Built {
+    let mut out = Built::default();
+    check_table_size(table, cx);
+    let Some(order) = check_header(table, cx) else { return out };
+    // Every row is scanned first (the rules across rows need all of them); each row's errors
+    // are kept with it so that they come out in the order of the table.
+    let rows = table.rows.iter().take(symbol::MAX_JOINTS);
+    let (scans, mut scan_errors): (Vec<Option<Scanned>>, Vec<Ctxt>) = rows
+        .enumerate()
+        .map(|(i, row)| {
+            let mut row_cx = Ctxt::default();
+            if crate::parse::is_header(row) {
+                row_cx.error(row.span, "a second header row: the header comes once, first in the table");
+                return (None, row_cx);
+            }
+            (scan(row, &order, format!("row {}", i + 1), &mut row_cx), row_cx)
+        })
+        .unzip();
+    let mut frame_cx = Ctxt::default();
+    let frame_rows: Vec<(&str, Scanned)> = [(symbol::TOOL, e.tool), (symbol::BASE, e.base)]
+        .into_iter()
+        .filter_map(|(what, row)| Some((what, scan(row?, &order, format!("the {what} row"), &mut frame_cx)?)))
+        .collect();
+    // Without the parameter list every name check would be a guess.
+    let names_known = !e.broken.contains(&symbol::PARAMS);
+    let owners = owners(&scans, b.params);
+    let all: Vec<&Scanned> = scans.iter().flatten().chain(frame_rows.iter().map(|(_, s)| s)).collect();
+    let uses = name_uses(&all);
+    let ctx = RowContext { owners: &owners, rows: table.rows.len(), uses: &uses, params_decl: e.params.unwrap_or(&[]) };
+    for (i, s) in scans.iter().enumerate() {
+        cx.append(std::mem::take(&mut scan_errors[i]));
+        if let (Some(s), true) = (s, names_known) {
+            out.links.extend(check_row(b, i, s, &ctx, cx));
+        }
+    }
+    cx.append(frame_cx);
+    for (what, s) in &frame_rows {
+        if names_known && check_frame_names(s, &owners, b.params, cx) {
+            let link = b.link(s, None, cx);
+            match *what {
+                symbol::TOOL => out.tool = Some(link),
+                _ => out.base = Some(link),
+            }
+        }
+    }
+    out
+}
+
+/// Rule: a robot comes from a URDF or from a DH table, not both; with a URDF only `task`
+/// may be given besides.
+fn check_urdf(input: &RobotInput, entries: &Entries, urdf: &crate::urdf::UrdfInput, mut cx: Ctxt) -> syn::Result<Robot> {
+    let table_only = [
+        (entries.convention.map(|c| c.span()), symbol::CONVENTION),
+        (entries.links.map(|t| t.bracket_span), symbol::LINKS),
+        (entries.params.and_then(|p| p.first()).map(|p| p.span()), symbol::PARAMS),
+        (entries.tool.map(|r| r.span), symbol::TOOL),
+        (entries.base.map(|r| r.span), symbol::BASE),
+    ];
+    for (span, key) in table_only {
+        if let Some(span) = span {
+            cx.error(span, format!("`{key}` belongs to a DH table, but this robot comes from a URDF: remove it (the URDF gives the chain, and `tip` names the tool frame)"));
+        }
+    }
+    let task = entries.task.and_then(|t| check_task(t, &mut cx));
+    let loaded = crate::urdf::load(urdf).map_err(|e| cx.push(e)).ok();
+    let dof = loaded.as_ref().map(|l| l.joints.len());
+    let outputs = match entries.generate {
+        Some(generate) => check_generate(generate, entries.task, task.is_some() || entries.task.is_none(), dof, &mut cx),
+        None => Outputs::ALL,
+    };
+    cx.finish()?;
+    let Some(loaded) = loaded else {
+        return Err(syn::Error::new(urdf.file.span(), "the URDF could not be loaded"));
+    };
+    Ok(Robot {
+        attrs: input.attrs.clone(),
+        vis: input.vis.clone(),
+        name: input.name.clone(),
+        convention: Convention::Urdf,
+        params: Vec::new(),
+        joints: loaded.joints,
+        bases: Robot::identity_bases(&loaded.angles),
+        angles: loaded.angles,
+        links: Vec::new(),
+        tool: None,
+        base: None,
+        task,
+        outputs,
+        urdf: Some(loaded.chain),
+    })
+}
+
+/// Checks the whole input and builds the robot, reporting every independent mistake, in
+/// the order of the input.
+pub fn check(input: &RobotInput) -> syn::Result<Robot> {
+    let mut cx = Ctxt::default();
+    let entries = collect_entries(input, &mut cx);
+    if let Some(urdf) = entries.urdf {
+        return check_urdf(input, &entries, urdf, cx);
+    }
+    let convention = check_convention(input, &entries, &mut cx);
+    let params = check_params(entries.params.unwrap_or(&[]), &mut cx);
+    let mut b = Builder { params: &params, joints: Vec::new(), angles: Vec::new() };
+    let built = match entries.links {
+        Some(table) => check_table(table, &entries, &mut b, &mut cx),
+        None => {
+            if !entries.broken.contains(&symbol::LINKS) {
+                cx.error(input.name.span(), "missing the DH table: add `links: [ (alpha, a, d, theta), (0, 0, 0, q1), ... ];`");
+            }
+            Built::default()
+        }
+    };
+    if b.angles.len() > MAX_ANGLES {
+        let span = entries.links.map(|t| t.bracket_span).unwrap_or_else(|| input.name.span());
+        cx.error(
+            span,
+            format!(
+                "the table needs {} angles (one per revolute joint, plus each constant angle that is not a multiple of 90 degrees) and the macro supports at most {MAX_ANGLES}: write constant angles as multiples of 90 degrees where the robot allows it, or use a `jacobian::DhChain` at run time",
+                b.angles.len()
+            ),
+        );
+    }
+    let task = entries.task.and_then(|t| check_task(t, &mut cx));
+    let outputs = match entries.generate {
+        Some(generate) => {
+            let task_known = entries.task.is_some() && task.is_some();
+            let dof = entries.links.map(|t| t.rows.len()).filter(|&n| n > 0 && !entries.broken.contains(&symbol::TASK));
+            check_generate(generate, entries.task, task_known, dof, &mut cx)
+        }
+        None => Outputs::ALL,
+    };
+    cx.finish()?;
+    Ok(Robot {
+        attrs: input.attrs.clone(),
+        vis: input.vis.clone(),
+        name: input.name.clone(),
+        convention,
+        params: params.clone(),
+        joints: b.joints,
+        bases: Robot::identity_bases(&b.angles),
+        angles: b.angles,
+        links: built.links,
+        tool: built.tool,
+        base: built.base,
+        task,
+        outputs,
+        urdf: None,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn check_str(source: &str) -> syn::Result<Robot> {
+        let input: RobotInput = syn::parse_str(source)?;
+        check(&input)
+    }
+
+    const TWO_LINK: &str = "struct TwoLink; convention: modified; params: l1, l2; \
+        links: [(alpha, a, d, theta), (0, 0, 0, q1), (0, l1, 0, q2)]; tool: (0, l2, 0, 0); task: [vx, vy] in base;";
+
+    fn messages(source: &str) -> Vec<String> {
+        match check_str(source) {
+            Ok(_) => Vec::new(),
+            Err(e) => e.into_iter().map(|e| e.to_string()).collect(),
+        }
+    }
+
+    #[test]
+    fn without_generate_every_method_is_wanted() {
+        assert_eq!(check_str(TWO_LINK).map(|r| r.outputs).ok(), Some(Outputs::ALL));
+    }
+
+    #[test]
+    fn generate_names_the_methods_wanted() {
+        let source = format!("{TWO_LINK} generate: joint_rates, det;");
+        let outputs = check_str(&source).map(|r| r.outputs).ok();
+        assert_eq!(outputs, Some(Outputs { det: true, inverse: false, joint_rates: true, singularity: false }));
+        let none = check_str(&format!("{TWO_LINK} generate: ;")).map(|r| r.outputs).ok();
+        assert_eq!(none, Some(Outputs { det: false, inverse: false, joint_rates: false, singularity: false }));
+    }
+
+    #[test]
+    fn independent_mistakes_are_reported_together() {
+        let source = "struct Arm; convention: modified; params: l1; \
+            links: [(alpha, a, d, theta), (0, 0, 0, q1), (0, l11, 0, q2), (90dg, 0, 0, q3), (0, l1, q4)];";
+        let m = messages(source);
+        assert_eq!(m.len(), 3, "{m:?}");
+        assert!(m[0].contains("`l11`") && m[1].contains("`dg`") && m[2].contains("row 4 has 3 cells"), "{m:?}");
+    }
+
+    #[test]
+    fn a_broken_entry_is_reported_once() {
+        // `parms` is not an entry; the names it declares are then unknown, but saying so
+        // would be a second message for one mistake.
+        let m = messages(&TWO_LINK.replace("params:", "parms:"));
+        assert_eq!(m.len(), 1, "{m:?}");
+        assert!(m[0].contains("did you mean `params`?"));
+    }
+
+    #[test]
+    fn a_negated_slide_keeps_its_sign() {
+        let source = "struct Slide; convention: standard; links: [(theta, d, a, alpha), (0, -q1 + 0.5, 0, 0)];";
+        let robot = check_str(source).map_err(|e| e.to_string()).expect("valid");
+        assert_eq!((robot.joints[0].kind, robot.joints[0].sign), (JointKind::Prismatic, -1));
+        assert_eq!(robot.joint_sign(0), -1);
+    }
+
+    #[test]
+    fn generate_needs_a_square_task() {
+        let source = TWO_LINK.replace("[vx, vy]", "[vx]") + " generate: inverse;";
+        let m = messages(&source);
+        assert!(m.len() == 1 && m[0].contains("`inverse` needs a square task: [vx] has 1 row for 2 joints"), "{m:?}");
+    }
+}

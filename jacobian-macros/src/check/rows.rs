@@ -1,0 +1,437 @@
+//! The table's rows: the header, each row's cells and joint variable, and the names in
+//! them. Each rule is a `check_*` function with its rule and an example in its comment.
+
+use super::*;
+/// Rule: the table opens with a header row naming the four columns in the order used.
+/// Books print them in different orders (Craig: alpha, a, d, theta; many standard tables:
+/// theta, d, a, alpha), so the order is never assumed. Returns, for alpha, a, d and theta,
+/// the position of its cell in the rows.
+pub(super) fn check_header(table: &Table, cx: &mut Ctxt) -> Option<[usize; 4]> {
+    let Some(header) = &table.header else {
+        let first = table.rows.first()?;
+        cx.error(
+            first.span,
+            "the table's first row must name the columns: add a header row such as `(alpha, a, d, theta),` in the order the rows use (books order them differently, so the macro never assumes one)",
+        );
+        return None;
+    };
+    let mut positions = [usize::MAX; 4];
+    let mut ok = true;
+    for (at, cell) in header.cells.iter().enumerate() {
+        let name = crate::parse::bare_ident(cell).unwrap_or_default();
+        match symbol::COLUMNS.iter().position(|c| *c == name) {
+            Some(col) if positions[col] == usize::MAX => positions[col] = at,
+            Some(_) => {
+                let missing: Vec<&str> = (0..4).filter(|&c| positions[c] == usize::MAX).map(|c| symbol::COLUMNS[c]).collect();
+                cx.push(cell.error(format!("column `{name}` is named twice in the header; the header names each of `alpha`, `a`, `d`, `theta` once (missing: {})", list(&missing))));
+                ok = false;
+            }
+            None => {
+                let hint = column_alias(&name).map(|k| format!("did you mean `{k}`? ")).unwrap_or_default();
+                cx.push(cell.error(format!("unknown column `{name}`: {hint}the columns are `alpha`, `a`, `d` and `theta`")));
+                ok = false;
+            }
+        }
+    }
+    if !ok {
+        return None;
+    }
+    let missing: Vec<&str> = (0..4).filter(|&c| positions[c] == usize::MAX).map(|c| symbol::COLUMNS[c]).collect();
+    if !missing.is_empty() {
+        cx.error(
+            header.span,
+            format!("the header names {} columns and lacks {}: it names all four of `alpha`, `a`, `d`, `theta`, in the order the rows use", header.cells.len(), list(&missing)),
+        );
+        return None;
+    }
+    Some(positions)
+}
+
+/// The header's column order as written, for messages: `theta, d, a, alpha`.
+pub(super) fn order_text(order: &[usize; 4]) -> String {
+    let mut cols: Vec<(usize, &str)> = order.iter().zip(symbol::COLUMNS).map(|(&at, c)| (at, c)).collect();
+    cols.sort();
+    cols.iter().map(|(_, c)| *c).collect::<Vec<_>>().join(", ")
+}
+
+/// Rule: a row has one cell per column. `(0, l1, q2)` -> "row 2 has 3 cells ...".
+pub(super) fn check_row_width<'a>(row: &'a Row, order: &[usize; 4], what: &str, cx: &mut Ctxt) -> Option<[&'a Cell; 4]> {
+    let n = row.cells.len();
+    let columns = order_text(order);
+    if n < 4 {
+        cx.error(
+            row.span,
+            format!("{what} has {n} cell{} but the header names 4 columns ({columns}): write one cell per column, `0` for an empty one", if n == 1 { "" } else { "s" }),
+        );
+        return None;
+    }
+    if n > 4 {
+        let extra = &row.cells[4..];
+        let first = extra.first().and_then(|c| c.tokens.clone().into_iter().next()).map(|t| t.span()).unwrap_or(row.span);
+        let last = extra.last().and_then(|c| c.tokens.clone().into_iter().last()).map(|t| t.span()).unwrap_or(row.span);
+        cx.push(error_from_to(
+            first,
+            last,
+            format!("{what} has {n} cells but the header names 4 columns ({columns}): remove the extra cell{}", if n == 5 { "" } else { "s" }),
+        ));
+        return None;
+    }
+    Some(order.map(|at| &row.cells[at]))
+}
+
+/// A row whose cells all evaluated, in the order alpha, a, d, theta.
+pub(super) struct Scanned<'a> {
+    pub(super) what: String,
+    pub(super) row: &'a Row,
+    pub(super) lins: [Linear; 4],
+}
+
+/// Evaluates the four cells; every bad cell is reported.
+pub(super) fn scan<'a>(row: &'a Row, order: &[usize; 4], what: String, cx: &mut Ctxt) -> Option<Scanned<'a>> {
+    let cells = check_row_width(row, order, &what, cx)?;
+    let mut lins = Vec::new();
+    for c in cells {
+        match cell::evaluate_cell(c) {
+            Ok(l) => lins.push(l),
+            Err(e) => cx.push(e),
+        }
+    }
+    let lins: [Linear; 4] = lins.try_into().ok()?;
+    Some(Scanned { what, row, lins })
+}
+
+/// A name in a cell that is not a declared parameter.
+#[derive(Clone)]
+pub(super) struct Name {
+    pub(super) name: String,
+    pub(super) span: Span,
+    pub(super) column: usize,
+    pub(super) coef: Number,
+}
+
+pub(super) fn unknown_names(s: &Scanned, params: &[Ident]) -> Vec<Name> {
+    let mut out = Vec::new();
+    for (column, lin) in s.lins.iter().enumerate() {
+        for (name, &(coef, span)) in &lin.symbols {
+            if !params.iter().any(|p| p == name) {
+                out.push(Name { name: name.clone(), span, column, coef });
+            }
+        }
+    }
+    out
+}
+
+pub(super) struct Builder<'a> {
+    pub(super) params: &'a [Ident],
+    pub(super) joints: Vec<Joint>,
+    pub(super) angles: Vec<BaseAngle>,
+}
+
+impl Builder<'_> {
+    fn param_index(&self, name: &str) -> Option<usize> {
+        self.params.iter().position(|p| p == name)
+    }
+
+    /// A length cell (`a`, `d`): constants and parameters, plus the prismatic joint variable.
+    fn length(&mut self, lin: &Linear, column: usize, joint: Option<usize>, cx: &mut Ctxt) -> Poly {
+        if !lin.pi.is_zero() {
+            let span = lin.angle_span.unwrap_or_else(Span::call_site);
+            let col = symbol::COLUMNS[column];
+            cx.error(span, format!("an angle in the `{col}` column: `a` and `d` are lengths, so write a number or a parameter here (angles go in `alpha` and `theta`)"));
+        }
+        let mut p = Poly::constant(lin.constant);
+        for (name, (coef, _)) in &lin.symbols {
+            let atom = match self.param_index(name) {
+                Some(i) => Atom::Param(i as u16),
+                None => match joint {
+                    Some(j) => Atom::Slide(j as u16),
+                    None => continue, // reported by the caller
+                },
+            };
+            p = &p + &Poly::atom(atom).scale(*coef);
+        }
+        p
+    }
+
+    /// An angle cell. A joint's cell gets a base angle (its offset computed with it at run
+    /// time, quarter turns kept exact); a constant cell is exact quarter turns or numbers
+    /// (see [`TrigCell::constant`]); only an angle involving a parameter gets a symbol.
+    fn angle(&mut self, lin: &Linear, joint: Option<(usize, i8)>) -> TrigCell {
+        let mut offset = Offset { radians: lin.constant, pi: lin.pi, params: Vec::new() };
+        for (name, (coef, _)) in &lin.symbols {
+            if let Some(i) = self.param_index(name) {
+                offset.params.push((i, *coef));
+            }
+        }
+        // Exactly a multiple of 90 degrees: folded into the trig, exact (cos 90deg = 0).
+        let quarter = (offset.pi * Number::int(2)).rem_euclid_int(4);
+        let exact = offset.radians.is_zero() && offset.params.is_empty();
+        let (quarter_turns, residual) = match (exact, quarter) {
+            (true, Some(k)) => (k as u8, Offset::default()),
+            _ => (0, offset),
+        };
+        let source = match joint {
+            Some((joint, sign)) => AngleSource::Joint { joint, sign, offset: residual },
+            None if residual.is_zero() => return TrigCell::quarter(quarter_turns),
+            None if residual.params.is_empty() => return TrigCell::constant(residual.radians, residual.pi),
+            None => AngleSource::Constant(residual),
+        };
+        let label = match &source {
+            AngleSource::Joint { joint, .. } => (joint + 1).to_string(),
+            AngleSource::Constant(_) => format!("k{}", self.angles.len() + 1),
+        };
+        if self.angles.len() < MAX_ANGLES {
+            self.angles.push(BaseAngle { label, source });
+        } else {
+            // Counted only; `check` reports the table as too large.
+            self.angles.push(BaseAngle { label, source: AngleSource::Constant(Offset::default()) });
+        }
+        TrigCell::of_base(self.angles.len() - 1, quarter_turns)
+    }
+
+    /// The link of a row whose names are all parameters except `joint` (name, column, sign).
+    pub(super) fn link(&mut self, s: &Scanned, joint: Option<(usize, usize, i8)>, cx: &mut Ctxt) -> Link {
+        let alpha = self.angle(&s.lins[0], None);
+        let a = self.length(&s.lins[1], 1, None, cx);
+        let slide = joint.filter(|j| j.1 == 2).map(|j| j.0);
+        let turn = joint.filter(|j| j.1 == 3).map(|j| (j.0, j.2));
+        let d = self.length(&s.lins[2], 2, slide, cx);
+        let theta = self.angle(&s.lins[3], turn);
+        Link { alpha, a, d, theta }
+    }
+}
+
+/// Where each name first appears in a `d` or `theta` cell of the table: that row owns it as
+/// its joint variable.
+pub(super) fn owners(scans: &[Option<Scanned>], params: &[Ident]) -> BTreeMap<String, usize> {
+    let mut out = BTreeMap::new();
+    for (i, s) in scans.iter().enumerate() {
+        let Some(s) = s else { continue };
+        for n in unknown_names(s, params) {
+            if n.column >= 2 {
+                out.entry(n.name).or_insert(i);
+            }
+        }
+    }
+    out
+}
+
+/// The example parameter list with `name` added, for "declare it" hints.
+pub(super) fn declare_hint(name: &str, params: &[Ident]) -> String {
+    let mut all: Vec<String> = params.iter().map(|p| p.to_string()).collect();
+    all.push(name.to_string());
+    format!("`params: {};`", all.join(", "))
+}
+
+/// Rule: `alpha` and `a` are constants of the link: every name there is a parameter.
+/// `(0, l11, 0, q2)` -> "unknown name `l11` ...: did you mean the parameter `l1`?";
+/// `(q1, 0, 0, 0)` -> "joint variables go in `theta` or `d`".
+pub(super) fn check_constant_name(n: &Name, owner: Option<usize>, row_has_joint: bool, params: &[Ident], what: &str, cx: &mut Ctxt) {
+    let col = symbol::COLUMNS[n.column];
+    let message = match (typo_of(&n.name, params), owner) {
+        (Some(p), _) => format!("unknown name `{}` in the `{col}` column: did you mean the parameter `{p}`?", n.name),
+        (None, Some(row)) => format!(
+            "`{}` is the joint variable of row {}, but `{col}` is a constant of the link (a joint moves only `theta` or `d`): write a number or a declared parameter here",
+            n.name,
+            row + 1
+        ),
+        (None, None) if !row_has_joint => format!(
+            "`{}` in the `{col}` column: a joint variable goes in `theta` (revolute) or `d` (prismatic); if `{}` is a constant, declare it: {}",
+            n.name,
+            n.name,
+            declare_hint(&n.name, params)
+        ),
+        (None, None) => format!(
+            "unknown name `{}` in the `{col}` column of {what}: declare it as a link parameter, {}",
+            n.name,
+            declare_hint(&n.name, params)
+        ),
+    };
+    cx.error(n.span, message);
+}
+
+/// Rule: a `tool:` or `base:` row is a constant transform: every name is a parameter.
+pub(super) fn check_frame_names(s: &Scanned, owners: &BTreeMap<String, usize>, params: &[Ident], cx: &mut Ctxt) -> bool {
+    let names = unknown_names(s, params);
+    for n in &names {
+        let col = symbol::COLUMNS[n.column];
+        let message = match (typo_of(&n.name, params), owners.get(&n.name)) {
+            (Some(p), _) => format!("unknown name `{}` in {}: did you mean the parameter `{p}`?", n.name, s.what),
+            (None, Some(row)) => format!(
+                "`{}` is the joint variable of row {}, but {} is a constant transform: write numbers or parameters in its `{col}` cell",
+                n.name,
+                row + 1,
+                s.what
+            ),
+            (None, None) => format!("unknown name `{}` in {}: declare it as a link parameter, {}", n.name, s.what, declare_hint(&n.name, params)),
+        };
+        cx.error(n.span, message);
+    }
+    names.is_empty()
+}
+
+/// Where a constant transform written as a row of the table can go instead.
+pub(super) fn constant_row_advice(index: usize, rows: usize, row: &Row) -> String {
+    let text = |c: &Cell| {
+        let t = c.tokens.to_string();
+        t.strip_prefix("- ").map(|rest| format!("-{rest}")).unwrap_or(t)
+    };
+    let cells: Vec<String> = row.cells.iter().map(text).collect();
+    let cells = cells.join(", ");
+    if index == 0 && rows > 1 {
+        format!("if this row is a constant transform before the first joint, write it as `base: ({cells});` after the table")
+    } else if index + 1 == rows {
+        format!("if this row is a constant transform after the last joint, write it as `tool: ({cells});` after the table")
+    } else {
+        "a constant transform between two joints cannot be a row of its own: every row of the table is one joint".to_string()
+    }
+}
+
+/// Rule: each row has exactly one joint variable, in `theta` (revolute) or `d` (prismatic),
+/// as `q` or `-q` plus constants; it is not another row's variable, and every other name is
+/// a declared parameter.
+/// `(0, l1, d3, q3 + q4)` -> "row 3 has two joint variables"; `(0, l1, 0, 0)` -> "no joint
+/// variable"; `q2` in rows 2 and 3 -> "`q2` is already the joint variable of row 2".
+pub(super) fn check_row(b: &mut Builder, index: usize, s: &Scanned, ctx: &RowContext, cx: &mut Ctxt) -> Option<Link> {
+    let names = unknown_names(s, b.params);
+    let errors_before = cx.count();
+    let (constants, movers): (Vec<Name>, Vec<Name>) = names.into_iter().partition(|n| n.column < 2);
+    // Names another row owns are that row's joint variable, reused here.
+    let (own, reused): (Vec<Name>, Vec<Name>) = movers.into_iter().partition(|n| ctx.owners.get(&n.name) == Some(&index));
+    for n in &reused {
+        let row = ctx.owners.get(&n.name).copied().unwrap_or(0);
+        let fix = fresh_name(&n.name, index, ctx.owners);
+        cx.error(n.span, format!("`{}` is already the joint variable of row {}: give each joint its own variable{fix}", n.name, row + 1));
+    }
+    let mut own = own;
+    if own.len() >= 2 {
+        // With two candidates, one that is a misspelt parameter is not a joint variable.
+        let (typos, rest): (Vec<Name>, Vec<Name>) = own.iter().cloned().partition(|n| typo_of(&n.name, b.params).is_some());
+        if rest.len() <= 1 {
+            for n in &typos {
+                let p = typo_of(&n.name, b.params).map(|p| p.to_string()).unwrap_or_default();
+                cx.error(n.span, format!("unknown name `{}` in the `{}` column: did you mean the parameter `{p}`?", n.name, symbol::COLUMNS[n.column]));
+            }
+            own = rest;
+        }
+    }
+    for n in &constants {
+        check_constant_name(n, ctx.owners.get(&n.name).copied(), !own.is_empty(), b.params, &s.what, cx);
+    }
+    let joint = match own.as_slice() {
+        [] => {
+            if cx.count() == errors_before {
+                report_no_joint(index, s, ctx, cx);
+            }
+            return None;
+        }
+        [one] => one.clone(),
+        [first, second, ..] if first.name == second.name => {
+            cx.error(
+                second.span,
+                format!("`{}` is in both `d` and `theta`: a joint is revolute (its variable in `theta`) or prismatic (in `d`), not both", first.name),
+            );
+            return None;
+        }
+        [first, second, ..] => {
+            // Call the one in `theta` the joint (revolute joints are the common case).
+            let (joint, other) = if second.column == 3 && first.column != 3 { (second, first) } else { (first, second) };
+            cx.error(
+                other.span,
+                format!(
+                    "{} has two joint variables, `{}` and `{}`: a row is one joint; if `{}` is a link constant, declare it: {}",
+                    s.what,
+                    joint.name,
+                    other.name,
+                    other.name,
+                    declare_hint(&other.name, b.params)
+                ),
+            );
+            return None;
+        }
+    };
+    let sign = if joint.coef == Number::ONE {
+        1
+    } else if joint.coef == -Number::ONE {
+        -1
+    } else {
+        let col = symbol::COLUMNS[joint.column];
+        cx.error(
+            joint.span,
+            format!("the joint variable `{0}` must appear as `{0}` or `-{0}` (plus constants) in `{col}`: the table's joint variable is the joint's own displacement", joint.name),
+        );
+        return None;
+    };
+    let kind = if joint.column == 3 { JointKind::Revolute } else { JointKind::Prismatic };
+    let index = b.joints.len();
+    b.joints.push(Joint { name: ident(&joint.name, joint.span), kind, sign });
+    if cx.count() != errors_before {
+        return None;
+    }
+    Some(b.link(s, Some((index, joint.column, sign)), cx))
+}
+
+/// `q3` for a reused `q2` in row 3, when nothing else is called that.
+pub(super) fn fresh_name(name: &str, index: usize, owners: &BTreeMap<String, usize>) -> String {
+    let stem = letters(name);
+    let fresh = format!("{stem}{}", index + 1);
+    if stem.is_empty() || fresh == name || owners.contains_key(&fresh) {
+        String::new()
+    } else {
+        format!(", e.g. `{fresh}`")
+    }
+}
+
+/// What every row's check needs to know about the whole table.
+pub(super) struct RowContext<'a> {
+    pub(super) owners: &'a BTreeMap<String, usize>,
+    pub(super) rows: usize,
+    /// For each parameter, in how many rows (and tool/base rows) it appears.
+    pub(super) uses: &'a BTreeMap<String, usize>,
+    pub(super) params_decl: &'a [Ident],
+}
+
+/// A row without a joint variable: either a parameter shadows the intended joint variable,
+/// or the row is a constant transform.
+pub(super) fn report_no_joint(index: usize, s: &Scanned, ctx: &RowContext, cx: &mut Ctxt) {
+    for column in [3, 2] {
+        for (name, (coef, _)) in &s.lins[column].symbols {
+            let once = ctx.uses.get(name) == Some(&1);
+            if once && coef.abs() == Number::ONE {
+                if let Some(decl) = ctx.params_decl.iter().find(|p| *p == name) {
+                    cx.error(
+                        decl.span(),
+                        format!(
+                            "parameter `{name}` shadows the joint variable of row {}: joint variables are not declared; remove `{name}` from `params`",
+                            index + 1
+                        ),
+                    );
+                    return;
+                }
+            }
+        }
+    }
+    cx.error(
+        s.row.span,
+        format!(
+            "{} has no joint variable: write the joint's variable in `theta` (revolute, e.g. `q{}`) or `d` (prismatic); {}",
+            s.what,
+            index + 1,
+            constant_row_advice(index, ctx.rows, s.row)
+        ),
+    );
+}
+
+/// How many scanned rows use each name.
+pub(super) fn name_uses(scans: &[&Scanned]) -> BTreeMap<String, usize> {
+    let mut out = BTreeMap::new();
+    for s in scans {
+        let mut names: Vec<&String> = s.lins.iter().flat_map(|l| l.symbols.keys()).collect();
+        names.sort();
+        names.dedup();
+        for n in names {
+            *out.entry(n.clone()).or_insert(0) += 1;
+        }
+    }
+    out
+}
