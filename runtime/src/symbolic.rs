@@ -39,6 +39,24 @@ pub struct Symbolic {
 }
 
 impl Symbolic {
+    /// What `SYMBOLIC` is for a `robot!` that reported an error: the crate does not compile
+    /// then, and this only keeps uses of `SYMBOLIC` from adding errors of their own.
+    #[doc(hidden)]
+    pub const UNAVAILABLE: Symbolic = Symbolic {
+        name: "",
+        convention: "",
+        joints: &[],
+        angles: &[],
+        position: ["", "", ""],
+        rotation: [["", "", ""], ["", "", ""], ["", "", ""]],
+        jacobian: &[],
+        jacobian_tool: &[],
+        joint_torques: &[],
+        joint_torques_tool: &[],
+        task: None,
+        costs: &[],
+    };
+
     /// The cost of the generated method `method`, if it is closed-form.
     pub fn cost(&self, method: &str) -> Option<Cost> {
         self.costs.iter().copied().find(|c| c.method == method)

@@ -19,4 +19,10 @@ fn main() {
     let _ = arm.det(&q) + 1.0;
     let _ = arm.joint_rates(&q, &jacobian::nalgebra::Vector2::new(1.0, 0.0));
     let _ = arm.l1;
+    // The constants and the other scalar type are there too.
+    let _ = TwoLink::SYMBOLIC.to_string();
+    let _: usize = TwoLink::DOF;
+    let small = TwoLink::<f32>::new(1.0, 0.5);
+    let _ = small.jacobian_tool(&[0.1, 0.2]);
+    let _ = small.forward_jacobian_det(&[0.1, 0.2]).2;
 }

@@ -251,7 +251,16 @@ impl Model<'_> {
                 ::jacobian::__private::Rotation3::from_matrix_unchecked(::jacobian::__private::Matrix3::new(#(#r),*)),
             )
         };
+        // A square task whose det has no closed form bundles the LU det, so that the method
+        // set does not depend on how large the closed forms came out.
+        let numeric_det = square.is_none() && self.robot.task.as_ref().is_some_and(|t| t.rows.len() == self.robot.dof() && t.rows.iter().all(|&r| r < 6));
         let tokens = match square {
+            None if numeric_det => quote! {
+                pub fn forward_jacobian_det(&self, q: &[T; #n]) -> (::jacobian::__private::IsometryMatrix3<T>, ::jacobian::__private::SMatrix<T, 6, #n>, T) {
+                    #stmts
+                    (#pose_tokens, #jac, ::jacobian::__private::det_and_scale(&self.task_jacobian(q)).0)
+                }
+            },
             Some(_) => {
                 let det = &o[12 + 6 * self.robot.dof()];
                 quote! {
@@ -268,8 +277,10 @@ impl Model<'_> {
                 }
             },
         };
-        let name = if square.is_some() { "forward_jacobian_det" } else { "forward_and_jacobian" };
-        Method { name: name.into(), doc: describe::combined_doc(square.is_some(), b.ops), tokens, ops: Some(b.ops) }
+        let with_det = square.is_some() || numeric_det;
+        let name = if with_det { "forward_jacobian_det" } else { "forward_and_jacobian" };
+        let ops = (!numeric_det).then_some(b.ops);
+        Method { name: name.into(), doc: describe::combined_doc(with_det, b.ops), tokens, ops }
     }
 
     /// The base Jacobian from sines and cosines the caller already has: `sin_cos[i]` is
