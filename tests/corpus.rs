@@ -400,3 +400,6 @@ fn the_evaluator_is_its_own_derivative_on_the_chains_the_macro_does_not_expand()
         }
     }
 }
+
+// Not a vendor's file: the inputs issue #9 lists, in one chain (tests/urdf/wild.urdf).
+corpus_chain!(exporters_numbers_oblique_axes_and_a_bad_number_off_the_chain_match_the_urdf_specification: WildUrdf, "tests/urdf/wild.urdf", "base", "tip", "17-digit and exponent numbers, an oblique and a slightly-off axis, odd rpy angles, parallel z axes with a yaw between them, and a malformed number on a joint off the chain.");

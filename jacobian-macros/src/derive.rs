@@ -71,8 +71,21 @@ fn check_chain_task(robot: &Robot) -> syn::Result<()> {
     }
 }
 
-/// The error for a chain that did not fit the budget even link by link.
+/// The error for a chain that did not fit the budget even link by link: what made it large
+/// (its joints, and which rows have twists that are neither 0 nor quarter turns) and advice
+/// that fits the input.
 fn too_large(robot: &Robot, budget: &Budget) -> syn::Error {
+    let odd: Vec<String> = robot
+        .links
+        .iter()
+        .enumerate()
+        .filter(|(_, l)| l.alpha.fixed.is_some() || !l.alpha.angle.is_zero())
+        .map(|(i, _)| (i + 1).to_string())
+        .collect();
+    let twists = match odd.len() {
+        0 => String::new(),
+        _ => format!(", with twists that are not quarter turns in rows {}", odd.join(", ")),
+    };
     let advice = match robot.urdf {
         Some(_) => "choose a `tip` nearer the `base`, or use a numeric chain at run time",
         None => "split the table, or use a `jacobian::DhChain` at run time",
@@ -80,7 +93,7 @@ fn too_large(robot: &Robot, budget: &Budget) -> syn::Error {
     syn::Error::new(
         robot.name.span(),
         format!(
-            "the kinematics of this {}-joint chain are too large to derive: the algebra spent its budget ({} products in at most {} s); {advice}",
+            "the kinematics of this {}-joint chain{twists} are too large to derive: the algebra spent its budget ({} products in at most {} s); {advice}",
             robot.dof(),
             budget.spent(),
             ALGEBRA_TIME.as_secs()
@@ -109,6 +122,7 @@ mod tests {
         for budget in [Budget::new(0, Duration::from_secs(60)), Budget::new(u64::MAX, Duration::ZERO)] {
             let err = crate::expand_within(TWO_LINK.parse().unwrap(), &budget).unwrap_err().to_string();
             assert!(err.contains("2-joint chain are too large to derive"), "{err}");
+            assert!(err.contains("products"), "{err}");
             assert!(err.contains("DhChain"), "{err}");
         }
         // The budget is a value: the next expansion has its own.

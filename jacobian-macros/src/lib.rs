@@ -54,8 +54,9 @@ use proc_macro2::TokenStream;
 /// }
 /// ```
 ///
-/// - A cell is linear: numbers (`0.4318`), angles (`-90deg`, `pi/2`), parameters (`2*l1`)
-///   and sums (`q2 - 90deg`). Each row has one joint variable, in `theta` (revolute) or `d`
+/// - A cell is linear: numbers (`0.4318`, `1e-300`, `0.030309000000000003`), angles
+///   (`-90deg`, `pi/2`, `1.5708`), parameters (`2*l1`) and sums (`q2 - 90deg`). Numbers are
+///   exact where their digits fit and otherwise the f64 written. Each row has one joint variable, in `theta` (revolute) or `d`
 ///   (prismatic), written `q` or `-q` plus constants.
 /// - `task` selects rows of the geometric Jacobian (`vx vy vz` linear, `wx wy wz` angular
 ///   velocity) in the base or tool frame. A square task (as many rows as joints) gets

@@ -3,13 +3,14 @@
 //!
 //! Frames: URDF puts each joint's frame at `<origin xyz rpy>` in its parent link, and the
 //! joint moves about (or along) `<axis>` in that frame. Here link frame {i} is joint i's frame
-//! turned by a constant quarter-turn C_i so that its z axis is the joint axis (axes must be
-//! along x, y or z, which covers the URDFs of industrial arms); C_i is undone at the start of
-//! the next link. So T_{i-1,i} = C_{i-1}^-1 Trans(xyz) Rz(yaw) Ry(pitch) Rx(roll) C_i Rz(q_i)
-//! (or Tz(q_i) for a prismatic joint), and the Jacobian's columns are those of the modified
-//! convention. Fixed joints are folded into the next link (or the tool). Numbers are exact
-//! rationals of the file's digits; angles within 1e-6 rad of a multiple of 90 degrees are
-//! taken as that multiple exactly, as in a DH table.
+//! turned by a constant rotation C_i so that its z axis is the joint axis (a quarter turn for
+//! an axis along x, y or z; for an oblique axis the rotation about z x axis, as numbers);
+//! C_i is undone at the start of the next link. So T_{i-1,i} = C_{i-1}^-1 Trans(xyz)
+//! Rz(yaw) Ry(pitch) Rx(roll) C_i Rz(q_i) (or Tz(q_i) for a prismatic joint), and the
+//! Jacobian's columns are those of the modified convention. Fixed joints are folded into the
+//! next link (or the tool). Numbers are read as in a DH table (exact where their digits fit,
+//! else the f64 written); angles within 1e-6 rad of a multiple of 90 degrees are taken as
+//! that multiple exactly, and only the joints of the requested chain are read strictly.
 
 use crate::model::{AngleSource, BaseAngle, Joint, JointKind, Offset, Step, TrigCell, UrdfChain};
 use crate::symbolic::poly::{Atom, Poly, MAX_ANGLES};

@@ -1,5 +1,11 @@
-//! Polynomials with exact rational coefficients over the atoms of a robot's kinematics:
-//! link parameters, prismatic joint variables, and sin/cos of angles.
+//! Polynomials with exact-or-f64 coefficients (`Number`) over the atoms of the kinematics:
+//! parameters, variables, and sin/cos of integer combinations of base angles.
+//!
+//! The engine knows no robot: `Param(i)` and `Slide(j)` are the caller's i-th parameter and
+//! j-th variable that enters polynomially (a prismatic joint's, in the kinematics), base
+//! angle b is whatever the caller says it is (`lower.rs` makes it a running sum of joint
+//! angles), and derivatives take the caller's rates of each base angle. The atoms keep the
+//! kinematics' names because every caller is the kinematics and the display prints them.
 //!
 //! **Normal form.** Every angle is a single base angle (one joint, or one constant angle), and
 //! no `sin` appears squared: `s^2` is always rewritten to `1 - c^2`. The quotient ring
