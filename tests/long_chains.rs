@@ -196,3 +196,36 @@ fn a_task_without_a_closed_form_determinant_is_solved_by_lu() {
     q[0] = f64::NAN;
     assert_eq!(robot.inverse(&q), None);
 }
+
+jacobian::robot! {
+    /// Craig's PUMA 560 with its task rows listed angular first (an odd permutation).
+    pub struct PumaAngularFirst;
+    convention: modified;
+    links: [
+        (alpha,  a,      d,       theta),
+        (0,      0,      0,       q1),
+        (-90deg, 0,      0,       q2),
+        (0,      0.4318, 0.15005, q3),
+        (-90deg, 0.0203, 0.4318,  q4),
+        (90deg,  0,      0,       q5),
+        (-90deg, 0,      0,       q6),
+    ];
+    task: [wx, wy, wz, vx, vy, vz] in base;
+}
+
+/// Found by review: the factored det of a 6-row task was computed for the rows in the order
+/// vx..wz, whatever order the task listed them in, so a permuted task's det had the wrong
+/// sign. det must be the determinant of `task_jacobian`, and the inverse its inverse.
+#[test]
+fn a_task_with_permuted_rows_has_the_determinant_of_its_own_jacobian() {
+    let robot = PumaAngularFirst::new();
+    let mut rng = Rng::new(27);
+    for _ in 0..50 {
+        let q: [f64; 6] = rng.config(&[]);
+        let j = robot.task_jacobian(&q);
+        assert!((robot.det(&q) - j.determinant()).abs() < 1e-12, "det {} vs {}", robot.det(&q), j.determinant());
+        if let Some(inverse) = robot.inverse(&q) {
+            assert!((inverse * j - SMatrix::<f64, 6, 6>::identity()).amax() < 1e-6);
+        }
+    }
+}

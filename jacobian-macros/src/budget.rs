@@ -49,11 +49,14 @@ impl Budget {
         Ok(a * b)
     }
 
-    /// Runs `f` as an attempt whose failure has a fallback: with at most `work` units and
-    /// `time`, never more than this budget has left, and charged to this budget afterwards.
-    pub fn attempt<T>(&self, work: u64, time: Duration, f: impl FnOnce(&Budget) -> Result<T, Spent>) -> Result<T, Spent> {
+    /// Runs `f` as an attempt whose failure has a fallback: with at most `work` units, never
+    /// more than this budget has left, and charged to this budget afterwards. An attempt is
+    /// bounded by work, not by time of its own, so that which closed forms a robot gets (and
+    /// so its generated API) does not depend on how busy the machine is; only the whole
+    /// budget's deadline is a time.
+    pub fn attempt<T>(&self, work: u64, f: impl FnOnce(&Budget) -> Result<T, Spent>) -> Result<T, Spent> {
         let initial = work.min(self.work_left.get());
-        let sub = Budget { work_left: Cell::new(initial), initial, deadline: (Instant::now() + time).min(self.deadline) };
+        let sub = Budget { work_left: Cell::new(initial), initial, deadline: self.deadline };
         let out = f(&sub);
         self.work_left.set(self.work_left.get().saturating_sub(sub.initial - sub.work_left.get()));
         out
@@ -93,7 +96,7 @@ mod tests {
     #[test]
     fn an_attempt_is_bounded_by_its_parent_and_charged_back() {
         let parent = Budget::new(100, Duration::from_secs(60));
-        let result = parent.attempt(1000, Duration::from_secs(60), |b| {
+        let result = parent.attempt(1000, |b| {
             b.spend(60)?;
             b.spend(60)
         });
@@ -101,7 +104,7 @@ mod tests {
         assert_eq!(parent.spend(1), Err(Spent));
         // A smaller attempt leaves the rest to the parent.
         let parent = Budget::new(100, Duration::from_secs(60));
-        assert_eq!(parent.attempt(10, Duration::from_secs(60), |b| b.spend(20)), Err(Spent));
+        assert_eq!(parent.attempt(10, |b| b.spend(20)), Err(Spent));
         assert_eq!(parent.spend(90), Ok(()));
     }
 }

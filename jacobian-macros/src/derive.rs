@@ -25,9 +25,8 @@ pub const ALGEBRA_WORK: u64 = 60_000_000;
 /// fall back to, stops with an error).
 pub const ALGEBRA_TIME: Duration = Duration::from_secs(4);
 /// The share of the budget the closed forms of the kinematics may take before the chain is
-/// composed link by link instead.
+/// composed link by link instead (work only: see `Budget::attempt`).
 const CLOSED_FORM_WORK: u64 = 10_000_000;
-const CLOSED_FORM_TIME: Duration = Duration::from_millis(400);
 
 /// Everything the generated code is made from.
 pub struct Model<'a> {
@@ -43,7 +42,10 @@ pub struct Model<'a> {
 /// Derives the model of `robot` within `budget`.
 pub fn derive<'a>(robot: &'a Robot, budget: &Budget) -> syn::Result<Model<'a>> {
     let chain = Chain::new(robot);
-    let derived = budget.attempt(CLOSED_FORM_WORK, CLOSED_FORM_TIME, |b| Derived::new(robot, &chain, b)).ok();
+    let derived = budget.attempt(CLOSED_FORM_WORK, |b| Derived::new(robot, &chain, b)).ok();
+    if let Some(d) = &derived {
+        check_finite(robot, d)?;
+    }
     let task = derived.as_ref().and_then(|d| TaskAnalysis::new(robot, d, budget));
     if derived.is_none() {
         check_chain_task(robot)?;
@@ -69,6 +71,17 @@ fn check_chain_task(robot: &Robot) -> syn::Result<()> {
         )),
         _ => Ok(()),
     }
+}
+
+/// Rule: the closed forms' coefficients are finite. Each cell is, but a product of cells
+/// can leave f64's range (two lengths of 1e200); the emitted code would compute inf.
+fn check_finite(robot: &Robot, d: &Derived) -> syn::Result<()> {
+    let polys = d.pose.r.iter().flatten().chain(&d.pose.p).chain(d.jacobian.iter().flatten()).chain(d.jacobian_tool.iter().flatten());
+    let finite = polys.into_iter().all(|p| p.terms().all(|(_, c)| c.is_finite()));
+    if finite {
+        return Ok(());
+    }
+    Err(syn::Error::new(robot.name.span(), "a product of the table's numbers leaves the range of f64 (about 1.8e308): write the lengths in a unit that keeps them within about 1e150"))
 }
 
 /// The error for a chain that did not fit the budget even link by link: what made it large
@@ -129,6 +142,19 @@ mod tests {
         assert!(crate::expand(TWO_LINK.parse().unwrap()).is_ok());
     }
 
+    /// Found by review: two lengths of 1e200 multiply to inf in the tool-frame Jacobian's
+    /// determinant; emitting that literal panicked. The determinant is now left to LU (whose
+    /// f64 arithmetic is the user's), and a closed form of the kinematics that overflows is
+    /// an error.
+    #[test]
+    fn products_beyond_f64_never_panic() {
+        let det = "pub struct H; convention: modified; links: [(alpha, a, d, theta), (0, 0, 0, q1), (0, 1e200, 0, q2)]; tool: (0, 1e200, 0, 0); task: [vx, vy] in tool;";
+        assert!(std::panic::catch_unwind(|| crate::expand(det.parse().unwrap()).is_ok()).unwrap_or(false));
+        let pose = "pub struct P; convention: modified; links: [(alpha, a, d, theta), (0, 1e200, 1e200, q1), (90deg, 1e200, 0, q2)]; tool: (0, 0, 1e200, 0);";
+        let result = std::panic::catch_unwind(|| crate::expand(pose.parse().unwrap()).map(|_| ()).map_err(|e| e.to_string()));
+        assert!(result.is_ok(), "panicked");
+    }
+
     #[test]
     fn closed_forms_too_large_fall_back_to_the_chain_not_to_an_error() {
         // Enough work for the link transforms but not for a single closed-form product.
@@ -136,7 +162,7 @@ mod tests {
         let model = super::derive(&robot, &Budget::new(u64::MAX, Duration::from_secs(60))).unwrap();
         assert!(model.derived.is_some());
         let tight = Budget::new(u64::MAX, Duration::from_secs(60));
-        let derived = tight.attempt(1, Duration::from_secs(60), |b| crate::kinematics::Derived::new(&robot, &model.chain, b));
+        let derived = tight.attempt(1, |b| crate::kinematics::Derived::new(&robot, &model.chain, b));
         assert!(derived.is_err());
     }
 }

@@ -120,7 +120,7 @@ impl TrigCell {
         let quarter = (pi_multiple * Number::int(2)).rem_euclid_int(4);
         match quarter {
             Some(k) if radians.is_zero() => TrigCell::quarter(k as u8),
-            Some(k) => TrigCell { fixed: Some(Number::sin_cos(radians.to_f64(), 0.0)), ..TrigCell::quarter(k as u8) },
+            Some(k) => TrigCell { fixed: Some(Number::sin_cos(radians.to_f64(), f64::EPSILON * radians.to_f64().abs())), ..TrigCell::quarter(k as u8) },
             None => {
                 // The multiple of pi reduced to [0, 2) exactly first, so that 370deg is 10deg.
                 let turns = pi_multiple.to_f64().rem_euclid(2.0);

@@ -137,7 +137,6 @@ pub struct SingularFactor {
 /// generic arm (odd twists) has too many terms to be worth deriving, and gets LU at run time
 /// instead. The gallery's largest (the UR5's) needs about 300,000.
 const TASK_WORK: u64 = 1_500_000;
-const TASK_TIME: std::time::Duration = std::time::Duration::from_millis(200);
 
 impl TaskAnalysis {
     pub fn new(robot: &Robot, derived: &Derived, budget: &Budget) -> Option<TaskAnalysis> {
@@ -169,10 +168,10 @@ impl TaskAnalysis {
         let geometric = euler.is_none();
         let square_rows = jacobian.len() == robot.dof();
         let square = square_rows
-            .then(|| budget.attempt(TASK_WORK, TASK_TIME, |b| square_task(robot, derived, &jacobian, geometric, euler.as_ref(), &denoms, b)).ok())
+            .then(|| budget.attempt(TASK_WORK, |b| square_task(robot, derived, &jacobian, geometric, euler.as_ref(), &denoms, b)).ok())
             .flatten();
         let redundant = jacobian.len() < robot.dof() && jacobian.len() <= MAX_MANIPULABILITY_ROWS && geometric;
-        let minors = redundant.then(|| budget.attempt(TASK_WORK, TASK_TIME, |b| minors(&jacobian, robot.dof(), b)).ok()).flatten();
+        let minors = redundant.then(|| budget.attempt(TASK_WORK, |b| minors(&jacobian, robot.dof(), b)).ok()).flatten();
         // A square task whose determinant has no closed form within the budget gets det,
         // inverse and joint rates from LU at run time (`codegen/numeric.rs`).
         Some(TaskAnalysis { jacobian, denoms, euler, square, minors })
@@ -190,8 +189,12 @@ fn square_task(robot: &Robot, derived: &Derived, jacobian: &Matrix, geometric: b
     let (det, det_where) = if let Some(f) = split {
         (f, "computed as det(E^-1 block) * det(geometric J), the latter in the frame and about the point where J is sparsest".to_string())
     } else if jacobian.len() == 6 && geometric {
-        // All six rows: det is the same in every frame and about every point.
-        let (f, k, point) = derived.full_determinant(&everywhere, budget)?;
+        // All six rows: det is the same in every frame and about every point, for the rows
+        // in the order vx..wz; a task that lists them in another order has the sign of that
+        // permutation on top.
+        let (mut f, k, point) = derived.full_determinant(&everywhere, budget)?;
+        let rows = robot.task.as_ref().map(|t| t.rows.clone()).unwrap_or_default();
+        f.constant = f.constant * Number::int(permutation_sign(&rows));
         let at = if point <= n { format!("the origin of frame {{{point}}}") } else { "the tool origin".to_string() };
         (f, format!("computed in frame {{{k}}} about {at}, where the Jacobian is sparsest (the determinant does not depend on the frame or the reference point)"))
     } else {
@@ -213,6 +216,10 @@ fn square_task(robot: &Robot, derived: &Derived, jacobian: &Matrix, geometric: b
         singular.push(SingularFactor { condition: format!("D = {text} = 0: the {} angles' own singularity, {}", set.name, set.singular_when), text, factor: d });
     }
     let block = if geometric && adjugate.is_none() { block_inverse(robot, derived, &everywhere, budget)? } else { None };
+    // A determinant whose coefficients left f64's range (lengths of 1e200) is left to LU.
+    if !det.constant.is_finite() || det.factors.iter().any(|(p, _)| p.terms().any(|(_, c)| !c.is_finite())) {
+        return Err(Spent);
+    }
     Ok(SquareTask { det, block, det_where, adjugate, singular })
 }
 

@@ -107,6 +107,11 @@ pub fn lu_inverse<T: Real, const N: usize>(j: SMatrix<T, N, N>) -> Option<SMatri
 #[inline]
 pub fn det_and_scale<T: Real, const N: usize>(j: &SMatrix<T, N, N>) -> (T, T) {
     let scale = j.column_iter().fold(T::one(), |acc, c| acc * c.norm());
+    if !j.iter().all(|x| x.is_finite()) {
+        #[allow(clippy::eq_op)] // 0/0 is the NaN of any T
+        let nan = T::zero() / T::zero();
+        return (nan, scale);
+    }
     let mut a = *j;
     let mut det = T::one();
     for k in 0..N {
@@ -156,6 +161,6 @@ mod tests {
         let (d, s) = det_and_scale(&Matrix3::<f64>::new(1.0, 2.0, 3.0, 2.0, 4.0, 6.0, 0.0, 1.0, 1.0));
         assert!(is_negligible(d, s, 1e-12));
         let (d, s) = det_and_scale(&Matrix3::<f64>::new(f64::NAN, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0));
-        assert!(is_negligible(d, s, 1e-12));
+        assert!(d.is_nan() && is_negligible(d, s, 1e-12));
     }
 }

@@ -17,7 +17,12 @@ pub struct Body {
 }
 
 pub fn lit_tokens(r: Number) -> TokenStream {
-    let value = Literal::f64_unsuffixed(r.to_f64());
+    let x = r.to_f64();
+    if !x.is_finite() {
+        // `derive` refuses models with such coefficients; never panic in emission anyway.
+        return quote!(::jacobian::__private::lit::<T>(::core::f64::NAN));
+    }
+    let value = Literal::f64_unsuffixed(x);
     quote!(::jacobian::__private::lit::<T>(#value))
 }
 
@@ -55,7 +60,7 @@ fn param_ident(robot: &Robot, i: u16) -> Ident {
 
 fn offset_tokens(robot: &Robot, offset: &Offset) -> TokenStream {
     let constant = offset.radians.to_f64() + offset.pi.to_f64() * std::f64::consts::PI;
-    let mut out = if constant != 0.0 {
+    let mut out = if constant != 0.0 && constant.is_finite() {
         let c = Literal::f64_unsuffixed(constant);
         quote!(+ ::jacobian::__private::lit::<T>(#c))
     } else {

@@ -16,7 +16,7 @@ pub fn absolute_paths(tokens: TokenStream) -> TokenStream {
                 inner.set_span(g.span());
                 out.push(TokenTree::Group(inner));
             }
-            TokenTree::Ident(id) if is_prelude_option(&id) && !after_path_separator(&out) => {
+            TokenTree::Ident(id) if is_prelude_option(&id) && !after_path_separator(&out) && !after_dot(&out) => {
                 let span = id.span();
                 for segment in ["core", "option", "Option"] {
                     out.push(TokenTree::Punct(Punct::new(':', Spacing::Joint)));
@@ -35,13 +35,22 @@ pub fn absolute_paths(tokens: TokenStream) -> TokenStream {
     out.into_iter().collect()
 }
 
+/// `self.None` is a field (a parameter of that name), not the variant.
+fn after_dot(out: &[TokenTree]) -> bool {
+    matches!(out.last(), Some(TokenTree::Punct(p)) if p.as_char() == '.')
+}
+
 fn is_prelude_option(id: &Ident) -> bool {
     id == "Option" || id == "Some" || id == "None"
 }
 
-/// Whether the tokens so far end in `::` (then the identifier is already part of a path).
+/// Whether the tokens so far end in `::` (then the identifier is already part of a path);
+/// a single `:` (a field's `task: None`) is not a path.
 fn after_path_separator(out: &[TokenTree]) -> bool {
-    matches!(out.last(), Some(TokenTree::Punct(p)) if p.as_char() == ':')
+    match out {
+        [.., TokenTree::Punct(a), TokenTree::Punct(b)] => a.as_char() == ':' && a.spacing() == Spacing::Joint && b.as_char() == ':',
+        _ => false,
+    }
 }
 
 #[cfg(test)]
@@ -54,5 +63,8 @@ mod tests {
         let tokens = absolute_paths(quote!(fn f() -> Option<T> { if x { return None; } Some(::core::option::Option::Some(1)) }));
         let text = tokens.to_string().replace(' ', "");
         assert_eq!(text, "fnf()->::core::option::Option<T>{ifx{return::core::option::Option::None;}::core::option::Option::Some(::core::option::Option::Some(1))}");
+        // A field's value after a single colon is not a path yet.
+        let text = absolute_paths(quote!(S { task: None, det: Some(1) })).to_string().replace(' ', "");
+        assert_eq!(text, "S{task:::core::option::Option::None,det:::core::option::Option::Some(1)}");
     }
 }

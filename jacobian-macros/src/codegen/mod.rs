@@ -410,13 +410,14 @@ pub fn generate(model: &Model) -> TokenStream {
         quote!(Self { #(#params),* })
     };
     let methods = model.methods();
+    // The emitters' own tokens get ::core paths; the user's (attributes, names) stay as written.
     let method_tokens = methods.iter().map(|m| {
         let doc = &m.doc;
-        let t = &m.tokens;
+        let t = hygiene::absolute_paths(m.tokens.clone());
         quote!(#[doc = #doc] #[inline] #t)
     });
     let costs: Vec<(String, Ops)> = methods.iter().filter_map(|m| m.ops.map(|o| (m.name.clone(), o))).collect();
-    let symbolic = describe::symbolic(&model, &costs);
+    let symbolic = hygiene::absolute_paths(describe::symbolic(&model, &costs));
     let default_impl = params.is_empty().then(|| {
         quote! {
             impl<T: ::jacobian::__private::Real> ::core::default::Default for #name<T> {
@@ -436,14 +437,14 @@ pub fn generate(model: &Model) -> TokenStream {
         let doc = format!("Each joint's (lower, upper) position limit from `{file}` [rad, or m for prismatic joints]; `None` for continuous joints and joints without a <limit>.");
         (
             quote! { const _: &[u8] = ::core::include_bytes!(#file); },
-            quote! { #[doc = #doc] pub const JOINT_LIMITS: [Option<(f64, f64)>; #n] = [#(#limits),*]; },
+            hygiene::absolute_paths(quote! { #[doc = #doc] pub const JOINT_LIMITS: [Option<(f64, f64)>; #n] = [#(#limits),*]; }),
         )
     });
     let (urdf_dependency, urdf_limits) = match urdf_items {
         Some((a, b)) => (a, b),
         None => (TokenStream::new(), TokenStream::new()),
     };
-    let tokens = quote! {
+    quote! {
         #(#attrs)*
         #[derive(::core::clone::Clone, ::core::marker::Copy, ::core::fmt::Debug, ::core::cmp::PartialEq)]
         #vis struct #name<T = f64> #fields
@@ -483,7 +484,6 @@ pub fn generate(model: &Model) -> TokenStream {
         #default_impl
 
         #urdf_dependency
-    };
-    hygiene::absolute_paths(tokens)
+    }
 }
 

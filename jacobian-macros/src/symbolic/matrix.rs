@@ -67,7 +67,10 @@ impl Factored {
         for (atom, e) in m {
             out.push(Poly::atom(atom), e);
         }
-        if rest.as_constant() != Some(Number::ONE) {
+        if let Some(k) = rest.as_constant() {
+            // An approximate remainder such as 1.0 (from f64 coefficients) is a constant.
+            out.constant = out.constant * k;
+        } else {
             // Recombination may expose a sign: keep the printed leading term positive.
             if rest.leading_is_negative() {
                 out.constant = -out.constant;

@@ -106,18 +106,24 @@ impl Number {
         match self.0 {
             Repr::Exact(r) => {
                 let v = r.to_f64();
-                (v, if r.is_integer() && v.abs() < 9.0e15 { 0.0 } else { U * v.abs() })
+                // Numerator, denominator and quotient each round once.
+                (v, if r.is_integer() && v.abs() < 9.0e15 { 0.0 } else { 3.0 * U * v.abs() })
             }
             Repr::Approx { value, err } => (value, err),
         }
     }
 
-    /// Zero exactly, or an approximate value within its error bound of zero.
+    /// Zero exactly, or an approximate value within its error bound of zero. An overflowed
+    /// (infinite or NaN) value is never zero: `derive` reports it instead.
     pub fn is_zero(self) -> bool {
         match self.0 {
             Repr::Exact(r) => r.is_zero(),
-            Repr::Approx { value, err } => value.abs() <= ZERO_MARGIN * err,
+            Repr::Approx { value, err } => value.is_finite() && value.abs() <= ZERO_MARGIN * err,
         }
+    }
+
+    pub fn is_finite(self) -> bool {
+        self.to_f64().is_finite()
     }
 
     pub fn is_one(self) -> bool {
