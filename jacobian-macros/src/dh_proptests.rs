@@ -307,7 +307,7 @@ impl TableSpec {
 /// emitted code's prologue computes from `q` and the parameters.
 /// The value of base angle `b` of the algebra (a sum of named angles).
 fn base_value(robot: &Robot, t: &TableSpec, b: usize) -> f64 {
-    let offset = |o: &Offset| o.radians.to_f64() + o.pi.to_f64() * PI + o.params.iter().map(|&(i, k)| k.to_f64() * t.params[i]).sum::<f64>();
+    let offset = |o: &Offset| o.radians.to_f64() + o.pi.to_f64() * PI + o.params.iter().map(|&(i, k)| k.to_f64() * t.params.get(i).copied().unwrap_or(0.55)).sum::<f64>();
     let named = |a: usize| match robot.angles.get(a).map(|a| &a.source) {
         Some(AngleSource::Joint { joint, sign, offset: o }) => f64::from(*sign) * t.q[*joint] + offset(o),
         Some(AngleSource::Constant(o)) => offset(o),
@@ -322,7 +322,8 @@ fn base_value(robot: &Robot, t: &TableSpec, b: usize) -> f64 {
 fn atom_value(robot: &Robot, t: &TableSpec, a: Atom) -> f64 {
     let base = |b: usize| base_value(robot, t, b);
     match a {
-        Atom::Param(i) => t.params[i as usize],
+        // The gallery has robots with more parameters than the random tables' three.
+        Atom::Param(i) => t.params.get(i as usize).copied().unwrap_or(0.55),
         Atom::Slide(j) => t.q[j as usize],
         Atom::Trig(angle, f) => {
             let x: f64 = angle.terms().map(|(b, k)| f64::from(k) * base(b)).sum();
@@ -471,7 +472,7 @@ fn eval_staged(robot: &Robot, t: &TableSpec, model: &crate::derive::Model) -> (M
     let jacobian = staged::jacobian(&mut dag, robot, &model.chain, model.derived.as_ref());
     let tool = staged::jacobian_tool(&mut dag, robot, &model.chain, model.derived.as_ref());
     let leaf = |node: &Node| match *node {
-        Node::Param(i) => t.params[i as usize],
+        Node::Param(i) => t.params.get(i as usize).copied().unwrap_or(0.55),
         Node::Joint(j) => t.q[j as usize],
         Node::Trig(b, f) if f == TrigFn::Sin => base_value(robot, t, b as usize).sin(),
         Node::Trig(b, _) => base_value(robot, t, b as usize).cos(),
@@ -547,4 +548,43 @@ fn negated_slide_flips_the_six_row_determinant() {
     let j = eval_matrix(&derived.jacobian, &robot, &t);
     let det = analysis.square.expect("square").det.expand().eval(&|a| atom_value(&robot, &t, a));
     assert!((det - j.determinant()).abs() < 1e-12, "det {det} but the Jacobian's is {}", j.determinant());
+}
+
+/// The gallery's robots (`src/lib.rs` of the workspace), read as the macro reads them: both
+/// forms the code generator chooses between, the closed forms and the staged chain, come
+/// from one derived model and must agree, so a bug on either path fails here whichever one
+/// the generator picks for a method.
+#[test]
+fn closed_forms_and_the_staged_chain_agree_on_the_gallery() {
+    let gallery = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../src/lib.rs")).expect("the gallery");
+    let mut blocks = 0;
+    for block in gallery.split("jacobian::robot! {").skip(1) {
+        let body = &block[..block.find("\n}").expect("a robot! block ends with a closing brace")];
+        let tokens: proc_macro2::TokenStream = body.parse().expect("tokens");
+        let input: crate::ast::RobotInput = syn::parse2(tokens).expect("parses");
+        let robot = crate::lower::lower(crate::check::check(&input).expect("checks"));
+        let model = crate::derive::derive(&robot, &Budget::new(crate::derive::ALGEBRA_WORK, crate::derive::ALGEBRA_TIME)).expect("derives");
+        let derived = model.derived.as_ref().expect("the gallery has closed forms");
+        let n = robot.dof();
+        for k in 0..5 {
+            let t = TableSpec {
+                standard: false,
+                order: vec![0, 1, 2, 3],
+                rows: Vec::new(),
+                tool: None,
+                base: None,
+                task: None,
+                params: [0.3 + 0.1 * k as f64, 0.7, 0.45],
+                q: (0..n).map(|i| 0.37 * (i + 1) as f64 - 1.1 + 0.5 * k as f64).collect(),
+            };
+            let (pose, jacobian, tool) = eval_staged(&robot, &t, &model);
+            let flat = |m: &Matrix4<f64>| DMatrix::from_column_slice(4, 4, m.as_slice());
+            let what = robot.name.to_string();
+            assert_close(&format!("{what} pose"), &flat(&eval_frame(&derived.pose, &robot, &t)), &flat(&pose), 1e-12).expect("pose");
+            assert_close(&format!("{what} jacobian"), &eval_matrix(&derived.jacobian, &robot, &t), &jacobian, 1e-12).expect("jacobian");
+            assert_close(&format!("{what} jacobian_tool"), &eval_matrix(&derived.jacobian_tool, &robot, &t), &tool, 1e-12).expect("jacobian_tool");
+        }
+        blocks += 1;
+    }
+    assert!(blocks >= 8, "found {blocks} robots in the gallery");
 }
