@@ -13,7 +13,54 @@ use crate::symbolic::poly::{Angle, Atom, Monomial, Poly, TrigFn};
 use crate::symbolic::number::Number;
 use std::collections::HashMap;
 
-pub type Id = usize;
+/// A node's place in the arena. Children always come before their parents (the arena is
+/// built bottom-up, as egg's `RecExpr`), which `Dag::add_node` checks in debug builds.
+#[derive(Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Debug)]
+pub struct Id(u32);
+
+impl Id {
+    pub fn index(self) -> usize {
+        self.0 as usize
+    }
+}
+
+impl std::fmt::Display for Id {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        self.0.fmt(f)
+    }
+}
+
+impl std::ops::Index<Id> for Vec<Node> {
+    type Output = Node;
+    fn index(&self, id: Id) -> &Node {
+        &self[id.index()]
+    }
+}
+
+impl std::ops::Index<Id> for Vec<bool> {
+    type Output = bool;
+    fn index(&self, id: Id) -> &bool {
+        &self[id.index()]
+    }
+}
+
+impl std::ops::IndexMut<Id> for Vec<bool> {
+    fn index_mut(&mut self, id: Id) -> &mut bool {
+        &mut self[id.index()]
+    }
+}
+
+impl Node {
+    /// The node's children.
+    fn children(&self) -> impl Iterator<Item = Id> {
+        let (a, b) = match *self {
+            Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) | Node::Div(a, b) => (Some(a), Some(b)),
+            Node::Neg(a) | Node::Abs(a) | Node::Sqrt(a) => (Some(a), None),
+            _ => (None, None),
+        };
+        a.into_iter().chain(b)
+    }
+}
 
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub enum Node {
@@ -78,8 +125,9 @@ impl Dag {
         if let Some(&id) = self.index.get(&node) {
             return id;
         }
+        debug_assert!(node.children().all(|c| c.index() < self.nodes.len()), "a child after its parent: {node:?}");
+        let id = Id(u32::try_from(self.nodes.len()).unwrap_or(u32::MAX));
         self.nodes.push(node.clone());
-        let id = self.nodes.len() - 1;
         self.index.insert(node, id);
         id
     }
@@ -249,9 +297,9 @@ impl Dag {
     /// tests compare this with the polynomial it was built from).
     #[cfg(test)]
     pub fn eval(&self, id: Id, leaf: &dyn Fn(&Node) -> f64) -> f64 {
-        let mut values: Vec<f64> = Vec::with_capacity(id + 1);
-        for node in &self.nodes[..=id.min(self.nodes.len().saturating_sub(1))] {
-            let v = |x: &Id| values.get(*x).copied().unwrap_or(f64::NAN);
+        let mut values: Vec<f64> = Vec::with_capacity(id.index() + 1);
+        for node in &self.nodes[..=id.index().min(self.nodes.len().saturating_sub(1))] {
+            let v = |x: &Id| values.get(x.index()).copied().unwrap_or(f64::NAN);
             let value = match node {
                 Node::Lit(r) => r.to_f64(),
                 Node::Add(a, b) => v(a) + v(b),
@@ -265,7 +313,7 @@ impl Dag {
             };
             values.push(value);
         }
-        values.get(id).copied().unwrap_or(f64::NAN)
+        values.get(id.index()).copied().unwrap_or(f64::NAN)
     }
 
     /// The nodes reachable from `roots`, in arena (dependency) order.
@@ -441,5 +489,37 @@ mod tests {
         let x = dag.poly(&p);
         let y = dag.poly(&p);
         assert_eq!(x.id, y.id);
+    }
+}
+
+/// The arena against the engine: the arithmetic emitted for a polynomial (Horner-factored,
+/// hash-consed, angle sums by the addition formulas) has the polynomial's value.
+#[cfg(test)]
+mod proptests {
+    use super::{Dag, Node};
+    use crate::symbolic::poly::TrigFn;
+    use crate::symbolic::proptests::{close, point, poly, scale, Point};
+    use proptest::prelude::*;
+
+    fn leaf(at: &Point, node: &Node) -> f64 {
+        match node {
+            Node::Param(i) => at.params[*i as usize],
+            Node::Joint(_) => at.slide,
+            Node::Trig(b, TrigFn::Sin) => at.angles[*b as usize].sin(),
+            Node::Trig(b, TrigFn::Cos) => at.angles[*b as usize].cos(),
+            _ => f64::NAN,
+        }
+    }
+
+    proptest! {
+    #[test]
+    fn emitted_arithmetic_equals_the_polynomial(p in poly(true), at in point()) {
+        let mut arena = Dag::default();
+        let root = arena.poly(&p);
+        let id = arena.resolve(root);
+        let emitted = arena.eval(id, &|n| leaf(&at, n));
+        prop_assert!(close(emitted, p.eval(&|a| at.atom(a)), scale(&p, &at), 1e-12), "emitted {} for {:?}", emitted, p);
+    }
+
     }
 }

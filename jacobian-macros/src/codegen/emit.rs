@@ -138,7 +138,7 @@ fn operand(robot: &Robot, dag: &Dag, id: Id, inputs: &[Ident]) -> TokenStream {
             quote!(#name[#i])
         }
         _ => {
-            let x = format_ident!("x{}", id);
+            let x = format_ident!("x{}", id.index());
             quote!(#x)
         }
     }

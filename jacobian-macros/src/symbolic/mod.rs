@@ -15,4 +15,4 @@ pub mod rational;
 pub mod trig;
 
 #[cfg(test)]
-mod proptests;
+pub(crate) mod proptests;

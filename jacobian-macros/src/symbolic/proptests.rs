@@ -14,17 +14,16 @@ use super::trig::recombine;
 use proptest::prelude::*;
 
 // The arena of the code generator, whose evaluator is tested against the polynomials.
-use crate::codegen::dag;
 
 const PARAMS: u16 = 3;
 const ANGLES: usize = 3;
 
 /// A point: values of the parameters, the prismatic variable (joint index 3) and the angles.
 #[derive(Clone, Debug)]
-struct Point {
-    params: [f64; PARAMS as usize],
-    slide: f64,
-    angles: [f64; ANGLES],
+pub(crate) struct Point {
+    pub(crate) params: [f64; PARAMS as usize],
+    pub(crate) slide: f64,
+    pub(crate) angles: [f64; ANGLES],
 }
 
 impl Point {
@@ -32,7 +31,7 @@ impl Point {
         a.terms().map(|(i, k)| f64::from(k) * self.angles[i]).sum()
     }
 
-    fn atom(&self, a: Atom) -> f64 {
+    pub(crate) fn atom(&self, a: Atom) -> f64 {
         match a {
             Atom::Param(i) => self.params[i as usize],
             Atom::Slide(_) => self.slide,
@@ -41,18 +40,9 @@ impl Point {
         }
     }
 
-    fn leaf(&self, node: &dag::Node) -> f64 {
-        match node {
-            dag::Node::Param(i) => self.params[*i as usize],
-            dag::Node::Joint(_) => self.slide,
-            dag::Node::Trig(b, TrigFn::Sin) => self.angles[*b as usize].sin(),
-            dag::Node::Trig(b, TrigFn::Cos) => self.angles[*b as usize].cos(),
-            _ => f64::NAN,
-        }
-    }
 }
 
-fn point() -> impl Strategy<Value = Point> {
+pub(crate) fn point() -> impl Strategy<Value = Point> {
     (prop::array::uniform3(0.1..2.0f64), -1.5..1.5f64, prop::array::uniform3(-3.2..3.2f64))
         .prop_map(|(params, slide, angles)| Point { params, slide, angles })
 }
@@ -89,7 +79,7 @@ fn coefficient() -> impl Strategy<Value = Number> {
 
 /// A random polynomial, built with the ring operations (so in normal form when `sums` is
 /// false): up to six terms of up to four atoms each.
-fn poly(sums: bool) -> impl Strategy<Value = Poly> {
+pub(crate) fn poly(sums: bool) -> impl Strategy<Value = Poly> {
     let term = (coefficient(), prop::collection::vec(atom(sums), 0..=4)).prop_map(|(c, atoms)| {
         atoms.into_iter().fold(Poly::constant(c), |acc, a| &acc * &Poly::atom(a))
     });
@@ -103,11 +93,11 @@ fn expanded_poly() -> impl Strategy<Value = Poly> {
 }
 
 /// The size of the terms, so that tolerances are relative.
-fn scale(p: &Poly, at: &Point) -> f64 {
+pub(crate) fn scale(p: &Poly, at: &Point) -> f64 {
     1.0 + p.terms().map(|(m, c)| m.iter().fold(c.to_f64().abs(), |acc, &(a, e)| acc * at.atom(a).abs().powi(e as i32))).sum::<f64>()
 }
 
-fn close(a: f64, b: f64, scale: f64, tol: f64) -> bool {
+pub(crate) fn close(a: f64, b: f64, scale: f64, tol: f64) -> bool {
     (a - b).abs() <= tol * scale
 }
 
@@ -135,15 +125,6 @@ proptest! {
     fn normal_form_is_idempotent(p in poly(true)) {
         let n = p.to_normal();
         prop_assert_eq!(n.to_normal(), n);
-    }
-
-    #[test]
-    fn emitted_arithmetic_equals_the_polynomial(p in poly(true), at in point()) {
-        let mut arena = dag::Dag::default();
-        let root = arena.poly(&p);
-        let id = arena.resolve(root);
-        let emitted = arena.eval(id, &|n| at.leaf(n));
-        prop_assert!(close(emitted, p.eval(&|a| at.atom(a)), scale(&p, &at), 1e-12), "emitted {} for {:?}", emitted, p);
     }
 
     #[test]
