@@ -42,6 +42,14 @@ pub fn is_negligible<T: Real>(value: T, scale: T, tol: T) -> bool {
     !(value.abs() > tol * scale)
 }
 
+/// `Some(m)` when every entry is finite: a NaN in `q` or in the task velocity, or a
+/// denominator that underflowed past the singularity guard, gives `None`, never `Some` of
+/// inf or NaN.
+#[inline(always)]
+pub fn finite<T: Real, const R: usize, const C: usize>(m: SMatrix<T, R, C>) -> Option<SMatrix<T, R, C>> {
+    m.iter().all(|x| x.is_finite()).then_some(m)
+}
+
 /// Solves J X = B for K right-hand sides by Gaussian elimination with partial pivoting, for
 /// tasks too large for a closed-form inverse. Fixed size and allocation-free; `None` if a
 /// pivot vanishes or the result is not finite.

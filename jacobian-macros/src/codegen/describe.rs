@@ -410,7 +410,7 @@ pub fn det_doc(model: &Model, sq: &SquareTask, ops: Ops) -> String {
 }
 
 fn tolerance_text() -> &'static str {
-    "Returns `None` when the configuration is singular: |det| <= tol * scale, where tol = sqrt(epsilon) of T (1.5e-8 for f64, 3.5e-4 for f32) and scale is the product over det's factors of the sum of their terms' magnitudes with every sine and cosine replaced by 1 (for the 2R arm, |l1|*|l2|): a tolerance relative to the robot's own link lengths. Never returns inf or NaN."
+    "Returns `None` when the configuration is singular: |det| <= tol * scale, where tol = sqrt(epsilon) of T (1.5e-8 for f64, 3.5e-4 for f32) and scale is the product over det's factors of the sum of their terms' magnitudes with every sine and cosine replaced by 1 and every prismatic variable by the robot's reach, the sum of its constant lengths (for the 2R arm, |l1|*|l2|): a tolerance relative to the robot's own lengths, never to a joint variable. Returns `None`, never inf or NaN, also for a NaN in `q` or `v` that reaches the result."
 }
 
 pub fn inverse_doc(model: &Model, sq: &SquareTask, ops: Option<Ops>, method: &str) -> String {
@@ -459,14 +459,14 @@ pub fn singularity_doc(sq: &SquareTask) -> String {
     let lines: Vec<String> = sq.singular.iter().map(|s| s.condition.clone()).collect();
     let list = if lines.is_empty() { "det has no factor that depends on the configuration: the task is never singular.".to_string() } else { code_block(&lines) };
     format!(
-        "Which factor of det J vanishes at `q`, if any: the first factor f with |f| <= tol * scale(f), where scale(f) is the sum of its terms' magnitudes with sines and cosines replaced by 1. The singular conditions, derived from the factored determinant:\n\n{list}"
+        "Which factor of det J vanishes at `q`, if any: the first factor f with |f| <= tol * scale(f), where scale(f) is the sum of its terms' magnitudes with sines and cosines replaced by 1 and prismatic variables by the robot's reach. The singular conditions, derived from the factored determinant:\n\n{list}"
     )
 }
 
 pub fn singular_factors_doc(sq: &SquareTask) -> String {
     let lines: Vec<String> = sq.singular.iter().enumerate().map(|(i, s)| format!("[{i}] {}", s.text)).collect();
     format!(
-        "The value of each configuration-dependent factor of det J at `q`, divided by its scale (the sum of its terms' magnitudes with sines and cosines replaced by 1), so in [-1, 1] and 0 exactly on that singular locus. The scale of a factor with no parameter or prismatic variable is a constant; the values are finite whenever the robot's lengths are not all zero.\n\n{}",
+        "The value of each configuration-dependent factor of det J at `q`, divided by its scale (the sum of its terms' magnitudes with sines and cosines replaced by 1 and prismatic variables by the robot's reach), so in [-1, 1] while the variables stay within the reach and 0 exactly on that singular locus. The scale of a factor with no parameter or prismatic variable is a constant; the values are finite whenever the robot's lengths are not all zero.\n\n{}",
         code_block(&lines)
     )
 }

@@ -40,21 +40,25 @@ pub(super) fn factored_node(dag: &mut Dag, f: &Factored) -> Id {
 }
 
 /// The magnitude a polynomial's value is measured against: sum over terms of
-/// |coefficient| * product of |parameter| and |prismatic variable| (sines and cosines count as
-/// 1). It scales singularity tolerances to the robot's own link lengths.
-fn scale_node(dag: &mut Dag, p: &Poly) -> Id {
+/// |coefficient| * product of |parameter| (sines and cosines count as 1), with each
+/// prismatic variable counted as the robot's `reach`. It scales singularity tolerances to the
+/// robot's own lengths: never to a joint variable, or a factor such as a cylindrical arm's
+/// det = q3 would be measured against |q3| itself and never be negligible.
+fn scale_node(dag: &mut Dag, p: &Poly, reach: Id) -> Id {
     let mut sum: Option<Id> = None;
     for (m, c) in p.terms() {
         let mut term = dag.lit(c.abs());
         for (a, e) in m {
-            let leaf = match a {
-                Atom::Param(i) => dag.add_node(Node::Param(*i)),
-                Atom::Slide(j) => dag.add_node(Node::Joint(*j)),
+            let factor = match a {
+                Atom::Param(i) => {
+                    let leaf = dag.add_node(Node::Param(*i));
+                    dag.add_node(Node::Abs(leaf))
+                }
+                Atom::Slide(_) => reach,
                 Atom::Trig(..) => continue,
             };
-            let abs = dag.add_node(Node::Abs(leaf));
             for _ in 0..*e {
-                term = dag.mul(term, abs);
+                term = dag.mul(term, factor);
             }
         }
         sum = Some(match sum {
@@ -65,10 +69,10 @@ fn scale_node(dag: &mut Dag, p: &Poly) -> Id {
     sum.unwrap_or_else(|| dag.lit(Number::ONE))
 }
 
-fn factored_scale(dag: &mut Dag, f: &Factored) -> Id {
+fn factored_scale(dag: &mut Dag, f: &Factored, reach: Id) -> Id {
     let mut acc = dag.lit(f.constant.abs());
     for (p, e) in &f.factors {
-        let s = scale_node(dag, p);
+        let s = scale_node(dag, p, reach);
         for _ in 0..*e {
             acc = dag.mul(acc, s);
         }
@@ -153,6 +157,37 @@ pub(super) fn guard_tokens(pairs: &[(&TokenStream, &TokenStream)]) -> TokenStrea
 }
 
 impl Model<'_> {
+    /// The robot's reach, the length a prismatic variable is measured against in a
+    /// singularity scale: the sum of the magnitudes of every constant length of the chain
+    /// (link offsets, tool and base), with |parameter| for a parameter; 1 for a chain without
+    /// any (then lengths are measured in the table's unit).
+    fn reach_node(&self, dag: &mut Dag) -> Id {
+        let frames = self.chain.links.iter().chain([&self.chain.base, &self.chain.tool_offset]);
+        let mut sum: Option<Id> = None;
+        for p in frames.flat_map(|f| f.p.iter()) {
+            for (m, c) in p.terms() {
+                if m.iter().any(|(a, _)| matches!(a, Atom::Slide(_))) || c.is_zero() {
+                    continue;
+                }
+                let mut term = dag.lit(c.abs());
+                for (a, e) in m {
+                    if let Atom::Param(i) = a {
+                        let leaf = dag.add_node(Node::Param(*i));
+                        let abs = dag.add_node(Node::Abs(leaf));
+                        for _ in 0..*e {
+                            term = dag.mul(term, abs);
+                        }
+                    }
+                }
+                sum = Some(match sum {
+                    None => term,
+                    Some(s) => dag.add_node(Node::Add(s, term)),
+                });
+            }
+        }
+        sum.unwrap_or_else(|| dag.lit(Number::ONE))
+    }
+
     pub(super) fn det_method(&self, task: &TaskAnalysis, sq: &SquareTask) -> Method {
         let mut dag = Dag::default();
         let mut root = factored_node(&mut dag, &sq.det);
@@ -195,7 +230,8 @@ impl Model<'_> {
         let dof = self.robot.dof();
         let mut dag = Dag::default();
         let det = factored_node(&mut dag, &sq.det);
-        let scale = factored_scale(&mut dag, &sq.det);
+        let reach = self.reach_node(&mut dag);
+        let scale = factored_scale(&mut dag, &sq.det, reach);
         let denoms = Denoms::new(&mut dag, task);
         let one = dag.lit(Number::ONE);
         let d = denoms.as_ref().map(|d| d.d).unwrap_or(one);
@@ -280,7 +316,7 @@ impl Model<'_> {
             pub fn inverse(&self, q: &[T; #n]) -> Option<::jacobian::__private::SMatrix<T, #n, #n>> {
                 #stmts
                 #checks
-                Some(#value)
+                ::jacobian::__private::finite(#value)
             }
         };
         let br = guarded(&rate_roots, &dag);
@@ -291,7 +327,7 @@ impl Model<'_> {
             pub fn joint_rates(&self, q: &[T; #n], v: &::jacobian::__private::SVector<T, #n>) -> Option<::jacobian::__private::SVector<T, #n>> {
                 #stmts
                 #checks
-                Some(::jacobian::__private::SVector::from_array_storage(::jacobian::__private::ArrayStorage([[#(#rates),*]])))
+                ::jacobian::__private::finite(::jacobian::__private::SVector::from_array_storage(::jacobian::__private::ArrayStorage([[#(#rates),*]])))
             }
         };
         [
@@ -305,8 +341,9 @@ impl Model<'_> {
         let n = self.n_lit();
         let build = |inputs: &dyn Fn(&mut Dag) -> Vec<[staged::S; 6]>| {
             let mut dag = Dag::default();
-            let (da, sa) = (factored_node(&mut dag, &blk.det_a), factored_scale(&mut dag, &blk.det_a));
-            let (dc, sc) = (factored_node(&mut dag, &blk.det_c), factored_scale(&mut dag, &blk.det_c));
+            let reach = self.reach_node(&mut dag);
+            let (da, sa) = (factored_node(&mut dag, &blk.det_a), factored_scale(&mut dag, &blk.det_a, reach));
+            let (dc, sc) = (factored_node(&mut dag, &blk.det_c), factored_scale(&mut dag, &blk.det_c, reach));
             let (ia, ic) = (block::reciprocal(&mut dag, da), block::reciprocal(&mut dag, dc));
             let mut roots = vec![da, sa, dc, sc];
             for v in inputs(&mut dag) {
@@ -324,7 +361,7 @@ impl Model<'_> {
             pub fn joint_rates(&self, q: &[T; #n], v: &::jacobian::__private::SVector<T, #n>) -> Option<::jacobian::__private::SVector<T, #n>> {
                 #stmts
                 #guard
-                Some(::jacobian::__private::SVector::from_array_storage(::jacobian::__private::ArrayStorage([[#(#rates),*]])))
+                ::jacobian::__private::finite(::jacobian::__private::SVector::from_array_storage(::jacobian::__private::ArrayStorage([[#(#rates),*]])))
             }
         };
         // The inverse column by column: the joint rates for each unit task velocity.
@@ -338,7 +375,7 @@ impl Model<'_> {
             pub fn inverse(&self, q: &[T; #n]) -> Option<::jacobian::__private::SMatrix<T, #n, #n>> {
                 #stmts
                 #guard
-                Some(#value)
+                ::jacobian::__private::finite(#value)
             }
         };
         [
@@ -351,10 +388,11 @@ impl Model<'_> {
         let n = self.n_lit();
         let mut dag = Dag::default();
         let mut roots = Vec::new();
+        let reach = self.reach_node(&mut dag);
         for f in &sq.singular {
             let s = dag.poly(&f.factor);
             roots.push(dag.resolve(s));
-            roots.push(scale_node(&mut dag, &f.factor));
+            roots.push(scale_node(&mut dag, &f.factor, reach));
         }
         let b = body(self.robot, &dag, &roots, &[], false);
         let stmts = b.statements;
