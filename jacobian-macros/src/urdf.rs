@@ -107,6 +107,9 @@ fn read_geometry(j: roxmltree::Node, name: &str, file: &str, span: Span) -> syn:
     let limit = j.children().find(|n| n.has_tag_name("limit"));
     let limit_value = |attr: &str| limit.and_then(|l| l.attribute(attr)).map(|t| parse_number(t).map(|r| r.to_f64()));
     let limits = match (limit_value("lower"), limit_value("upper")) {
+        (Some(Some(lo)), Some(Some(hi))) if lo > hi => {
+            return Err(bad("<limit>", format!("lower=\"{lo}\" is above upper=\"{hi}\"; swap them")));
+        }
         (Some(Some(lo)), Some(Some(hi))) => Some((lo, hi)),
         (Some(None), _) | (_, Some(None)) => return Err(bad("<limit>", "malformed lower or upper".into())),
         _ => None,
@@ -124,20 +127,41 @@ fn chain<'a>(joints: &'a [RawJoint], links: &[String], input: &UrdfInput, file: 
         }
     }
     let (base, tip) = (input.base.value(), input.tip.value());
-    let mut out = Vec::new();
+    let mut out: Vec<&RawJoint> = Vec::new();
     let mut current = tip.clone();
     while current != base {
-        let Some(j) = joints.iter().find(|j| j.child == current) else {
-            return Err(error(input.tip.span(), file, format!("link `{tip}` is not below `{base}`: going up from it the chain ends at `{current}`, which has no parent joint")));
-        };
-        if out.len() > joints.len() {
-            return Err(error(input.tip.span(), file, "the joints form a loop"));
+        let j = parent_joint(joints, &current, input, file)?.ok_or_else(|| {
+            error(input.tip.span(), file, format!("link `{tip}` is not below `{base}`: going up from it the chain ends at `{current}`, which has no parent joint"))
+        })?;
+        if out.iter().any(|k| k.child == j.parent) || j.parent == tip {
+            return Err(error(input.tip.span(), file, format!("the joints form a loop: going up from `{tip}`, joint `{}` leads back to `{}`; a URDF is a tree", j.name, j.parent)));
         }
         out.push(j);
         current = j.parent.clone();
     }
+    // Above the base the file must still be a tree: no loop back into the chain.
+    let mut above = base.clone();
+    let mut steps = 0;
+    while let Some(j) = parent_joint(joints, &above, input, file)? {
+        if j.parent == tip || out.iter().any(|k| k.child == j.parent) || steps > joints.len() {
+            return Err(error(input.base.span(), file, format!("the joints form a loop through `{base}`: joint `{}` makes `{}` a parent of the base; a URDF is a tree", j.name, j.parent)));
+        }
+        above = j.parent.clone();
+        steps += 1;
+    }
     out.reverse();
     Ok(out)
+}
+
+/// The joint whose child is `link`, or `None` at the root. Rule: a link has at most one
+/// parent joint (a URDF is a tree); two are an error naming both.
+fn parent_joint<'a>(joints: &'a [RawJoint], link: &str, input: &UrdfInput, file: &str) -> syn::Result<Option<&'a RawJoint>> {
+    let mut parents = joints.iter().filter(|j| j.child == link);
+    let first = parents.next();
+    if let (Some(a), Some(b)) = (first, parents.next()) {
+        return Err(error(input.tip.span(), file, format!("link `{link}` has two parent joints, `{}` and `{}`; a URDF is a tree, so one of them must go", a.name, b.name)));
+    }
+    Ok(first)
 }
 
 /// sin/cos cell of a constant angle: exact quarter turns within [`QUARTER_TOLERANCE`], else

@@ -1,0 +1,6 @@
+<robot name="two_parents">
+  <link name="base"/><link name="l1"/><link name="other"/><link name="tip"/>
+  <joint name="j1" type="revolute"><parent link="base"/><child link="l1"/><axis xyz="0 0 1"/></joint>
+  <joint name="j2" type="revolute"><parent link="l1"/><child link="tip"/><axis xyz="0 0 1"/></joint>
+  <joint name="j3" type="revolute"><parent link="other"/><child link="tip"/><axis xyz="0 0 1"/></joint>
+</robot>
