@@ -418,8 +418,10 @@ pub fn generate(model: &Model) -> TokenStream {
     });
     let costs: Vec<(String, Ops)> = methods.iter().filter_map(|m| m.ops.map(|o| (m.name.clone(), o))).collect();
     let symbolic = hygiene::absolute_paths(describe::symbolic(&model, &costs));
+    let (attrs, cfgs, derives) = split_attributes(attrs);
     let default_impl = params.is_empty().then(|| {
         quote! {
+            #(#cfgs)*
             impl<T: ::jacobian::__private::Real> ::core::default::Default for #name<T> {
                 fn default() -> Self { Self::new() }
             }
@@ -436,7 +438,7 @@ pub fn generate(model: &Model) -> TokenStream {
         });
         let doc = format!("Each joint's (lower, upper) position limit from `{file}` [rad, or m for prismatic joints]; `None` for continuous joints and joints without a <limit>.");
         (
-            quote! { const _: &[u8] = ::core::include_bytes!(#file); },
+            quote! { #(#cfgs)* const _: &[u8] = ::core::include_bytes!(#file); },
             hygiene::absolute_paths(quote! { #[doc = #doc] pub const JOINT_LIMITS: [Option<(f64, f64)>; #n] = [#(#limits),*]; }),
         )
     });
@@ -446,9 +448,10 @@ pub fn generate(model: &Model) -> TokenStream {
     };
     quote! {
         #(#attrs)*
-        #[derive(::core::clone::Clone, ::core::marker::Copy, ::core::fmt::Debug, ::core::cmp::PartialEq)]
+        #[derive(::core::clone::Clone, ::core::marker::Copy, ::core::fmt::Debug, ::core::cmp::PartialEq #(, #derives)*)]
         #vis struct #name<T = f64> #fields
 
+        #(#cfgs)*
         impl<T: ::jacobian::__private::Real> #name<T> {
 
             #[doc = #new_doc]
@@ -459,6 +462,7 @@ pub fn generate(model: &Model) -> TokenStream {
             #(#method_tokens)*
         }
 
+        #(#cfgs)*
         impl #name<f64> {
             #[doc = #dof_doc]
             pub const DOF: usize = #n;
@@ -469,6 +473,7 @@ pub fn generate(model: &Model) -> TokenStream {
             pub const SYMBOLIC: ::jacobian::__private::Symbolic = #symbolic;
         }
 
+        #(#cfgs)*
         impl<T: ::jacobian::__private::Real> ::jacobian::__private::Kinematics<T, #n> for #name<T> {
             fn forward(&self, q: &[T; #n]) -> ::jacobian::__private::IsometryMatrix3<T> {
                 #name::forward(self, q)
@@ -485,5 +490,29 @@ pub fn generate(model: &Model) -> TokenStream {
 
         #urdf_dependency
     }
+}
+
+/// The user's attributes on the struct: the rest as written, the `#[cfg]`s (which must apply
+/// to every item emitted for it, or a configured-out struct leaves its impls behind), and the
+/// traits of the user's `#[derive]`s that the macro does not derive itself (Clone, Copy,
+/// Debug and PartialEq are always derived: listing them again is no conflict).
+fn split_attributes(attrs: &[syn::Attribute]) -> (Vec<&syn::Attribute>, Vec<&syn::Attribute>, Vec<syn::Path>) {
+    const DERIVED: [&str; 4] = ["Clone", "Copy", "Debug", "PartialEq"];
+    let (mut rest, mut cfgs, mut derives) = (Vec::new(), Vec::new(), Vec::new());
+    for attr in attrs {
+        if attr.path().is_ident("cfg") {
+            cfgs.push(attr);
+            rest.push(attr);
+        } else if attr.path().is_ident("derive") {
+            let parsed = attr.parse_args_with(syn::punctuated::Punctuated::<syn::Path, syn::Token![,]>::parse_terminated);
+            match parsed {
+                Ok(paths) => derives.extend(paths.into_iter().filter(|p| !p.segments.last().is_some_and(|s| DERIVED.contains(&s.ident.to_string().as_str())))),
+                Err(_) => rest.push(attr),
+            }
+        } else {
+            rest.push(attr);
+        }
+    }
+    (rest, cfgs, derives)
 }
 
