@@ -493,9 +493,11 @@ pub fn manipulability_doc(model: &Model, minors: &[Factored], ops: Ops) -> Strin
 
 pub fn new_doc(model: &Model) -> String {
     let params: Vec<String> = model.robot.params.iter().map(|p| format!("`{p}`")).collect();
+    let name = model.robot.name.to_string();
+    let typed = format!("\n\nName the type where the robot is made, `let robot: {name} = {name}::new(..);` (`{name}` is `{name}<f64>` in a type; in an expression the scalar is left to inference), or `{name}::<f32>::new(..)` for f32.");
     if params.is_empty() {
-        "Creates the robot (its table has no symbolic parameters).".to_string()
+        format!("Creates the robot (its table has no symbolic parameters).{typed}")
     } else {
-        format!("Creates the robot from its link parameters {}, in the order declared.", params.join(", "))
+        format!("Creates the robot from its link parameters {}, in the order declared.{typed}", params.join(", "))
     }
 }
