@@ -127,6 +127,8 @@ jacobian::robot! {
     task: [vx, vy, vz, wx, wy, wz] in base;
 }
 
+// 1.5708 is the table's number on purpose (pi/2 as an exporter writes it), not FRAC_PI_2.
+#[allow(clippy::approx_constant)]
 fn mixed7_chain() -> DhChain<f64, 7> {
     DhChain::new(
         Convention::Standard,

@@ -79,7 +79,8 @@ fn generated_methods_never_allocate() {
     black_box(three.task_jacobian(&q));
     black_box(three.manipulability(&q));
     black_box(three.forward_and_jacobian(&q));
-    for arm in [Puma560Rpy::new(0.4318, 0.0203, 0.15005, 0.4318)] {
+    {
+        let arm = Puma560Rpy::new(0.4318, 0.0203, 0.15005, 0.4318);
         let q = black_box([0.1, -0.3, 0.2, -1.8, 0.1, 1.6]);
         black_box(arm.task_jacobian(&q));
         black_box(arm.det(&q));

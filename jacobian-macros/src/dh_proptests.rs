@@ -474,7 +474,7 @@ fn eval_staged(robot: &Robot, t: &TableSpec, model: &crate::derive::Model) -> (M
     let leaf = |node: &Node| match *node {
         Node::Param(i) => t.params.get(i as usize).copied().unwrap_or(0.55),
         Node::Joint(j) => t.q[j as usize],
-        Node::Trig(b, f) if f == TrigFn::Sin => base_value(robot, t, b as usize).sin(),
+        Node::Trig(b, TrigFn::Sin) => base_value(robot, t, b as usize).sin(),
         Node::Trig(b, _) => base_value(robot, t, b as usize).cos(),
         _ => f64::NAN,
     };

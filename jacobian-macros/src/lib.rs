@@ -7,6 +7,10 @@
 //! exact algebra with the engine in `symbolic`, within a `budget`), `codegen` (tokens out).
 //! Everything below `lib.rs` works on `proc_macro2`, so it can be tested and fuzzed.
 
+// Index loops over 3 x 3 rotations and 6 x N Jacobians read as the formulas they implement
+// (r[a][b] = sum_k p[a][k] l[k][b]); iterator chains would hide the indices.
+#![allow(clippy::needless_range_loop)]
+
 mod ast;
 mod budget;
 mod cell;

@@ -111,7 +111,7 @@ fn is_turn_about_z(steps: &[&Step]) -> bool {
         .iter()
         .filter_map(|s| match s {
             Step::Rot(axis, cell) => Some(Step::Rot(*axis, *cell)),
-            Step::Matrix(m) => Some(Step::Matrix(*m)),
+            Step::Matrix(m) => Some(Step::Matrix(m.clone())),
             Step::Trans(_) => None,
         })
         .collect();

@@ -21,7 +21,7 @@ pub enum Step {
     /// Rotation about axis 0 (x), 1 (y) or 2 (z).
     Rot(usize, TrigCell),
     /// A constant rotation given by its matrix (the turn onto an oblique joint axis).
-    Matrix([[Number; 3]; 3]),
+    Matrix(Box<[[Number; 3]; 3]>),
     Trans([Poly; 3]),
 }
 

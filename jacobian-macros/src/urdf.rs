@@ -208,7 +208,7 @@ fn align(axis: [f64; 3]) -> Option<(Vec<Step>, Vec<Step>)> {
         let m = turn_z_onto(unit);
         let t: [[f64; 3]; 3] = std::array::from_fn(|i| std::array::from_fn(|j| m[j][i]));
         let number = |m: [[f64; 3]; 3]| m.map(|row| row.map(|x| Number::approx(x, 4.0 * f64::EPSILON)));
-        (vec![Step::Matrix(number(m))], vec![Step::Matrix(number(t))])
+        (vec![Step::Matrix(Box::new(number(m)))], vec![Step::Matrix(Box::new(number(t)))])
     };
     Some((c, inv))
 }

@@ -417,7 +417,7 @@ pub fn generate(model: &Model) -> TokenStream {
         quote!(#[doc = #doc] #[inline] #t)
     });
     let costs: Vec<(String, Ops)> = methods.iter().filter_map(|m| m.ops.map(|o| (m.name.clone(), o))).collect();
-    let symbolic = hygiene::absolute_paths(describe::symbolic(&model, &costs));
+    let symbolic = hygiene::absolute_paths(describe::symbolic(model, &costs));
     let (attrs, cfgs, derives) = split_attributes(attrs);
     let default_impl = params.is_empty().then(|| {
         quote! {
@@ -427,7 +427,7 @@ pub fn generate(model: &Model) -> TokenStream {
             }
         }
     });
-    let new_doc = describe::new_doc(&model);
+    let new_doc = describe::new_doc(model);
     let dof_doc = format!("The number of joints: {}.", robot.dof());
     // A URDF robot: the file is a dependency of the build, and its joint limits are constants.
     let urdf_items = robot.urdf.as_ref().map(|u| {
@@ -452,6 +452,9 @@ pub fn generate(model: &Model) -> TokenStream {
         #vis struct #name<T = f64> #fields
 
         #(#cfgs)*
+        // The literals are the table's own numbers (a 45-degree twist's sine is 0.7071...),
+        // not approximations of `core::f64::consts` that clippy should point at.
+        #[allow(clippy::approx_constant)]
         impl<T: ::jacobian::__private::Real> #name<T> {
 
             #[doc = #new_doc]
@@ -463,6 +466,7 @@ pub fn generate(model: &Model) -> TokenStream {
         }
 
         #(#cfgs)*
+        #[allow(clippy::approx_constant)] // a URDF's joint limits are its own numbers
         impl #name<f64> {
             #[doc = #dof_doc]
             pub const DOF: usize = #n;

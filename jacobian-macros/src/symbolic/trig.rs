@@ -100,7 +100,7 @@ fn partner_of(m: &Monomial, x: usize, y: usize) -> Monomial {
             out[at].0 = Atom::Trig(angle, flip(f));
         }
     }
-    out.sort_by(|a, b| a.0.cmp(&b.0));
+    out.sort_by_key(|a| a.0);
     out
 }
 
@@ -139,7 +139,7 @@ fn recombine_once(p: &Poly, mode: Mode) -> Option<Poly> {
             out.add_term(m.clone(), -k);
             out.add_term(partner.clone(), -kp);
             rest.push((Atom::Trig(angle, f), 1));
-            rest.sort_by(|a, b| a.0.cmp(&b.0));
+            rest.sort_by_key(|a| a.0);
             out.add_term(rest, coef);
             taken.insert(m.clone());
             taken.insert(partner);
