@@ -9,7 +9,7 @@ use super::{block, describe, matrix_tokens, roots_of, staged, Method, Model};
 use crate::euler::Denom;
 use crate::symbolic::matrix::Factored;
 use crate::symbolic::number::Number;
-use crate::symbolic::poly::{Atom, Poly};
+use crate::symbolic::poly::{Atom, Monomial, Poly};
 use crate::symbolic::trig::recombine;
 use crate::task::{SquareTask, TaskAnalysis};
 use proc_macro2::{Literal, TokenStream};
@@ -45,17 +45,24 @@ pub(super) fn factored_node(dag: &mut Dag, f: &Factored) -> Id {
 /// robot's own lengths: never to a joint variable, or a factor such as a cylindrical arm's
 /// det = q3 would be measured against |q3| itself and never be negligible.
 fn scale_node(dag: &mut Dag, p: &Poly, reach: Id) -> Id {
+    magnitude(dag, p.terms(), Some(reach)).unwrap_or_else(|| dag.lit(Number::ONE))
+}
+
+/// sum of |c| * prod |param| over `terms`, a prismatic variable counting as `reach`; without
+/// a reach, the terms with a prismatic variable are left out. `None` for no terms.
+fn magnitude<'a>(dag: &mut Dag, terms: impl IntoIterator<Item = (&'a Monomial, Number)>, reach: Option<Id>) -> Option<Id> {
     let mut sum: Option<Id> = None;
-    for (m, c) in p.terms() {
+    'terms: for (m, c) in terms {
         let mut term = dag.lit(c.abs());
         for (a, e) in m {
-            let factor = match a {
-                Atom::Param(i) => {
+            let factor = match (a, reach) {
+                (Atom::Param(i), _) => {
                     let leaf = dag.add_node(Node::Param(*i));
                     dag.add_node(Node::Abs(leaf))
                 }
-                Atom::Slide(_) => reach,
-                Atom::Trig(..) => continue,
+                (Atom::Slide(_), Some(r)) => r,
+                (Atom::Slide(_), None) => continue 'terms,
+                (Atom::Trig(..), _) => continue,
             };
             for _ in 0..*e {
                 term = dag.mul(term, factor);
@@ -66,7 +73,7 @@ fn scale_node(dag: &mut Dag, p: &Poly, reach: Id) -> Id {
             Some(s) => dag.add_node(Node::Add(s, term)),
         });
     }
-    sum.unwrap_or_else(|| dag.lit(Number::ONE))
+    sum
 }
 
 fn factored_scale(dag: &mut Dag, f: &Factored, reach: Id) -> Id {
@@ -163,29 +170,8 @@ impl Model<'_> {
     /// any (then lengths are measured in the table's unit).
     fn reach_node(&self, dag: &mut Dag) -> Id {
         let frames = self.chain.links.iter().chain([&self.chain.base, &self.chain.tool_offset]);
-        let mut sum: Option<Id> = None;
-        for p in frames.flat_map(|f| f.p.iter()) {
-            for (m, c) in p.terms() {
-                if m.iter().any(|(a, _)| matches!(a, Atom::Slide(_))) || c.is_zero() {
-                    continue;
-                }
-                let mut term = dag.lit(c.abs());
-                for (a, e) in m {
-                    if let Atom::Param(i) = a {
-                        let leaf = dag.add_node(Node::Param(*i));
-                        let abs = dag.add_node(Node::Abs(leaf));
-                        for _ in 0..*e {
-                            term = dag.mul(term, abs);
-                        }
-                    }
-                }
-                sum = Some(match sum {
-                    None => term,
-                    Some(s) => dag.add_node(Node::Add(s, term)),
-                });
-            }
-        }
-        sum.unwrap_or_else(|| dag.lit(Number::ONE))
+        let terms = frames.flat_map(|f| f.p.iter()).flat_map(|p| p.terms());
+        magnitude(dag, terms, None).unwrap_or_else(|| dag.lit(Number::ONE))
     }
 
     pub(super) fn det_method(&self, task: &TaskAnalysis, sq: &SquareTask) -> Method {
