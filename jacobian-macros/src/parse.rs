@@ -190,6 +190,11 @@ fn cell_syntax_error(tokens: &TokenStream, e: syn::Error) -> syn::Error {
     if let Some(TokenTree::Punct(p)) = trees.iter().find(|t| matches!(t, TokenTree::Punct(p) if p.as_char() == ';')) {
         return syn::Error::new(p.span(), "cells are separated by `,`, not `;`");
     }
+    // syn reports a cell that stops mid-expression (`l1 +`) at the end of its input, which
+    // is the whole macro call: point at the cell instead.
+    if e.to_string().starts_with("unexpected end of input") {
+        return syn::Error::new_spanned(tokens, format!("this cell ends in the middle of an expression: complete `{tokens}`, e.g. `l1 + 0.1`"));
+    }
     syn::Error::new(
         e.span(),
         format!("{e}: a cell is a number, an angle (`-90deg`, `pi/2`), a name or a sum such as `q2 - 90deg`"),
