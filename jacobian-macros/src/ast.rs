@@ -31,6 +31,8 @@ pub enum Value {
     Task(TaskInput),
     Generate(Vec<Ident>),
     Urdf(crate::urdf::UrdfInput),
+    /// `limits: [(lower, upper), ...];`, one pair per joint.
+    Limits(Vec<Row>, proc_macro2::Span),
 }
 
 impl Entry {
@@ -45,6 +47,7 @@ impl Entry {
             Value::Base(_) => BASE,
             Value::Task(_) => TASK,
             Value::Generate(_) => GENERATE,
+            Value::Limits(..) => LIMITS,
             Value::Urdf(_) => URDF,
         }
     }

@@ -18,6 +18,8 @@ struct Shape {
     task_rows: Option<usize>,
     /// Whether the task has Euler-angle rows (their methods return `Option`).
     euler: bool,
+    /// Whether the input gives `limits:`.
+    limits: bool,
 }
 
 fn shape(input: &TokenStream) -> Shape {
@@ -57,6 +59,7 @@ fn shape(input: &TokenStream) -> Shape {
                         });
                         out.joints = Some(rows.len() - usize::from(header == Some(true)));
                     }
+                    (symbol::LIMITS, _) => out.limits = true,
                     (symbol::TASK, Some(TokenTree::Group(g))) => {
                         let rows: Vec<String> = g.stream().into_iter().filter_map(|t| match t {
                             TokenTree::Ident(id) => Some(id.to_string()),
@@ -142,11 +145,16 @@ pub fn stub(input: &TokenStream) -> TokenStream {
     let unreachable = quote!(::core::unreachable!("robot! reported an error above"));
     let joints = shape.joints.filter(|&n| n > 0 && n <= symbol::MAX_JOINTS);
     let items = joints.map(|n| {
-        let methods = methods(n, shape.task_rows.map(|m| (m, shape.euler)), &unreachable);
+        let mut methods = methods(n, shape.task_rows.map(|m| (m, shape.euler)), &unreachable);
         let n = Literal::usize_unsuffixed(n);
+        let limits = shape.limits.then(|| {
+            methods.extend(quote!(pub fn within_limits(&self, q: &[T; #n]) -> bool { #unreachable }));
+            quote!(pub const JOINT_LIMITS: [Option<(f64, f64)>; #n] = [None; #n];)
+        });
         quote! {
             impl #name<f64> {
                 pub const DOF: usize = #n;
+                #limits
             }
             impl<T: #p::Real> #name<T> {
                 #methods
@@ -203,7 +211,8 @@ mod tests {
     /// Robots of every kind the code generator distinguishes: no task, a 2 x 2 closed-form
     /// task, a redundant one, a spherical wrist (block inverse), Euler-rate rows, a
     /// determinant left to LU, and a chain without closed forms.
-    const ROBOTS: [&str; 7] = [
+    const ROBOTS: [&str; 8] = [
+        "pub struct L; convention: modified; links: [(alpha, a, d, theta), (0, 0, 0, q1), (0, 0.3, q2, 0)]; limits: [(-1, 1), (0, 0.2)];",
         "pub struct A; convention: modified; params: l1; links: [(alpha, a, d, theta), (0, 0, 0, q1), (0, l1, 0, q2)];",
         "pub struct B; convention: modified; params: l1, l2; links: [(alpha, a, d, theta), (0, 0, 0, q1), (0, l1, 0, q2)]; tool: (0, l2, 0, 0); task: [vx, vy] in base;",
         "pub struct C; convention: modified; links: [(alpha, a, d, theta), (0, 0, 0, q1), (0, 0.5, 0, q2), (0, 0.4, 0, q3)]; task: [vx, vy] in tool;",

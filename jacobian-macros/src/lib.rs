@@ -55,6 +55,7 @@ use proc_macro2::TokenStream;
 ///     base: (cell, cell, cell, cell);       // optional: constant {0} in {B}, same columns
 ///     task: [vx, vy, ..., wz] in base|tool; // optional: the task rows and their frame
 ///     generate: det, inverse, joint_rates, singularity; // optional: which square-task methods
+///     limits: [(-170deg, 170deg), ...];    // optional: each joint's (lower, upper), JOINT_LIMITS
 /// }
 /// ```
 ///

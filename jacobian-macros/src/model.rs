@@ -202,11 +202,19 @@ pub struct Robot {
     pub base: Option<Link>,
     pub task: Option<Task>,
     pub outputs: Outputs,
+    /// Each joint's (lower, upper) limit from a DH table's `limits:` entry (a URDF's are in
+    /// `urdf`).
+    pub limits: Option<Vec<Option<(f64, f64)>>>,
     /// Set when the robot comes from a URDF (then `links`, `tool` and `base` are empty).
     pub urdf: Option<UrdfChain>,
 }
 
 impl Robot {
+    /// Each joint's (lower, upper) position limit, from `limits:` or the URDF.
+    pub fn joint_limits(&self) -> Option<&[Option<(f64, f64)>]> {
+        self.limits.as_deref().or(self.urdf.as_ref().map(|u| u.limits.as_slice()))
+    }
+
     pub fn dof(&self) -> usize {
         self.joints.len()
     }

@@ -85,6 +85,7 @@ fn parse_entry(input: ParseStream) -> syn::Result<Entry> {
         symbol::BASE => Value::Base(parse_row(input, "`base: (0, 0, d0, 0);`")?),
         symbol::TASK => Value::Task(parse_task(input)?),
         symbol::URDF => Value::Urdf(parse_urdf(input)?),
+        symbol::LIMITS => parse_limits(input)?,
         _ => Value::Generate(parse_list(input, &key, "`generate: det, joint_rates;`")?),
     };
     if !input.peek(Token![;]) {
@@ -92,6 +93,25 @@ fn parse_entry(input: ParseStream) -> syn::Result<Entry> {
     }
     input.parse::<Token![;]>()?;
     Ok(Entry { key, value })
+}
+
+/// `[(-170deg, 170deg), (-2, 2), ...]`: one (lower, upper) row per joint.
+fn parse_limits(input: ParseStream) -> syn::Result<Value> {
+    let example = "`limits: [(-170deg, 170deg), (-120deg, 120deg), ...];`, one (lower, upper) per joint";
+    if !input.peek(syn::token::Bracket) {
+        return Err(input.error(format!("expected the limits in brackets: {example}")));
+    }
+    let content;
+    let bracket = bracketed!(content in input);
+    let mut rows = Vec::new();
+    while !content.is_empty() {
+        rows.push(parse_row(&content, example)?);
+        if content.is_empty() {
+            break;
+        }
+        content.parse::<Token![,]>()?;
+    }
+    Ok(Value::Limits(rows, bracket.span.join()))
 }
 
 /// `"robots/panda.urdf", base: "panda_link0", tip: "panda_hand"`

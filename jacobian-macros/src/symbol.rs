@@ -12,7 +12,8 @@ pub const TASK: &str = "task";
 pub const GENERATE: &str = "generate";
 pub const URDF: &str = "urdf";
 pub const TIP: &str = "tip";
-pub const KEYS: [&str; 8] = [CONVENTION, PARAMS, LINKS, TOOL, BASE, TASK, GENERATE, URDF];
+pub const LIMITS: &str = "limits";
+pub const KEYS: [&str; 9] = [CONVENTION, PARAMS, LINKS, TOOL, BASE, TASK, GENERATE, URDF, LIMITS];
 
 pub const MODIFIED: &str = "modified";
 pub const STANDARD: &str = "standard";

@@ -84,6 +84,7 @@ struct Entries<'a> {
     task: Option<&'a TaskInput>,
     generate: Option<&'a [Ident]>,
     urdf: Option<&'a crate::urdf::UrdfInput>,
+    limits: Option<(&'a [Row], Span)>,
     /// Keys whose entry did not parse (already reported).
     broken: Vec<&'static str>,
 }
@@ -112,6 +113,7 @@ fn collect_entries<'a>(input: &'a RobotInput, cx: &mut Ctxt) -> Entries<'a> {
             Value::Base(r) => out.base = Some(r),
             Value::Task(t) => out.task = Some(t),
             Value::Generate(g) => out.generate = Some(g),
+            Value::Limits(rows, span) => out.limits = Some((rows, *span)),
             Value::Urdf(u) => out.urdf = Some(u),
         }
     }
@@ -262,6 +264,7 @@ fn check_urdf(input: &RobotInput, entries: &Entries, urdf: &crate::urdf::UrdfInp
         (entries.params.and_then(|p| p.first()).map(|p| p.span()), symbol::PARAMS),
         (entries.tool.map(|r| r.span), symbol::TOOL),
         (entries.base.map(|r| r.span), symbol::BASE),
+        (entries.limits.map(|l| l.1), symbol::LIMITS),
     ];
     for (span, key) in table_only {
         if let Some(span) = span {
@@ -293,6 +296,7 @@ fn check_urdf(input: &RobotInput, entries: &Entries, urdf: &crate::urdf::UrdfInp
         base: None,
         task,
         outputs,
+        limits: None,
         urdf: Some(loaded.chain),
     })
 }
@@ -328,6 +332,7 @@ pub fn check(input: &RobotInput) -> syn::Result<Robot> {
         );
     }
     let task = entries.task.and_then(|t| check_task(t, &mut cx));
+    let limits = entries.limits.and_then(|(rows, span)| check_limits(rows, span, entries.links.map(|t| t.rows.len()), &mut cx));
     let outputs = match entries.generate {
         Some(generate) => {
             let task_known = entries.task.is_some() && task.is_some();
@@ -351,8 +356,46 @@ pub fn check(input: &RobotInput) -> syn::Result<Robot> {
         base: built.base,
         task,
         outputs,
+        limits,
         urdf: None,
     })
+}
+
+/// Rule: `limits:` holds one (lower, upper) pair of constants per joint, lower <= upper, in
+/// radians (or degrees, `170deg`) for a revolute joint and the table's length unit for a
+/// prismatic one. `limits: [(90deg, -90deg)]` -> "lower 1.5707963267948966 is above upper
+/// -1.5707963267948966".
+fn check_limits(rows: &[Row], span: Span, joints: Option<usize>, cx: &mut Ctxt) -> Option<Vec<Option<(f64, f64)>>> {
+    let mut out = Vec::new();
+    for row in rows {
+        let [lower, upper] = row.cells.as_slice() else {
+            cx.error(row.span, format!("a joint's limits are two cells, (lower, upper); this row has {}", row.cells.len()));
+            continue;
+        };
+        let value = |cell: &Cell, cx: &mut Ctxt| match cell::evaluate_cell(cell) {
+            // Through degrees, so that `170deg` is exactly 170f64.to_radians().
+            Ok(lin) if lin.symbols.is_empty() => Some(lin.constant.to_f64() + (lin.pi * Number::int(180)).to_f64().to_radians()),
+            Ok(_) => {
+                cx.push(cell.error("a limit is a number (`-170deg`, `2.9`), not a name"));
+                None
+            }
+            Err(e) => {
+                cx.push(e);
+                None
+            }
+        };
+        let (Some(lo), Some(hi)) = (value(lower, cx), value(upper, cx)) else { continue };
+        if lo > hi {
+            cx.error(row.span, format!("the lower limit {lo} is above the upper limit {hi}: write (lower, upper)"));
+            continue;
+        }
+        out.push(Some((lo, hi)));
+    }
+    if let Some(n) = joints.filter(|&n| n != rows.len()) {
+        cx.error(span, format!("{} limits for {n} joints: give one (lower, upper) pair per joint, in the table's order", rows.len()));
+        return None;
+    }
+    (out.len() == rows.len()).then_some(out)
 }
 
 #[cfg(test)]

@@ -430,22 +430,12 @@ pub fn generate(model: &Model) -> TokenStream {
     let new_doc = describe::new_doc(model);
     let dof_doc = format!("The number of joints: {}.", robot.dof());
     // A URDF robot: the file is a dependency of the build, and its joint limits are constants.
-    let urdf_items = robot.urdf.as_ref().map(|u| {
+    // A URDF robot: the file is a dependency of the build.
+    let urdf_dependency = robot.urdf.as_ref().map(|u| {
         let file = &u.file;
-        let limits = u.limits.iter().map(|l| match l {
-            Some((lo, hi)) => quote!(Some((#lo, #hi))),
-            None => quote!(None),
-        });
-        let doc = format!("Each joint's (lower, upper) position limit from `{file}` [rad, or m for prismatic joints]; `None` for continuous joints and joints without a <limit>.");
-        (
-            quote! { #(#cfgs)* const _: &[u8] = ::core::include_bytes!(#file); },
-            hygiene::absolute_paths(quote! { #[doc = #doc] pub const JOINT_LIMITS: [Option<(f64, f64)>; #n] = [#(#limits),*]; }),
-        )
+        quote! { #(#cfgs)* const _: &[u8] = ::core::include_bytes!(#file); }
     });
-    let (urdf_dependency, urdf_limits) = match urdf_items {
-        Some((a, b)) => (a, b),
-        None => (TokenStream::new(), TokenStream::new()),
-    };
+    let (urdf_limits, within_limits) = limits_items(robot).unzip();
     quote! {
         #(#attrs)*
         #[derive(::core::clone::Clone, ::core::marker::Copy, ::core::fmt::Debug, ::core::cmp::PartialEq #(, #derives)*)]
@@ -463,6 +453,8 @@ pub fn generate(model: &Model) -> TokenStream {
             }
 
             #(#method_tokens)*
+
+            #within_limits
         }
 
         #(#cfgs)*
@@ -494,6 +486,39 @@ pub fn generate(model: &Model) -> TokenStream {
 
         #urdf_dependency
     }
+}
+
+/// `JOINT_LIMITS` (from a URDF or a table's `limits:`) and `within_limits`, for robots that
+/// have limits.
+fn limits_items(robot: &crate::model::Robot) -> Option<(TokenStream, TokenStream)> {
+    let limits = robot.joint_limits()?;
+    let n = Literal::usize_unsuffixed(robot.dof());
+    let entries = limits.iter().map(|l| match l {
+        Some((lo, hi)) => quote!(Some((#lo, #hi))),
+        None => quote!(None),
+    });
+    let source = match &robot.urdf {
+        Some(u) => format!("from `{}`", u.file),
+        None => "from the table's `limits:`".to_string(),
+    };
+    let doc = format!("Each joint's (lower, upper) position limit {source} [rad, or the length unit for prismatic joints]; `None` for a joint without limits (continuous).");
+    let checks = limits.iter().enumerate().filter_map(|(i, l)| {
+        let (lo, hi) = (*l)?;
+        let i = Literal::usize_unsuffixed(i);
+        Some(quote!(::jacobian::__private::lit::<T>(#lo) <= q[#i] && q[#i] <= ::jacobian::__private::lit::<T>(#hi)))
+    });
+    let checks: Vec<TokenStream> = checks.collect();
+    let body = if checks.is_empty() { quote!(let _ = q; true) } else { quote!(#(#checks)&&*) };
+    let constant = hygiene::absolute_paths(quote! { #[doc = #doc] pub const JOINT_LIMITS: [Option<(f64, f64)>; #n] = [#(#entries),*]; });
+    let method = quote! {
+        /// Whether every joint of `q` is within its limits (`JOINT_LIMITS`, bounds included);
+        /// false for a NaN.
+        #[inline]
+        pub fn within_limits(&self, q: &[T; #n]) -> bool {
+            #body
+        }
+    };
+    Some((constant, method))
 }
 
 /// The user's attributes on the struct: the rest as written, the `#[cfg]`s (which must apply
