@@ -7,7 +7,7 @@
 //!   textbook's arms and every chain of moderate size get;
 //! - on top of them, the task's closed forms (factored determinant, adjugate or block
 //!   inverse, singular conditions); a determinant too large for them (a 6-joint arm with
-//!   odd twists) is left to LU at run time (`TaskAnalysis::numeric_square`);
+//!   odd twists) is left to LU at run time (`codegen/numeric.rs`);
 //! - for a chain whose closed forms are too large (long chains with twists that are not
 //!   parallel), only the link transforms: the emitted code composes them link by link, as
 //!   Khalil and Kleinfinger's generators do, and its cost grows linearly with the joints.
@@ -18,8 +18,8 @@ use crate::model::Robot;
 use crate::task::TaskAnalysis;
 use std::time::Duration;
 
-/// Work one expansion may spend, in monomial products: the gallery's robots need 2,000 (2R)
-/// to 1.5 million (the UR5 with its 6 x 6 determinant).
+/// Work one expansion may spend, in monomial products: the gallery's robots need from a few
+/// thousand (2R) to about a million (the UR5 with its 6 x 6 determinant).
 pub const ALGEBRA_WORK: u64 = 60_000_000;
 /// Time one expansion may spend on algebra before it falls back (or, with nothing left to
 /// fall back to, stops with an error).
@@ -153,6 +153,14 @@ mod tests {
         let pose = "pub struct P; convention: modified; links: [(alpha, a, d, theta), (0, 1e200, 1e200, q1), (90deg, 1e200, 0, q2)]; tool: (0, 0, 1e200, 0);";
         let result = std::panic::catch_unwind(|| crate::expand(pose.parse().unwrap()).map(|_| ()).map_err(|e| e.to_string()));
         assert!(result.is_ok(), "panicked");
+    }
+
+    #[test]
+    fn euler_rows_on_a_chain_without_closed_forms_are_an_error() {
+        let rows: String = (1..=14).map(|i| format!("({}, 0.1, 0.05, q{i}), ", if i % 2 == 0 { "90deg" } else { "-90deg" })).collect();
+        let src = format!("pub struct S; convention: modified; links: [(alpha, a, d, theta), {rows}]; task: [vx, vy, vz, roll, pitch, yaw] in base;");
+        let err = crate::expand(src.parse().unwrap()).unwrap_err().to_string();
+        assert!(err.contains("Euler-angle task rows need the closed-form rotation"), "{err}");
     }
 
     #[test]
