@@ -464,8 +464,8 @@ fn long_table() -> impl Strategy<Value = TableSpec> {
 /// The emitted arithmetic of the staged chain (what a chain without closed forms runs, and
 /// one of the two forms the code generator chooses between otherwise), evaluated in f64.
 fn eval_staged(robot: &Robot, t: &TableSpec, model: &crate::derive::Model) -> (Matrix4<f64>, DMatrix<f64>, DMatrix<f64>) {
-    use crate::codegen::dag::{Dag, Node};
-    use crate::codegen::staged;
+    use crate::formulas::dag::{Dag, Node};
+    use crate::formulas::staged;
     let n = robot.dof();
     let mut dag = Dag::default();
     let pose = staged::pose(&mut dag, robot, &model.chain, model.derived.as_ref());
@@ -486,7 +486,7 @@ fn eval_staged(robot: &Robot, t: &TableSpec, model: &crate::derive::Model) -> (M
             m[(i, j)] = v(pose[3 + 3 * i + j]);
         }
     }
-    let matrix = |ids: &[crate::codegen::dag::Id]| DMatrix::from_fn(6, n, |r, c| v(ids[r * n + c]));
+    let matrix = |ids: &[crate::formulas::dag::Id]| DMatrix::from_fn(6, n, |r, c| v(ids[r * n + c]));
     (m, matrix(&jacobian), matrix(&tool))
 }
 

@@ -4,7 +4,9 @@
 //! The stages, each a module taking the previous one's value (see [`expand`]):
 //! `parse` (tokens -> `ast`), `check` (rules -> the checked `model::Robot`), `lower` (the
 //! algebra's angles: running sums over parallel axes), `derive` (`kinematics` and `task`:
-//! exact algebra with the engine in `symbolic`, within a `budget`), `codegen` (tokens out).
+//! exact algebra with the engine in `symbolic`, within a `budget`), `formulas` (each
+//! method's arithmetic as an arena of expressions: the closed forms or the chain link by
+//! link, and the task's solves and guards assembled from them), `codegen` (tokens out).
 //! Everything below `lib.rs` works on `proc_macro2`, so it can be tested and fuzzed.
 
 // Index loops over 3 x 3 rotations and 6 x N Jacobians read as the formulas they implement
@@ -19,6 +21,7 @@ mod codegen;
 mod derive;
 mod euler;
 mod fallback;
+mod formulas;
 mod kinematics;
 mod lower;
 mod model;
@@ -89,7 +92,7 @@ pub fn robot(input: proc_macro::TokenStream) -> proc_macro::TokenStream {
 }
 
 /// The whole macro as a function on `proc_macro2` tokens: `Ok` or a `syn::Error`, never a
-/// panic. The stages in order: parse -> check -> lower -> derive -> emit.
+/// panic. The stages in order: parse -> check -> lower -> derive -> formulas -> emit.
 pub(crate) fn expand(input: TokenStream) -> syn::Result<TokenStream> {
     expand_within(input, &budget::Budget::new(derive::ALGEBRA_WORK, derive::ALGEBRA_TIME))
 }
@@ -100,5 +103,6 @@ pub(crate) fn expand_within(input: TokenStream, budget: &budget::Budget) -> syn:
     let robot = check::check(&parsed)?;
     let robot = lower::lower(robot);
     let model = derive::derive(&robot, budget)?;
-    Ok(codegen::generate(&model))
+    let formulas = formulas::formulas(&model);
+    Ok(codegen::generate(&model, &formulas))
 }

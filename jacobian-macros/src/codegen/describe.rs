@@ -1,6 +1,7 @@
 //! The closed forms as text: the `SYMBOLIC` description and the rustdoc of every method.
 
-use super::{present, Model, Ops};
+use super::{Model, Ops};
+use crate::formulas::present;
 use crate::model::{AngleSource, Convention, Offset, TaskFrame};
 use crate::symbol::TASK_ROWS;
 use crate::symbolic::display::Names;

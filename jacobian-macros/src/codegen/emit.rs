@@ -1,7 +1,7 @@
 //! An arena of expressions -> straight-line Rust: one `sin_cos` per base angle used, then one
 //! `let` per live node, in dependency order.
 
-use super::dag::{Dag, Id, Node, Ops};
+use crate::formulas::dag::{Dag, Id, Node, Ops};
 use crate::model::{AngleSource, Offset, Robot};
 use crate::symbolic::poly::TrigFn;
 use crate::symbolic::number::Number;
@@ -147,7 +147,7 @@ fn operand(robot: &Robot, dag: &Dag, id: Id, inputs: &[Ident]) -> TokenStream {
 /// Emits the nodes reachable from `roots` (trig bases whose sin_cos the caller already has
 /// are listed in `given_trig` and skipped in the prologue).
 pub fn body(robot: &Robot, dag: &Dag, roots: &[Id], inputs: &[Ident], given_trig: bool) -> Body {
-    let (folded, folded_roots) = super::dag::NegationFolder::fold(dag, roots);
+    let (folded, folded_roots) = crate::formulas::dag::NegationFolder::fold(dag, roots);
     let before = dag.count_ops(&dag.reachable(roots)).total();
     let after = folded.count_ops(&folded.reachable(&folded_roots)).total();
     if after < before {

@@ -90,7 +90,7 @@ pub struct Signed {
     pub negated: bool,
 }
 
-#[derive(Default)]
+#[derive(Clone, Default)]
 pub struct Dag {
     pub nodes: Vec<Node>,
     index: HashMap<Node, Id>,

@@ -9,7 +9,7 @@
 //! identically zero (the PUMA's p6 - p4) is ever formed. Every quantity's exact normal form
 //! is known, so whatever is exactly 0, 1 or another constant is emitted as that constant.
 //!
-//! `codegen` builds both versions of a method and emits the one with fewer operations.
+//! `formulas` builds both versions of a method and keeps the one with fewer operations.
 
 use super::dag::{Dag, Signed};
 use crate::kinematics::{Chain, Derived, Frame};

@@ -1,0 +1,310 @@
+//! [`Formulas`] -> the methods' tokens: each formula's arena becomes `let` statements
+//! (`emit`), its guards `return None` checks, and its outputs the returned value, inside the
+//! method's signature. No mathematics here: what a method computes was decided in
+//! `formulas`; this module only says how it is called and what it returns.
+
+use super::emit::body;
+use super::{describe, numeric, Method, Model};
+use crate::formulas::{Formula, Formulas, Solve, SquareFormulas};
+use crate::symbolic::matrix::Matrix;
+use crate::task::SquareTask;
+use proc_macro2::{Literal, TokenStream};
+use quote::{format_ident, quote};
+
+/// `SMatrix::from_array_storage(ArrayStorage([[col 0], [col 1], ...]))` from row-major outputs.
+fn matrix_tokens(outputs: &[TokenStream], rows: usize, cols: usize) -> TokenStream {
+    let columns = (0..cols).map(|c| {
+        let entries = (0..rows).map(|r| &outputs[r * cols + c]);
+        quote!([#(#entries),*])
+    });
+    quote!(::jacobian::__private::SMatrix::from_array_storage(::jacobian::__private::ArrayStorage([#(#columns),*])))
+}
+
+fn vector_tokens(outputs: &[TokenStream]) -> TokenStream {
+    quote!(::jacobian::__private::SVector::from_array_storage(::jacobian::__private::ArrayStorage([[#(#outputs),*]])))
+}
+
+/// A formula as code: the statements (with the guards' checks after them) and one
+/// expression per output.
+struct Emitted {
+    statements: TokenStream,
+    outputs: Vec<TokenStream>,
+    ops: crate::formulas::dag::Ops,
+}
+
+impl Model<'_> {
+    fn n_lit(&self) -> Literal {
+        Literal::usize_unsuffixed(self.robot.dof())
+    }
+
+    /// `inputs`: the names of the method's vector arguments, in `Node::Input` order.
+    fn emit(&self, f: &Formula, inputs: &[&str], given_trig: bool) -> Emitted {
+        let inputs: Vec<_> = inputs.iter().map(|i| format_ident!("{}", i)).collect();
+        let b = body(self.robot, &f.dag, &f.roots(), &inputs, given_trig);
+        let (guards, outputs) = b.outputs.split_at(2 * f.guards.len());
+        let checks = guards.chunks(2).map(|pair| {
+            let (v, s) = (&pair[0], &pair[1]);
+            quote! {
+                if ::jacobian::__private::is_negligible(#v, #s, ::jacobian::__private::default_tolerance::<T>()) {
+                    return None;
+                }
+            }
+        });
+        let statements = b.statements;
+        Emitted { statements: quote!(#statements #(#checks)*), outputs: outputs.to_vec(), ops: b.ops }
+    }
+
+    fn forward(&self, f: &Formula) -> Method {
+        let e = self.emit(f, &[], false);
+        let (stmts, n, pose) = (&e.statements, self.n_lit(), pose_tokens(&e.outputs));
+        let tokens = quote! {
+            pub fn forward(&self, q: &[T; #n]) -> ::jacobian::__private::IsometryMatrix3<T> {
+                #stmts
+                #pose
+            }
+        };
+        Method { name: "forward".into(), doc: describe::forward_doc(self, e.ops), tokens, ops: Some(e.ops) }
+    }
+
+    /// `jacobian`, `jacobian_tool` or `task_jacobian` (`rows` rows); `m` the closed forms
+    /// for the docs.
+    fn jacobian_method(&self, name: &str, f: &Formula, m: Option<&Matrix>, frame: &str, rows: usize) -> Method {
+        let e = self.emit(f, &[], false);
+        let (stmts, n, rows_lit) = (&e.statements, self.n_lit(), Literal::usize_unsuffixed(rows));
+        let value = matrix_tokens(&e.outputs, rows, self.robot.dof());
+        let ident = format_ident!("{}", name);
+        let tokens = match f.guards.is_empty() {
+            true => quote! {
+                pub fn #ident(&self, q: &[T; #n]) -> ::jacobian::__private::SMatrix<T, #rows_lit, #n> {
+                    #stmts
+                    #value
+                }
+            },
+            // Euler-rate rows: `None` at the representation's singularity.
+            false => quote! {
+                pub fn #ident(&self, q: &[T; #n]) -> ::core::option::Option<::jacobian::__private::SMatrix<T, #rows_lit, #n>> {
+                    #stmts
+                    ::core::option::Option::Some(#value)
+                }
+            },
+        };
+        Method { name: name.into(), doc: describe::jacobian_doc(self, m, frame, e.ops), tokens, ops: Some(e.ops) }
+    }
+
+    fn torques_method(&self, name: &str, f: &Formula, m: Option<&Matrix>, frame: &str) -> Method {
+        let e = self.emit(f, &["wrench"], false);
+        let (stmts, n, value) = (&e.statements, self.n_lit(), vector_tokens(&e.outputs));
+        let ident = format_ident!("{}", name);
+        let tokens = quote! {
+            pub fn #ident(&self, q: &[T; #n], wrench: &::jacobian::__private::SVector<T, 6>) -> ::jacobian::__private::SVector<T, #n> {
+                #stmts
+                #value
+            }
+        };
+        Method { name: name.into(), doc: describe::torques_doc(self, m, frame, e.ops), tokens, ops: Some(e.ops) }
+    }
+
+    /// `forward_jacobian_det` (a square task: det from the closed form, or by LU) or
+    /// `forward_and_jacobian`.
+    fn combined_method(&self, f: &Formula) -> Method {
+        let e = self.emit(f, &[], false);
+        let (stmts, n, o) = (&e.statements, self.n_lit(), &e.outputs);
+        let pose = pose_tokens(o);
+        let jac = matrix_tokens(&o[12..12 + 6 * self.robot.dof()], 6, self.robot.dof());
+        // A square task whose det has no closed form bundles the LU det, so that the method
+        // set does not depend on how large the closed forms came out.
+        let numeric_det = self.closed_det().is_none() && self.robot.task.as_ref().is_some_and(|t| t.rows.len() == self.robot.dof() && t.rows.iter().all(|&r| r < 6));
+        let det = match (self.closed_det(), numeric_det) {
+            (Some(_), _) => Some(o[12 + 6 * self.robot.dof()].clone()),
+            (None, true) => Some(quote!(::jacobian::__private::det_and_scale(&self.task_jacobian(q)).0)),
+            (None, false) => None,
+        };
+        let tokens = match &det {
+            Some(det) => quote! {
+                pub fn forward_jacobian_det(&self, q: &[T; #n]) -> (::jacobian::__private::IsometryMatrix3<T>, ::jacobian::__private::SMatrix<T, 6, #n>, T) {
+                    #stmts
+                    (#pose, #jac, #det)
+                }
+            },
+            None => quote! {
+                pub fn forward_and_jacobian(&self, q: &[T; #n]) -> (::jacobian::__private::IsometryMatrix3<T>, ::jacobian::__private::SMatrix<T, 6, #n>) {
+                    #stmts
+                    (#pose, #jac)
+                }
+            },
+        };
+        let name = if det.is_some() { "forward_jacobian_det" } else { "forward_and_jacobian" };
+        let ops = (!numeric_det).then_some(e.ops);
+        Method { name: name.into(), doc: describe::combined_doc(det.is_some(), e.ops), tokens, ops }
+    }
+
+    /// The base Jacobian from sines and cosines the caller already has: `sin_cos[i]` is
+    /// (sin q_i, cos q_i) for each revolute joint (ignored for prismatic ones).
+    fn jacobian_sin_cos_method(&self, f: &Formula) -> Method {
+        let e = self.emit(f, &[], true);
+        let prologue = super::emit::given_sin_cos_statements(self.robot, &f.dag, &f.outputs);
+        let (stmts, n) = (&e.statements, self.n_lit());
+        let value = matrix_tokens(&e.outputs, 6, self.robot.dof());
+        let tokens = quote! {
+            pub fn jacobian_sin_cos(&self, q: &[T; #n], sin_cos: &[(T, T); #n]) -> ::jacobian::__private::SMatrix<T, 6, #n> {
+                #prologue
+                #stmts
+                #value
+            }
+        };
+        Method { name: "jacobian_sin_cos".into(), doc: describe::jacobian_sin_cos_doc(e.ops), tokens, ops: Some(e.ops) }
+    }
+
+    fn manipulability_method(&self, f: &Formula, minors: &[crate::symbolic::matrix::Factored]) -> Method {
+        let e = self.emit(f, &[], false);
+        let (stmts, out, n) = (&e.statements, &e.outputs[0], self.n_lit());
+        let tokens = quote! {
+            pub fn manipulability(&self, q: &[T; #n]) -> T {
+                #stmts
+                #out
+            }
+        };
+        Method { name: "manipulability".into(), doc: describe::manipulability_doc(self, minors, e.ops), tokens, ops: Some(e.ops) }
+    }
+
+    /// [det, inverse, joint_rates, singularity, singular_factors] of a square task with a
+    /// closed-form det.
+    fn square_methods(&self, sq: &SquareTask, f: &SquareFormulas) -> [Method; 5] {
+        let n = self.n_lit();
+        let det = self.emit(&f.det, &[], false);
+        let (stmts, out) = (&det.statements, &det.outputs[0]);
+        let det_tokens = match f.det.guards.is_empty() {
+            true => quote!(pub fn det(&self, q: &[T; #n]) -> T { #stmts #out }),
+            false => quote!(pub fn det(&self, q: &[T; #n]) -> ::core::option::Option<T> { #stmts ::core::option::Option::Some(#out) }),
+        };
+        let det = Method { name: "det".into(), doc: describe::det_doc(self, sq, det.ops), tokens: det_tokens, ops: Some(det.ops) };
+        let [inverse, joint_rates] = self.solve_methods(sq, &f.solve);
+        let [singularity, factors] = self.singularity_methods(sq, &f.singular);
+        [det, inverse, joint_rates, singularity, factors]
+    }
+
+    fn solve_methods(&self, sq: &SquareTask, solve: &Solve) -> [Method; 2] {
+        let n = self.n_lit();
+        let inverse_sig = quote!(pub fn inverse(&self, q: &[T; #n]) -> ::core::option::Option<::jacobian::__private::SMatrix<T, #n, #n>>);
+        let rates_sig = quote!(pub fn joint_rates(&self, q: &[T; #n], v: &::jacobian::__private::SVector<T, #n>) -> ::core::option::Option<::jacobian::__private::SVector<T, #n>>);
+        let (inverse, joint_rates, how) = match solve {
+            Solve::Adjugate { inverse, joint_rates } => (inverse, joint_rates, "adjugate"),
+            Solve::Block { inverse, joint_rates } => (inverse, joint_rates, "block"),
+            Solve::Lu { guard } => {
+                let e = self.emit(guard, &[], false);
+                let guard = &e.statements;
+                let j = if self.task.as_ref().is_some_and(|t| t.is_rational()) { quote!(self.task_jacobian(q)?) } else { quote!(self.task_jacobian(q)) };
+                return [
+                    Method {
+                        name: "inverse".into(),
+                        ops: None,
+                        doc: describe::inverse_doc(self, sq, None, "LU"),
+                        tokens: quote!(#inverse_sig { #guard ::jacobian::__private::lu_inverse(#j) }),
+                    },
+                    Method {
+                        name: "joint_rates".into(),
+                        ops: None,
+                        doc: describe::joint_rates_doc(sq, None, "LU"),
+                        tokens: quote!(#rates_sig { #guard ::jacobian::__private::lu_solve(#j, v) }),
+                    },
+                ];
+            }
+        };
+        let dof = self.robot.dof();
+        let ei = self.emit(inverse, &[], false);
+        let (stmts, value) = (&ei.statements, matrix_tokens(&ei.outputs, dof, dof));
+        let inverse_tokens = quote!(#inverse_sig { #stmts ::jacobian::__private::finite(#value) });
+        let er = self.emit(joint_rates, &["v"], false);
+        let (stmts, value) = (&er.statements, vector_tokens(&er.outputs));
+        let rates_tokens = quote!(#rates_sig { #stmts ::jacobian::__private::finite(#value) });
+        let (inverse_doc, rates_doc) = match (how, &sq.block) {
+            ("block", Some(blk)) => (describe::block_inverse_doc(self, sq, blk, ei.ops), describe::block_inverse_doc(self, sq, blk, er.ops)),
+            _ => (describe::inverse_doc(self, sq, Some(ei.ops), how), describe::joint_rates_doc(sq, Some(er.ops), how)),
+        };
+        [
+            Method { name: "inverse".into(), doc: inverse_doc, tokens: inverse_tokens, ops: Some(ei.ops) },
+            Method { name: "joint_rates".into(), doc: rates_doc, tokens: rates_tokens, ops: Some(er.ops) },
+        ]
+    }
+
+    fn singularity_methods(&self, sq: &SquareTask, f: &Formula) -> [Method; 2] {
+        let n = self.n_lit();
+        let e = self.emit(f, &[], false);
+        let stmts = &e.statements;
+        let pairs: Vec<(&TokenStream, &TokenStream)> = e.outputs.chunks(2).map(|p| (&p[0], &p[1])).collect();
+        let checks = sq.singular.iter().zip(&pairs).enumerate().map(|(i, (factor, (v, s)))| {
+            let idx = Literal::usize_unsuffixed(i);
+            let (text, cond) = (&factor.text, &factor.condition);
+            quote! {
+                if ::jacobian::__private::is_negligible(#v, #s, tol) {
+                    return ::core::option::Option::Some(::jacobian::__private::Singularity { index: #idx, factor: #text, condition: #cond, relative_value: #v / #s });
+                }
+            }
+        });
+        let values = pairs.iter().map(|(v, s)| quote!(#v / #s));
+        let k = Literal::usize_unsuffixed(sq.singular.len());
+        let tokens = quote! {
+            pub fn singularity(&self, q: &[T; #n], tol: T) -> ::core::option::Option<::jacobian::__private::Singularity<T>> {
+                #stmts
+                #(#checks)*
+                ::core::option::Option::None
+            }
+        };
+        let factors = quote! {
+            pub fn singular_factors(&self, q: &[T; #n]) -> [T; #k] {
+                #stmts
+                [#(#values),*]
+            }
+        };
+        [
+            Method { name: "singularity".into(), doc: describe::singularity_doc(sq), tokens, ops: Some(e.ops) },
+            Method { name: "singular_factors".into(), doc: describe::singular_factors_doc(sq), tokens: factors, ops: Some(e.ops) },
+        ]
+    }
+
+    /// Every method, in the order the docs list them.
+    pub(super) fn methods(&self, f: &Formulas) -> Vec<Method> {
+        let derived = self.derived.as_ref();
+        let mut out = vec![
+            self.forward(&f.forward),
+            self.jacobian_method("jacobian", &f.jacobian, derived.map(|d| &d.jacobian), "base", 6),
+            self.jacobian_method("jacobian_tool", &f.jacobian_tool, derived.map(|d| &d.jacobian_tool), "tool", 6),
+            self.combined_method(&f.combined),
+            self.jacobian_sin_cos_method(&f.jacobian_sin_cos),
+            self.torques_method("joint_torques", &f.joint_torques, derived.map(|d| &d.jacobian), "base"),
+            self.torques_method("joint_torques_tool", &f.joint_torques_tool, derived.map(|d| &d.jacobian_tool), "tool"),
+        ];
+        let (Some(decl), Some(task_jacobian)) = (&self.robot.task, &f.task_jacobian) else { return out };
+        let analysis = self.task.as_ref();
+        out.push(self.jacobian_method("task_jacobian", task_jacobian, analysis.map(|t| &t.jacobian), "task", decl.rows.len()));
+        if let (Some(formula), Some(minors)) = (&f.manipulability, analysis.and_then(|t| t.minors.as_ref())) {
+            out.push(self.manipulability_method(formula, minors));
+        }
+        let methods = match (analysis.and_then(|t| t.square.as_ref()), &f.square) {
+            (Some(sq), Some(formulas)) => self.square_methods(sq, formulas),
+            // A square task without a closed-form determinant (within the budget, or without
+            // closed forms at all): LU at run time.
+            _ if decl.rows.len() == self.robot.dof() => numeric::methods(self),
+            _ => return out,
+        };
+        let wanted = self.robot.outputs;
+        let [det, inverse, joint_rates, singularity, factors] = methods;
+        out.extend([(wanted.det, det), (wanted.inverse, inverse), (wanted.joint_rates, joint_rates)].into_iter().filter(|w| w.0).map(|w| w.1));
+        if wanted.singularity {
+            out.extend([singularity, factors]);
+        }
+        out
+    }
+}
+
+/// The pose from outputs [px, py, pz, r00 .. r22].
+fn pose_tokens(o: &[TokenStream]) -> TokenStream {
+    let (px, py, pz) = (&o[0], &o[1], &o[2]);
+    let r = &o[3..12];
+    quote! {
+        ::jacobian::__private::IsometryMatrix3::from_parts(
+            ::jacobian::__private::Translation3::new(#px, #py, #pz),
+            ::jacobian::__private::Rotation3::from_matrix_unchecked(::jacobian::__private::Matrix3::new(#(#r),*)),
+        )
+    }
+}

@@ -1,0 +1,287 @@
+//! Derived model -> [`Formulas`]: every generated method's outputs as expressions, one
+//! arena per method ([`dag`]), built before a single token exists.
+//!
+//! What comes in is exact mathematics (`derive`: normal forms, factored determinants,
+//! adjugates, blocks, Euler sets); what goes out is the arithmetic the code will run: the
+//! kinematics either as the expanded closed forms or composed link by link ([`staged`]),
+//! and the task's quantities assembled from them (adjugate times v over det, the block
+//! solve, Euler denominators, the singular scale: [`task`]). `codegen` only wraps these in
+//! signatures and turns each arena into `let` statements.
+//!
+//! Where both the closed forms and the staged chain exist, the method takes the one with
+//! fewer operations; both come from the same model, and the crate's property tests hold them
+//! equal on random tables (`dh_proptests`) and on every gallery robot.
+
+mod block;
+pub mod dag;
+pub mod staged;
+mod task;
+
+use crate::derive::Model;
+use crate::model::TaskFrame;
+use crate::symbolic::matrix::Matrix;
+use crate::symbolic::number::Number;
+use crate::symbolic::poly::Poly;
+use crate::symbolic::trig::recombine;
+use crate::task::{SquareTask, TaskAnalysis};
+use dag::{Dag, Id, Node, Signed};
+pub use task::{Solve, SquareFormulas};
+
+/// One method's arithmetic: an arena and the nodes the method returns.
+pub struct Formula {
+    pub dag: Dag,
+    /// (value, scale) pairs the method checks first: it returns `None` where
+    /// |value| <= tolerance * scale (a singular task, an Euler set's own singularity).
+    pub guards: Vec<(Id, Id)>,
+    /// The method's results, row-major for matrices.
+    pub outputs: Vec<Id>,
+}
+
+impl Formula {
+    fn new(dag: Dag, outputs: Vec<Id>) -> Formula {
+        Formula { dag, guards: Vec::new(), outputs }
+    }
+
+    /// The guards' values and scales, then the outputs: what the emitted body computes.
+    pub fn roots(&self) -> Vec<Id> {
+        let mut roots: Vec<Id> = self.guards.iter().flat_map(|&(v, s)| [v, s]).collect();
+        roots.extend(&self.outputs);
+        roots
+    }
+}
+
+/// Every method's formula for one robot.
+pub struct Formulas {
+    /// [px, py, pz, r00 .. r22] of the tool in {B}.
+    pub forward: Formula,
+    pub jacobian: Formula,
+    pub jacobian_tool: Formula,
+    /// The pose, the base Jacobian and (when [`Model::closed_det`] has one) det.
+    pub combined: Formula,
+    /// The base Jacobian, with the caller's sines and cosines.
+    pub jacobian_sin_cos: Formula,
+    /// J^T w, w the method's input `wrench`.
+    pub joint_torques: Formula,
+    pub joint_torques_tool: Formula,
+    /// The declared task's Jacobian, guarded by D for Euler-rate rows.
+    pub task_jacobian: Option<Formula>,
+    /// sqrt(det(J J^T)) of a redundant task with closed-form minors.
+    pub manipulability: Option<Formula>,
+    /// det, inverse, joint rates and singular factors of a square task with a closed-form det
+    /// (a square task without one gets LU at run time: `codegen/numeric.rs`).
+    pub square: Option<SquareFormulas>,
+}
+
+impl Model<'_> {
+    /// The square task's closed forms when its det is a plain value (no Euler denominators),
+    /// which `forward_jacobian_det` bundles.
+    pub fn closed_det(&self) -> Option<&SquareTask> {
+        self.task.as_ref().filter(|t| !t.is_rational()).and_then(|t| t.square.as_ref())
+    }
+}
+
+/// The formulas of every method of `model`.
+pub fn formulas(model: &Model) -> Formulas {
+    let derived = model.derived.as_ref();
+    let all_rows = [0, 1, 2, 3, 4, 5];
+    let task_jacobian = model.robot.task.as_ref().map(|decl| match &model.task {
+        Some(task) if task.is_rational() => rational_task_jacobian(model, task),
+        task => jacobian(model, task.as_ref().map(|t| &t.jacobian), decl.frame, &decl.rows),
+    });
+    let analysis = model.task.as_ref();
+    Formulas {
+        forward: forward(model),
+        jacobian: jacobian(model, derived.map(|d| &d.jacobian), TaskFrame::Base, &all_rows),
+        jacobian_tool: jacobian(model, derived.map(|d| &d.jacobian_tool), TaskFrame::Tool, &all_rows),
+        combined: combined(model),
+        jacobian_sin_cos: jacobian_sin_cos(model),
+        joint_torques: torques(model, derived.map(|d| &d.jacobian), TaskFrame::Base),
+        joint_torques_tool: torques(model, derived.map(|d| &d.jacobian_tool), TaskFrame::Tool),
+        task_jacobian,
+        manipulability: analysis.and_then(|t| t.minors.as_deref()).map(task::manipulability),
+        square: analysis.and_then(|t| t.square.as_ref().map(|sq| task::square(model, t, sq))),
+    }
+}
+
+/// A matrix in presentation form (angle sums recombined: c12, s23).
+pub fn present(m: &Matrix) -> Matrix {
+    m.iter().map(|row| row.iter().map(recombine).collect()).collect()
+}
+
+fn roots_of(dag: &mut Dag, polys: &[Poly]) -> Vec<Id> {
+    polys
+        .iter()
+        .map(|p| {
+            let s = dag.poly(p);
+            dag.resolve(s)
+        })
+        .collect()
+}
+
+/// The cheaper of the expanded closed forms and the staged chain. Both are built into one
+/// arena; the unchosen one's nodes are simply not reachable. (Choosing output by output was
+/// tried: on the gallery it never beat the whole-method choice.) `given_trig`: the method
+/// receives its sines and cosines, so they cost nothing.
+fn cheaper(expanded: impl Fn(&mut Dag) -> Vec<Id>, staged: impl Fn(&mut Dag) -> Vec<Id>, given_trig: bool) -> Formula {
+    let mut dag = Dag::default();
+    let a = expanded(&mut dag);
+    let b = staged(&mut dag);
+    let cost = |r: &[Id]| {
+        let ops = dag.count_ops(&dag.reachable(r));
+        if given_trig { ops.total() - 2 * ops.sin_cos } else { ops.total() }
+    };
+    let choice = if cost(&b) < cost(&a) { b } else { a };
+    Formula::new(dag, choice)
+}
+
+/// The cheaper of the closed forms (when the model has them) and the staged chain.
+fn closed_or_staged(model: &Model, expanded: impl Fn(&mut Dag) -> Vec<Id>, staged: impl Fn(&mut Dag) -> Vec<Id>, given_trig: bool) -> Formula {
+    if model.derived.is_some() {
+        return cheaper(expanded, staged, given_trig);
+    }
+    let mut dag = Dag::default();
+    let roots = staged(&mut dag);
+    Formula::new(dag, roots)
+}
+
+/// The staged rows of the base or tool Jacobian (row-major, N per row).
+fn staged_rows(model: &Model, dag: &mut Dag, frame: TaskFrame, rows: &[usize]) -> Vec<Id> {
+    let n = model.robot.dof();
+    let all = match frame {
+        TaskFrame::Base => staged::jacobian(dag, model.robot, &model.chain, model.derived.as_ref()),
+        TaskFrame::Tool => staged::jacobian_tool(dag, model.robot, &model.chain, model.derived.as_ref()),
+    };
+    rows.iter().flat_map(|&r| all.get(r * n..(r + 1) * n).unwrap_or(&[]).to_vec()).collect()
+}
+
+fn pose_roots(model: &Model, dag: &mut Dag) -> Vec<Id> {
+    let Some(derived) = &model.derived else { return Vec::new() };
+    let pose = &derived.pose;
+    let mut polys: Vec<Poly> = pose.p.iter().map(recombine).collect();
+    polys.extend(pose.r.iter().flatten().map(recombine));
+    roots_of(dag, &polys)
+}
+
+fn jacobian_roots(model: &Model, dag: &mut Dag) -> Vec<Id> {
+    let Some(derived) = &model.derived else { return Vec::new() };
+    let polys: Vec<Poly> = present(&derived.jacobian).into_iter().flatten().collect();
+    roots_of(dag, &polys)
+}
+
+fn forward(model: &Model) -> Formula {
+    closed_or_staged(model, |d| pose_roots(model, d), |d| staged::pose(d, model.robot, &model.chain, model.derived.as_ref()), false)
+}
+
+/// The geometric rows `rows` of the Jacobian in `frame`; `m` the closed forms when the model
+/// has them.
+fn jacobian(model: &Model, m: Option<&Matrix>, frame: TaskFrame, rows: &[usize]) -> Formula {
+    let expanded = |dag: &mut Dag| {
+        let polys: Vec<Poly> = m.map(present).unwrap_or_default().into_iter().flatten().collect();
+        roots_of(dag, &polys)
+    };
+    let staged = |dag: &mut Dag| staged_rows(model, dag, frame, rows);
+    // Euler-rate rows (6..) exist only as closed forms.
+    let geometric = rows.iter().all(|&r| r < 6);
+    match (m, geometric) {
+        (Some(_), true) => closed_or_staged(model, expanded, staged, false),
+        (Some(_), false) => {
+            let mut dag = Dag::default();
+            let roots = expanded(&mut dag);
+            Formula::new(dag, roots)
+        }
+        (None, _) => closed_or_staged(model, |_| Vec::new(), staged, false),
+    }
+}
+
+/// tau = J^T F for a wrench F = [f; n] at the tool origin, in the frame of `m`.
+fn torques(model: &Model, m: Option<&Matrix>, frame: TaskFrame) -> Formula {
+    let mut dag = Dag::default();
+    let dof = model.robot.dof();
+    // Each entry of J: the closed form, or (without closed forms) the staged chain's node.
+    let entries: Vec<Vec<Signed>> = match m {
+        Some(m) => present(m).iter().map(|row| row.iter().map(|e| dag.poly(e)).collect()).collect(),
+        None => {
+            let ids = staged_rows(model, &mut dag, frame, &[0, 1, 2, 3, 4, 5]);
+            ids.chunks(dof).map(|row| row.iter().map(|&id| Signed { id, negated: false }).collect()).collect()
+        }
+    };
+    let mut roots = Vec::new();
+    for c in 0..dof {
+        let mut acc: Option<Signed> = None;
+        for (r, row) in entries.iter().enumerate() {
+            if matches!(dag.nodes[row[c].id], Node::Lit(x) if x.is_zero()) {
+                continue;
+            }
+            let e = row[c];
+            let w = dag.add_node(Node::Input(0, r as u16));
+            let t = Signed { id: dag.mul(e.id, w), negated: e.negated };
+            acc = Some(match acc {
+                None => t,
+                Some(a) => dag.add_signed(a, t),
+            });
+        }
+        let s = acc.unwrap_or(Signed { id: dag.lit(Number::ZERO), negated: false });
+        roots.push(dag.resolve(s));
+    }
+    Formula::new(dag, roots)
+}
+
+/// The pose and the base Jacobian (and, for a square task, det) from one set of sines and
+/// cosines: cheaper than the separate calls, which each compute them.
+fn combined(model: &Model) -> Formula {
+    let with_det = |dag: &mut Dag, mut roots: Vec<Id>| {
+        if let Some(sq) = model.closed_det() {
+            roots.push(task::factored_node(dag, &sq.det));
+        }
+        roots
+    };
+    closed_or_staged(
+        model,
+        |d| {
+            let mut r = pose_roots(model, d);
+            r.extend(jacobian_roots(model, d));
+            with_det(d, r)
+        },
+        |d| {
+            let mut r = staged::pose(d, model.robot, &model.chain, model.derived.as_ref());
+            r.extend(staged::jacobian(d, model.robot, &model.chain, model.derived.as_ref()));
+            with_det(d, r)
+        },
+        false,
+    )
+}
+
+fn jacobian_sin_cos(model: &Model) -> Formula {
+    closed_or_staged(model, |d| jacobian_roots(model, d), |d| staged::jacobian(d, model.robot, &model.chain, model.derived.as_ref()), true)
+}
+
+/// The task Jacobian of a task with Euler-rate rows, guarded by D (the representation's
+/// singularity, where those rows are infinite).
+fn rational_task_jacobian(model: &Model, analysis: &TaskAnalysis) -> Formula {
+    let mut dag = Dag::default();
+    let denoms = task::Denoms::new(&mut dag, analysis);
+    let mut roots = Vec::new();
+    let rows = model.robot.task.as_ref().map(|t| t.rows.clone()).unwrap_or_default();
+    for ((row, denom), &which) in present(&analysis.jacobian).iter().zip(&analysis.denoms).zip(&rows) {
+        for (col, e) in row.iter().enumerate() {
+            let id = match (&analysis.euler, which) {
+                // Euler rows are emitted as c . w from the rotation and the angular rows,
+                // which the method computes anyway, instead of their expanded products.
+                (Some(set), 6..) if e.as_constant().is_none() => {
+                    let w: Vec<&Poly> = (3..6).map(|r| model.derived.as_ref().map(|d| &d.jacobian[r][col]).unwrap_or(e)).collect();
+                    task::euler_entry(&mut dag, &set.coefficients[(which - 6) % 3], &w)
+                }
+                _ => {
+                    let s = dag.poly(e);
+                    dag.resolve(s)
+                }
+            };
+            roots.push(match denoms.as_ref().and_then(|d| d.reciprocal(*denom)) {
+                Some(f) => dag.mul(id, f),
+                None => id,
+            });
+        }
+    }
+    let guards = denoms.as_ref().map(|d| d.guard(&mut dag)).into_iter().collect();
+    Formula { dag, guards, outputs: roots }
+}
