@@ -74,7 +74,26 @@ pub struct Cell {
     pub expr: syn::Result<Expr>,
 }
 
+impl Row {
+    /// Whether the row names columns (`(alpha, a, d, theta)`, or a misspelling of one) rather
+    /// than holding values.
+    pub fn is_header(&self) -> bool {
+        let names: Vec<String> = self.cells.iter().filter_map(Cell::bare_ident).collect();
+        !names.is_empty()
+            && names.len() == self.cells.len()
+            && names.iter().any(|n| crate::symbol::COLUMNS.contains(&n.as_str()) || crate::symbol::column_alias(n).is_some())
+    }
+}
+
 impl Cell {
+    /// The cell's name when it is a single identifier (`alpha`, `q1`).
+    pub fn bare_ident(&self) -> Option<String> {
+        match &self.expr {
+            Ok(Expr::Path(p)) if p.qself.is_none() && p.attrs.is_empty() => p.path.get_ident().map(|i| i.to_string()),
+            _ => None,
+        }
+    }
+
     /// An error covering the cell's tokens.
     pub fn error(&self, message: impl std::fmt::Display) -> syn::Error {
         syn::Error::new_spanned(&self.tokens, message)

@@ -1,5 +1,9 @@
-//! The checked robot: what `check.rs` produces and what the kinematics and code generation
-//! consume. Nothing here can be malformed: every joint has a variable, every cell a value.
+//! The robot between the stages: [`Checked`] is what `check` produces (every declaration
+//! validated, the geometry as plain numbers: DH cells as [`Offset`]s, a URDF chain as
+//! origins and axes), and [`Robot`] what `lower` makes of it in the algebra's types (link
+//! cells as `TrigCell`s and `Poly`s over the algebra's angles), which the kinematics and
+//! code generation consume. Nothing here can be malformed: every joint has a variable,
+//! every cell a value.
 
 use crate::symbolic::poly::{trig_of_sum, Angle, Atom, Poly, TrigFn};
 use crate::symbolic::number::Number;
@@ -151,7 +155,66 @@ impl TrigCell {
     }
 }
 
-/// One row of the table (or the constant tool/base frame) with every cell evaluated.
+/// One checked row of the table (or the tool or base row): each cell a constant offset (a
+/// length's `pi` is zero), without the joint's own variable, which `Checked::joints` gives
+/// (row i is joint i; a revolute joint moves `theta`, a prismatic one `d`, with its sign).
+pub struct Cells {
+    pub alpha: Offset,
+    pub a: Offset,
+    pub d: Offset,
+    pub theta: Offset,
+}
+
+/// A URDF joint's `<origin>`: xyz, and rpy both as the f64 (for the quarter-turn test) and
+/// as the number written.
+#[derive(Clone)]
+pub struct Origin {
+    pub xyz: [Number; 3],
+    pub rpy: [(f64, Number); 3],
+}
+
+/// A movable joint of a URDF chain: the origins of the fixed joints just before it, its own
+/// origin, and its axis (a unit vector).
+pub struct UrdfSegment {
+    pub fixed: Vec<Origin>,
+    pub origin: Origin,
+    pub axis: [f64; 3],
+}
+
+/// A URDF chain from `base` to `tip`, checked.
+pub struct UrdfPath {
+    /// The file's absolute path.
+    pub file: String,
+    pub segments: Vec<UrdfSegment>,
+    /// The fixed joints after the last movable one (to the tip).
+    pub tail: Vec<Origin>,
+    pub limits: Vec<Option<(f64, f64)>>,
+}
+
+/// A checked robot's geometry: a DH table's rows, or a URDF chain.
+// One value per expansion, moved once into `lower`: its size does not matter.
+#[allow(clippy::large_enum_variant)]
+pub enum Geometry {
+    Table { links: Vec<Cells>, tool: Option<Cells>, base: Option<Cells> },
+    Urdf(UrdfPath),
+}
+
+/// What `check` produces; `lower` turns it into a [`Robot`].
+pub struct Checked {
+    pub attrs: Vec<Attribute>,
+    pub vis: Visibility,
+    pub name: Ident,
+    pub convention: Convention,
+    pub params: Vec<Ident>,
+    pub joints: Vec<Joint>,
+    pub task: Option<Task>,
+    pub outputs: Outputs,
+    /// From a DH table's `limits:` entry (a URDF's are in its path).
+    pub limits: Option<Vec<Option<(f64, f64)>>>,
+    pub geometry: Geometry,
+}
+
+/// One row of the table (or the constant tool/base frame) in the algebra's types.
 pub struct Link {
     pub alpha: TrigCell,
     pub a: Poly,

@@ -129,7 +129,9 @@ fn parse_urdf(input: ParseStream) -> syn::Result<crate::urdf::UrdfInput> {
     };
     let base = named(symbol::BASE)?;
     let tip = named(symbol::TIP)?;
-    Ok(crate::urdf::UrdfInput { file, base, tip })
+    // The file is part of the input: read here, so that checking it is pure.
+    let document = crate::urdf::read(&file);
+    Ok(crate::urdf::UrdfInput { file, base, tip, document })
 }
 
 fn parse_word(input: ParseStream, example: &str) -> syn::Result<Ident> {
@@ -241,27 +243,13 @@ fn parse_table(input: ParseStream) -> syn::Result<Table> {
         content.parse::<Token![,]>()?;
     }
     let header = match rows.first() {
-        Some(first) if is_header(first) => Some(rows.remove(0)),
+        Some(first) if first.is_header() => Some(rows.remove(0)),
         _ => None,
     };
     Ok(Table { header, rows, bracket_span: bracket.span.join() })
 }
 
 /// A header row is made of bare identifiers only, at least one of which is a column name.
-pub fn is_header(row: &Row) -> bool {
-    let names: Vec<String> = row.cells.iter().filter_map(bare_ident).collect();
-    !names.is_empty()
-        && names.len() == row.cells.len()
-        && names.iter().any(|n| symbol::COLUMNS.contains(&n.as_str()) || crate::symbol::column_alias(n).is_some())
-}
-
-pub fn bare_ident(cell: &Cell) -> Option<String> {
-    match &cell.expr {
-        Ok(Expr::Path(p)) if p.qself.is_none() && p.attrs.is_empty() => p.path.get_ident().map(|i| i.to_string()),
-        _ => None,
-    }
-}
-
 fn parse_task(input: ParseStream) -> syn::Result<TaskInput> {
     if !input.peek(syn::token::Bracket) {
         return Err(input.error("expected the task rows in brackets, e.g. `task: [vx, vy] in base;`"));

@@ -1,5 +1,7 @@
-//! A URDF file -> the same model a DH table gives: joints, base angles and, for each movable
-//! joint, its link transform as a product of elementary steps.
+//! A URDF file, read (`read`, in the parse stage: the file and its XML) and checked
+//! (`check`: the chain from base to tip, the tree, the joints' types, numbers and axes)
+//! into a [`UrdfPath`] of plain origins and axes; `lower/urdf.rs` turns that into link
+//! transforms as products of elementary steps, the same model a DH table gives.
 //!
 //! Frames: URDF puts each joint's frame at `<origin xyz rpy>` in its parent link, and the
 //! joint moves about (or along) `<axis>` in that frame. Here link frame {i} is joint i's frame
@@ -12,8 +14,7 @@
 //! else the f64 written); angles within 1e-6 rad of a multiple of 90 degrees are taken as
 //! that multiple exactly, and only the joints of the requested chain are read strictly.
 
-use crate::model::{AngleSource, BaseAngle, Joint, JointKind, Offset, Step, TrigCell, UrdfChain};
-use crate::symbolic::poly::{Atom, Poly, MAX_ANGLES};
+use crate::model::{Joint, JointKind, Origin, UrdfPath, UrdfSegment};
 use crate::symbolic::number::Number;
 use proc_macro2::Span;
 use syn::LitStr;
@@ -23,15 +24,16 @@ pub struct UrdfInput {
     pub file: LitStr,
     pub base: LitStr,
     pub tip: LitStr,
+    /// The file as read by the parse stage, or why it could not be.
+    pub document: syn::Result<Document>,
 }
 
-/// Angles this close to a multiple of 90 degrees are taken as exactly that multiple.
-const QUARTER_TOLERANCE: f64 = 1e-6;
-
-pub struct Loaded {
-    pub joints: Vec<Joint>,
-    pub angles: Vec<BaseAngle>,
-    pub chain: UrdfChain,
+/// A URDF file's links and joints, as written.
+pub struct Document {
+    /// The file's absolute path.
+    path: String,
+    links: Vec<String>,
+    joints: Vec<RawJoint>,
 }
 
 struct RawJoint {
@@ -45,8 +47,7 @@ struct RawJoint {
 }
 
 struct Geometry {
-    xyz: [Number; 3],
-    rpy: [(f64, Number); 3],
+    origin: Origin,
     axis: [f64; 3],
     limits: Option<(f64, f64)>,
 }
@@ -114,7 +115,7 @@ fn read_geometry(j: roxmltree::Node, name: &str, file: &str, span: Span) -> syn:
         (Some(None), _) | (_, Some(None)) => return Err(bad("<limit>", "malformed lower or upper".into())),
         _ => None,
     };
-    Ok(Geometry { xyz, rpy, axis, limits })
+    Ok(Geometry { origin: Origin { xyz, rpy }, axis, limits })
 }
 
 /// The joints from `base` down to `tip`.
@@ -164,80 +165,10 @@ fn parent_joint<'a>(joints: &'a [RawJoint], link: &str, input: &UrdfInput, file:
     Ok(first)
 }
 
-/// sin/cos cell of a constant angle: exact quarter turns within [`QUARTER_TOLERANCE`], else
-/// the file's number as it is (its sine and cosine are numbers of the algebra).
-fn angle_cell(value: f64, exact: Number) -> TrigCell {
-    let quarters = value / std::f64::consts::FRAC_PI_2;
-    let k = quarters.round();
-    if (quarters - k).abs() * std::f64::consts::FRAC_PI_2 < QUARTER_TOLERANCE {
-        return TrigCell::quarter((k as i64).rem_euclid(4) as u8);
-    }
-    TrigCell::constant(exact, Number::ZERO)
-}
-
-fn quarter(axis: usize, turns: u8) -> Step {
-    Step::Rot(axis, TrigCell::quarter(turns))
-}
-
-/// An axis this close (as a unit vector) to a coordinate axis is taken as exactly that axis.
-const AXIS_TOLERANCE: f64 = 1e-9;
-
-/// C, which turns z onto the joint axis, and C^-1: exact quarter turns for the coordinate
-/// axes, else the rotation about z x u by the angle between them (Rodrigues), as numbers.
-/// `None` for a zero or non-finite axis.
-fn align(axis: [f64; 3]) -> Option<(Vec<Step>, Vec<Step>)> {
+/// An axis as a unit vector; `None` for a zero or non-finite one.
+fn unit(axis: [f64; 3]) -> Option<[f64; 3]> {
     let norm = (axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]).sqrt();
-    if !norm.is_finite() || norm < 1e-12 {
-        return None;
-    }
-    let unit = axis.map(|a| a / norm);
-    let close = |v: [f64; 3]| (0..3).all(|i| (unit[i] - v[i]).abs() < AXIS_TOLERANCE);
-    let (c, inv) = if close([0.0, 0.0, 1.0]) {
-        (vec![], vec![])
-    } else if close([0.0, 0.0, -1.0]) {
-        (vec![quarter(0, 2)], vec![quarter(0, 2)])
-    } else if close([1.0, 0.0, 0.0]) {
-        (vec![quarter(1, 1)], vec![quarter(1, 3)])
-    } else if close([-1.0, 0.0, 0.0]) {
-        (vec![quarter(1, 3)], vec![quarter(1, 1)])
-    } else if close([0.0, 1.0, 0.0]) {
-        (vec![quarter(0, 3)], vec![quarter(0, 1)])
-    } else if close([0.0, -1.0, 0.0]) {
-        (vec![quarter(0, 1)], vec![quarter(0, 3)])
-    } else {
-        let m = turn_z_onto(unit);
-        let t: [[f64; 3]; 3] = std::array::from_fn(|i| std::array::from_fn(|j| m[j][i]));
-        let number = |m: [[f64; 3]; 3]| m.map(|row| row.map(|x| Number::approx(x, 4.0 * f64::EPSILON)));
-        (vec![Step::Matrix(Box::new(number(m)))], vec![Step::Matrix(Box::new(number(t)))])
-    };
-    Some((c, inv))
-}
-
-/// The rotation taking z onto the unit vector `u` (not +-z) about their common normal.
-fn turn_z_onto(u: [f64; 3]) -> [[f64; 3]; 3] {
-    // k = z x u / |z x u|, cos = u_z, sin = |z x u|; R = I cos + sin [k]x + (1 - cos) k k^T.
-    let s = (u[0] * u[0] + u[1] * u[1]).sqrt();
-    let (kx, ky, c) = (-u[1] / s, u[0] / s, u[2]);
-    [
-        [c + (1.0 - c) * kx * kx, (1.0 - c) * kx * ky, s * ky],
-        [(1.0 - c) * kx * ky, c + (1.0 - c) * ky * ky, -s * kx],
-        [-s * ky, s * kx, c],
-    ]
-}
-
-/// Trans(xyz) Rz(yaw) Ry(pitch) Rx(roll), skipping identities.
-fn origin_steps(j: &Geometry) -> Vec<Step> {
-    let mut steps = Vec::new();
-    if j.xyz.iter().any(|c| !c.is_zero()) {
-        steps.push(Step::Trans(j.xyz.map(Poly::constant)));
-    }
-    for (axis, index) in [(2, 2), (1, 1), (0, 0)] {
-        let (value, exact) = j.rpy[index];
-        if value != 0.0 {
-            steps.push(Step::Rot(axis, angle_cell(value, exact)));
-        }
-    }
-    steps
+    (norm.is_finite() && norm >= 1e-12).then(|| axis.map(|a| a / norm))
 }
 
 fn rust_name(name: &str) -> String {
@@ -248,9 +179,11 @@ fn rust_name(name: &str) -> String {
     s
 }
 
-pub fn load(input: &UrdfInput) -> syn::Result<Loaded> {
-    let file = input.file.value();
-    let span = input.file.span();
+/// The parse stage's part: reads the file (relative to the crate's Cargo.toml) and its
+/// links and joints.
+pub fn read(file_lit: &LitStr) -> syn::Result<Document> {
+    let file = file_lit.value();
+    let span = file_lit.span();
     let dir = std::env::var("CARGO_MANIFEST_DIR").unwrap_or_else(|_| ".".into());
     let path = std::path::Path::new(&dir).join(&file);
     let text = std::fs::read_to_string(&path).map_err(|e| error(span, &file, format!("cannot read `{}`: {e} (the path is relative to the directory of the crate's Cargo.toml)", path.display())))?;
@@ -259,52 +192,46 @@ pub fn load(input: &UrdfInput) -> syn::Result<Loaded> {
         return Err(error(span, &file, "the root element must be <robot>"));
     }
     let links: Vec<String> = doc.root_element().children().filter(|n| n.has_tag_name("link")).filter_map(|n| n.attribute("name")).map(str::to_string).collect();
-    let raw = read_joints(&doc, &file, span)?;
-    let path_joints = chain(&raw, &links, input, &file)?;
+    let joints = read_joints(&doc, &file, span)?;
+    Ok(Document { path: path.to_string_lossy().into_owned(), links, joints })
+}
 
+/// The check stage's part: the chain from `base` to `tip` (a path in a tree), its movable
+/// joints and their geometry, fixed joints folded into the next movable one (or the tip).
+pub fn check(input: &UrdfInput) -> syn::Result<(Vec<Joint>, UrdfPath)> {
+    let doc = input.document.as_ref().map_err(Clone::clone)?;
+    let file = input.file.value();
+    let span = input.file.span();
+    let path_joints = chain(&doc.joints, &doc.links, input, &file)?;
     let mut joints = Vec::new();
-    let mut angles = Vec::new();
-    let mut link_steps = Vec::new();
+    let mut segments = Vec::new();
     let mut limits = Vec::new();
-    let mut pending: Vec<Step> = Vec::new();
+    let mut fixed: Vec<Origin> = Vec::new();
     for j in path_joints {
         let g = j.geometry.as_ref().map_err(Clone::clone)?;
         let kind = match j.kind.as_str() {
             "revolute" | "continuous" => JointKind::Revolute,
             "prismatic" => JointKind::Prismatic,
             "fixed" => {
-                pending.extend(origin_steps(g));
+                fixed.push(g.origin.clone());
                 continue;
             }
             other => {
                 return Err(error(span, &file, format!("<joint name=\"{}\" type=\"{other}\">: only revolute, continuous, prismatic and fixed joints make a serial chain: choose `base` and `tip` below it, or make it fixed", j.name)));
             }
         };
-        let Some((c, c_inv)) = align(g.axis) else {
+        let Some(axis) = unit(g.axis) else {
             return Err(error(span, &file, format!("<joint name=\"{}\">: the axis ({} {} {}) has no direction: write a non-zero vector", j.name, g.axis[0], g.axis[1], g.axis[2])));
         };
-        let index = joints.len();
-        let mut steps = std::mem::take(&mut pending);
-        steps.extend(origin_steps(g));
-        steps.extend(c);
-        match kind {
-            JointKind::Revolute => {
-                angles.push(BaseAngle { label: (index + 1).to_string(), source: AngleSource::Joint { joint: index, sign: 1, offset: Offset::default() } });
-                steps.push(Step::Rot(2, TrigCell::of_base(angles.len() - 1, 0)));
-            }
-            JointKind::Prismatic => steps.push(Step::Trans([Poly::zero(), Poly::zero(), Poly::atom(Atom::Slide(index as u16))])),
-        }
-        pending = c_inv;
-        link_steps.push(steps);
+        segments.push(UrdfSegment { fixed: std::mem::take(&mut fixed), origin: g.origin.clone(), axis });
         limits.push(if j.kind == "continuous" { None } else { g.limits });
         joints.push(Joint { name: syn::Ident::new(&rust_name(&j.name), span), kind, sign: 1 });
     }
     if joints.is_empty() {
         return Err(error(input.tip.span(), &file, "no movable joint between the base and the tip"));
     }
-    if joints.len() > crate::symbol::MAX_JOINTS || angles.len() > MAX_ANGLES {
-        return Err(error(span, &file, format!("{} joints and {} angles: the macro supports at most {} joints and {MAX_ANGLES} angles", joints.len(), angles.len(), crate::symbol::MAX_JOINTS)));
+    if joints.len() > crate::symbol::MAX_JOINTS {
+        return Err(error(span, &file, format!("{} joints: the macro supports at most {}", joints.len(), crate::symbol::MAX_JOINTS)));
     }
-    let file = path.to_string_lossy().into_owned();
-    Ok(Loaded { joints, angles, chain: UrdfChain { file, links: link_steps, tool: pending, limits } })
+    Ok((joints, UrdfPath { file: doc.path.clone(), segments, tail: fixed, limits }))
 }

@@ -1,4 +1,4 @@
-//! [`RobotInput`] -> [`Robot`]: the rules across cells and rows. Every rule is a small
+//! [`RobotInput`] -> [`Checked`]: the rules across cells and rows. Every rule is a small
 //! `check_*` function; errors are collected in a [`Ctxt`] so that a user sees every bad cell
 //! of a table at once, each pointing at its own tokens. A rule that depends on another part
 //! of the input (the generate entry on the task, a row on the header) is skipped when that
@@ -8,7 +8,7 @@ use crate::ast::{Cell, RobotInput, Row, Table, TaskInput, Value};
 use crate::cell::{self, Linear};
 use crate::model::*;
 use crate::symbol::{self, column_alias, letters, nearest, typo_of};
-use crate::symbolic::poly::{Atom, Poly, MAX_ANGLES};
+use crate::symbolic::poly::MAX_ANGLES;
 use crate::symbolic::number::Number;
 use proc_macro2::{Span, TokenStream, TokenTree};
 use std::collections::BTreeMap;
@@ -199,12 +199,22 @@ fn check_table_size(table: &Table, cx: &mut Ctxt) {
     }
 }
 
-/// The table's rows and the tool and base rows, checked and built.
+/// The table's rows and the tool and base rows, checked.
 #[derive(Default)]
 struct Built {
-    links: Vec<Link>,
-    tool: Option<Link>,
-    base: Option<Link>,
+    links: Vec<Cells>,
+    tool: Option<Cells>,
+    base: Option<Cells>,
+}
+
+/// How many angles the algebra will need (see `lower`): one per revolute joint, and one per
+/// other angle cell that involves a parameter (other constant angles are numbers).
+fn angle_count(built: &Built, joints: &[Joint]) -> usize {
+    let revolute = joints.iter().filter(|j| j.kind == JointKind::Revolute).count();
+    let rows = built.links.iter().zip(joints).map(|(c, j)| (c, j.kind == JointKind::Revolute));
+    let frames = built.tool.iter().chain(&built.base).map(|c| (c, false));
+    let symbolic = |o: &Offset| usize::from(!o.params.is_empty());
+    revolute + rows.chain(frames).map(|(c, turns)| symbolic(&c.alpha) + if turns { 0 } else { symbolic(&c.theta) }).sum::<usize>()
 }
 
 fn check_table(table: &Table, e: &Entries, b: &mut Builder, cx: &mut Ctxt) -> Built {
@@ -218,7 +228,7 @@ fn check_table(table: &Table, e: &Entries, b: &mut Builder, cx: &mut Ctxt) -> Bu
         .enumerate()
         .map(|(i, row)| {
             let mut row_cx = Ctxt::default();
-            if crate::parse::is_header(row) {
+            if row.is_header() {
                 row_cx.error(row.span, "a second header row: the header comes once, first in the table");
                 return (None, row_cx);
             }
@@ -245,7 +255,7 @@ fn check_table(table: &Table, e: &Entries, b: &mut Builder, cx: &mut Ctxt) -> Bu
     cx.append(frame_cx);
     for (what, s) in &frame_rows {
         if names_known && check_frame_names(s, &owners, b.params, cx) {
-            let link = b.link(s, None, cx);
+            let link = b.cells(s, cx);
             match *what {
                 symbol::TOOL => out.tool = Some(link),
                 _ => out.base = Some(link),
@@ -257,7 +267,7 @@ fn check_table(table: &Table, e: &Entries, b: &mut Builder, cx: &mut Ctxt) -> Bu
 
 /// Rule: a robot comes from a URDF or from a DH table, not both; with a URDF only `task`
 /// may be given besides.
-fn check_urdf(input: &RobotInput, entries: &Entries, urdf: &crate::urdf::UrdfInput, mut cx: Ctxt) -> syn::Result<Robot> {
+fn check_urdf(input: &RobotInput, entries: &Entries, urdf: &crate::urdf::UrdfInput, mut cx: Ctxt) -> syn::Result<Checked> {
     let table_only = [
         (entries.convention.map(|c| c.span()), symbol::CONVENTION),
         (entries.links.map(|t| t.bracket_span), symbol::LINKS),
@@ -272,38 +282,33 @@ fn check_urdf(input: &RobotInput, entries: &Entries, urdf: &crate::urdf::UrdfInp
         }
     }
     let task = entries.task.and_then(|t| check_task(t, &mut cx));
-    let loaded = crate::urdf::load(urdf).map_err(|e| cx.push(e)).ok();
-    let dof = loaded.as_ref().map(|l| l.joints.len());
+    let loaded = crate::urdf::check(urdf).map_err(|e| cx.push(e)).ok();
+    let dof = loaded.as_ref().map(|(joints, _)| joints.len());
     let outputs = match entries.generate {
         Some(generate) => check_generate(generate, entries.task, task.is_some() || entries.task.is_none(), dof, &mut cx),
         None => Outputs::ALL,
     };
     cx.finish()?;
-    let Some(loaded) = loaded else {
+    let Some((joints, path)) = loaded else {
         return Err(syn::Error::new(urdf.file.span(), "the URDF could not be loaded"));
     };
-    Ok(Robot {
+    Ok(Checked {
         attrs: input.attrs.clone(),
         vis: input.vis.clone(),
         name: input.name.clone(),
         convention: Convention::Urdf,
         params: Vec::new(),
-        joints: loaded.joints,
-        bases: Robot::identity_bases(&loaded.angles),
-        angles: loaded.angles,
-        links: Vec::new(),
-        tool: None,
-        base: None,
+        joints,
         task,
         outputs,
         limits: None,
-        urdf: Some(loaded.chain),
+        geometry: Geometry::Urdf(path),
     })
 }
 
-/// Checks the whole input and builds the robot, reporting every independent mistake, in
+/// Checks the whole input, reporting every independent mistake, in
 /// the order of the input.
-pub fn check(input: &RobotInput) -> syn::Result<Robot> {
+pub fn check(input: &RobotInput) -> syn::Result<Checked> {
     let mut cx = Ctxt::default();
     let entries = collect_entries(input, &mut cx);
     if let Some(urdf) = entries.urdf {
@@ -311,7 +316,7 @@ pub fn check(input: &RobotInput) -> syn::Result<Robot> {
     }
     let convention = check_convention(input, &entries, &mut cx);
     let params = check_params(entries.params.unwrap_or(&[]), &mut cx);
-    let mut b = Builder { params: &params, joints: Vec::new(), angles: Vec::new() };
+    let mut b = Builder { params: &params, joints: Vec::new() };
     let built = match entries.links {
         Some(table) => check_table(table, &entries, &mut b, &mut cx),
         None => {
@@ -321,13 +326,14 @@ pub fn check(input: &RobotInput) -> syn::Result<Robot> {
             Built::default()
         }
     };
-    if b.angles.len() > MAX_ANGLES {
+    let angles = angle_count(&built, &b.joints);
+    if angles > MAX_ANGLES {
         let span = entries.links.map(|t| t.bracket_span).unwrap_or_else(|| input.name.span());
         cx.error(
             span,
             format!(
                 "the table needs {} angles (one per revolute joint, plus each constant angle that is not a multiple of 90 degrees) and the macro supports at most {MAX_ANGLES}: write constant angles as multiples of 90 degrees where the robot allows it, or use a `jacobian::DhChain` at run time",
-                b.angles.len()
+                angles
             ),
         );
     }
@@ -342,22 +348,17 @@ pub fn check(input: &RobotInput) -> syn::Result<Robot> {
         None => Outputs::ALL,
     };
     cx.finish()?;
-    Ok(Robot {
+    Ok(Checked {
         attrs: input.attrs.clone(),
         vis: input.vis.clone(),
         name: input.name.clone(),
         convention,
         params: params.clone(),
         joints: b.joints,
-        bases: Robot::identity_bases(&b.angles),
-        angles: b.angles,
-        links: built.links,
-        tool: built.tool,
-        base: built.base,
         task,
         outputs,
         limits,
-        urdf: None,
+        geometry: Geometry::Table { links: built.links, tool: built.tool, base: built.base },
     })
 }
 
@@ -402,7 +403,7 @@ fn check_limits(rows: &[Row], span: Span, joints: Option<usize>, cx: &mut Ctxt) 
 mod tests {
     use super::*;
 
-    fn check_str(source: &str) -> syn::Result<Robot> {
+    fn check_str(source: &str) -> syn::Result<Checked> {
         let input: RobotInput = syn::parse_str(source)?;
         check(&input)
     }
@@ -454,7 +455,6 @@ mod tests {
         let source = "struct Slide; convention: standard; links: [(theta, d, a, alpha), (0, -q1 + 0.5, 0, 0)];";
         let robot = check_str(source).map_err(|e| e.to_string()).expect("valid");
         assert_eq!((robot.joints[0].kind, robot.joints[0].sign), (JointKind::Prismatic, -1));
-        assert_eq!(robot.joint_sign(0), -1);
     }
 
     #[test]

@@ -18,7 +18,7 @@ pub(super) fn check_header(table: &Table, cx: &mut Ctxt) -> Option<[usize; 4]> {
     let mut positions = [usize::MAX; 4];
     let mut ok = true;
     for (at, cell) in header.cells.iter().enumerate() {
-        let name = crate::parse::bare_ident(cell).unwrap_or_default();
+        let name = cell.bare_ident().unwrap_or_default();
         match symbol::COLUMNS.iter().position(|c| *c == name) {
             Some(col) if positions[col] == usize::MAX => positions[col] = at,
             Some(_) => {
@@ -124,80 +124,33 @@ pub(super) fn unknown_names(s: &Scanned, params: &[Ident]) -> Vec<Name> {
 pub(super) struct Builder<'a> {
     pub(super) params: &'a [Ident],
     pub(super) joints: Vec<Joint>,
-    pub(super) angles: Vec<BaseAngle>,
 }
 
 impl Builder<'_> {
-    fn param_index(&self, name: &str) -> Option<usize> {
-        self.params.iter().position(|p| p == name)
+    /// A cell as a constant offset: its number, its multiple of pi and its parameters. The
+    /// row's joint variable is not part of it (it is `joints[row]`); names that are neither
+    /// were reported by the caller.
+    fn offset(&self, lin: &Linear) -> Offset {
+        let params = lin.symbols.iter().filter_map(|(name, (coef, _))| Some((self.params.iter().position(|p| p == name)?, *coef))).collect();
+        Offset { radians: lin.constant, pi: lin.pi, params }
     }
 
-    /// A length cell (`a`, `d`): constants and parameters, plus the prismatic joint variable.
-    fn length(&mut self, lin: &Linear, column: usize, joint: Option<usize>, cx: &mut Ctxt) -> Poly {
-        if !lin.pi.is_zero() {
-            let span = lin.angle_span.unwrap_or_else(Span::call_site);
-            let col = symbol::COLUMNS[column];
-            cx.error(span, format!("an angle in the `{col}` column: `a` and `d` are lengths, so write a number or a parameter here (angles go in `alpha` and `theta`)"));
-        }
-        let mut p = Poly::constant(lin.constant);
-        for (name, (coef, _)) in &lin.symbols {
-            let atom = match self.param_index(name) {
-                Some(i) => Atom::Param(i as u16),
-                None => match joint {
-                    Some(j) => Atom::Slide(j as u16),
-                    None => continue, // reported by the caller
-                },
-            };
-            p = &p + &Poly::atom(atom).scale(*coef);
-        }
-        p
+    /// The cells of a row whose names are all parameters except its joint variable.
+    pub(super) fn cells(&self, s: &Scanned, cx: &mut Ctxt) -> Cells {
+        check_length(&s.lins[1], 1, cx);
+        check_length(&s.lins[2], 2, cx);
+        let [alpha, a, d, theta] = std::array::from_fn(|i| self.offset(&s.lins[i]));
+        Cells { alpha, a, d, theta }
     }
+}
 
-    /// An angle cell. A joint's cell gets a base angle (its offset computed with it at run
-    /// time, quarter turns kept exact); a constant cell is exact quarter turns or numbers
-    /// (see [`TrigCell::constant`]); only an angle involving a parameter gets a symbol.
-    fn angle(&mut self, lin: &Linear, joint: Option<(usize, i8)>) -> TrigCell {
-        let mut offset = Offset { radians: lin.constant, pi: lin.pi, params: Vec::new() };
-        for (name, (coef, _)) in &lin.symbols {
-            if let Some(i) = self.param_index(name) {
-                offset.params.push((i, *coef));
-            }
-        }
-        // Exactly a multiple of 90 degrees: folded into the trig, exact (cos 90deg = 0).
-        let quarter = (offset.pi * Number::int(2)).rem_euclid_int(4);
-        let exact = offset.radians.is_zero() && offset.params.is_empty();
-        let (quarter_turns, residual) = match (exact, quarter) {
-            (true, Some(k)) => (k as u8, Offset::default()),
-            _ => (0, offset),
-        };
-        let source = match joint {
-            Some((joint, sign)) => AngleSource::Joint { joint, sign, offset: residual },
-            None if residual.is_zero() => return TrigCell::quarter(quarter_turns),
-            None if residual.params.is_empty() => return TrigCell::constant(residual.radians, residual.pi),
-            None => AngleSource::Constant(residual),
-        };
-        let label = match &source {
-            AngleSource::Joint { joint, .. } => (joint + 1).to_string(),
-            AngleSource::Constant(_) => format!("k{}", self.angles.len() + 1),
-        };
-        if self.angles.len() < MAX_ANGLES {
-            self.angles.push(BaseAngle { label, source });
-        } else {
-            // Counted only; `check` reports the table as too large.
-            self.angles.push(BaseAngle { label, source: AngleSource::Constant(Offset::default()) });
-        }
-        TrigCell::of_base(self.angles.len() - 1, quarter_turns)
-    }
-
-    /// The link of a row whose names are all parameters except `joint` (name, column, sign).
-    pub(super) fn link(&mut self, s: &Scanned, joint: Option<(usize, usize, i8)>, cx: &mut Ctxt) -> Link {
-        let alpha = self.angle(&s.lins[0], None);
-        let a = self.length(&s.lins[1], 1, None, cx);
-        let slide = joint.filter(|j| j.1 == 2).map(|j| j.0);
-        let turn = joint.filter(|j| j.1 == 3).map(|j| (j.0, j.2));
-        let d = self.length(&s.lins[2], 2, slide, cx);
-        let theta = self.angle(&s.lins[3], turn);
-        Link { alpha, a, d, theta }
+/// Rule: `a` and `d` are lengths: no `pi` or `deg` in them. `(0, 90deg, 0, q1)` -> "an
+/// angle in the `a` column".
+fn check_length(lin: &Linear, column: usize, cx: &mut Ctxt) {
+    if !lin.pi.is_zero() {
+        let span = lin.angle_span.unwrap_or_else(Span::call_site);
+        let col = symbol::COLUMNS[column];
+        cx.error(span, format!("an angle in the `{col}` column: `a` and `d` are lengths, so write a number or a parameter here (angles go in `alpha` and `theta`)"));
     }
 }
 
@@ -292,7 +245,7 @@ pub(super) fn constant_row_advice(index: usize, rows: usize, row: &Row) -> Strin
 /// a declared parameter.
 /// `(0, l1, d3, q3 + q4)` -> "row 3 has two joint variables"; `(0, l1, 0, 0)` -> "no joint
 /// variable"; `q2` in rows 2 and 3 -> "`q2` is already the joint variable of row 2".
-pub(super) fn check_row(b: &mut Builder, index: usize, s: &Scanned, ctx: &RowContext, cx: &mut Ctxt) -> Option<Link> {
+pub(super) fn check_row(b: &mut Builder, index: usize, s: &Scanned, ctx: &RowContext, cx: &mut Ctxt) -> Option<Cells> {
     let names = unknown_names(s, b.params);
     let errors_before = cx.count();
     let (constants, movers): (Vec<Name>, Vec<Name>) = names.into_iter().partition(|n| n.column < 2);
@@ -363,12 +316,11 @@ pub(super) fn check_row(b: &mut Builder, index: usize, s: &Scanned, ctx: &RowCon
         return None;
     };
     let kind = if joint.column == 3 { JointKind::Revolute } else { JointKind::Prismatic };
-    let index = b.joints.len();
     b.joints.push(Joint { name: ident(&joint.name, joint.span), kind, sign });
     if cx.count() != errors_before {
         return None;
     }
-    Some(b.link(s, Some((index, joint.column, sign)), cx))
+    Some(b.cells(s, cx))
 }
 
 /// `q3` for a reused `q2` in row 3, when nothing else is called that.

@@ -1,4 +1,5 @@
-//! Checked robot -> the same robot with the algebra's angles chosen: where consecutive
+//! [`Checked`] -> [`Robot`]: the geometry in the algebra's types (`table` for DH cells,
+//! `urdf` for a URDF chain's steps), then the algebra's angles chosen: where consecutive
 //! revolute axes are parallel, the later joint's angle of the algebra is the running sum
 //! (theta_2 + theta_3 for the PUMA's shoulder and elbow, theta_1 + ... + theta_n for a planar
 //! arm), and its link's rotation is the difference of two such sums.
@@ -11,18 +12,54 @@
 //! The link's cell sin(psi_3 - psi_2) is expanded by the addition formulas, and the product
 //! with R_{0,2} reduces back to a single c23 by s^2 + c^2 = 1.
 
+mod table;
+mod urdf;
+
 use crate::kinematics::steps_transform;
-use crate::model::{Convention, JointKind, Link, Robot, Step, TrigCell};
+use crate::model::{Checked, Convention, Geometry, JointKind, Link, Robot, Step, TrigCell};
 use crate::symbolic::poly::Angle;
 
-/// Chooses the algebra's angles of `robot` (see the module doc).
-pub fn lower(mut robot: Robot) -> Robot {
+/// Lowers the checked robot and chooses its algebra's angles (see the module doc).
+pub fn lower(checked: Checked) -> Robot {
+    let mut robot = in_algebra(checked);
     match (&robot.urdf, robot.convention) {
         (Some(_), _) => merge_urdf(&mut robot),
         (None, Convention::Standard) => merge_dh(&mut robot, false),
         (None, _) => merge_dh(&mut robot, true),
     }
     robot
+}
+
+/// The checked geometry in the algebra's types, each named angle its own angle of the
+/// algebra (identity sums).
+fn in_algebra(c: Checked) -> Robot {
+    let mut angles = Vec::new();
+    let (links, tool, base, urdf) = match c.geometry {
+        Geometry::Table { links, tool, base } => {
+            let links: Vec<Link> = links.iter().enumerate().map(|(i, cells)| table::link(cells, c.joints.get(i).map(|j| (i, j)), &mut angles)).collect();
+            let tool = tool.map(|cells| table::link(&cells, None, &mut angles));
+            let base = base.map(|cells| table::link(&cells, None, &mut angles));
+            (links, tool, base, None)
+        }
+        Geometry::Urdf(path) => (Vec::new(), None, None, Some(urdf::steps(path, &c.joints, &mut angles))),
+    };
+    Robot {
+        attrs: c.attrs,
+        vis: c.vis,
+        name: c.name,
+        convention: c.convention,
+        params: c.params,
+        joints: c.joints,
+        bases: Robot::identity_bases(&angles),
+        angles,
+        links,
+        tool,
+        base,
+        task: c.task,
+        outputs: c.outputs,
+        limits: c.limits,
+        urdf,
+    }
 }
 
 /// An exact zero twist: the axes before and after it are parallel.
