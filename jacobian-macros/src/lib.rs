@@ -2,11 +2,16 @@
 //! runtime crate's documentation and the README describe the input.
 //!
 //! The stages, each a module taking the previous one's value (see [`expand`]):
-//! `parse` (tokens -> `ast`), `check` (rules -> the checked `model::Robot`), `lower` (the
-//! algebra's angles: running sums over parallel axes), `derive` (`kinematics` and `task`:
-//! exact algebra with the engine in `symbolic`, within a `budget`), `formulas` (each
-//! method's arithmetic as an arena of expressions: the closed forms or the chain link by
-//! link, and the task's solves and guards assembled from them), `codegen` (tokens out).
+//! - `parse`: tokens (and a URDF file the input names) -> `ast`, keeping every span;
+//! - `check`: the rules -> `model::Checked`, every mistake at once, geometry as plain numbers;
+//! - `lower`: -> `model::Robot` in the algebra's types, with its angles chosen (running sums
+//!   over parallel axes);
+//! - `derive`: `kinematics` and `task` in exact algebra (the engine, `symbolic`) within a
+//!   `budget` -> `derive::Model`, or a clear error;
+//! - `formulas`: each method's arithmetic as an arena of expressions (closed forms or the
+//!   chain link by link; the task's solves and guards);
+//! - `codegen`: signatures, `let` statements and docs -> tokens.
+//!
 //! Everything below `lib.rs` works on `proc_macro2`, so it can be tested and fuzzed.
 
 // Index loops over 3 x 3 rotations and 6 x N Jacobians read as the formulas they implement
