@@ -48,3 +48,20 @@ fn a_urdf_robot_checks_its_files_limits() {
     outside[3] = 0.0; // joint 4's range is [-3.0718, -0.0698]
     assert!(!panda.within_limits(&outside));
 }
+
+/// The constants of `Name<f64>` (plain `Name::DOF`) exist for every scalar through
+/// `jacobian::RobotInfo`, for `Name::<f32>::DOF` and for generic code.
+#[test]
+fn every_scalar_has_the_constants_through_robot_info() {
+    use jacobian::RobotInfo;
+    fn joints<R: RobotInfo>() -> usize {
+        R::DOF
+    }
+    assert_eq!(Limited::<f32>::DOF, 3);
+    assert_eq!(joints::<Limited<f32>>(), Limited::DOF);
+    assert_eq!(<Limited<f32> as RobotInfo>::JOINT_LIMITS, &Limited::JOINT_LIMITS[..]);
+    assert_eq!(PandaLimits::<f32>::JOINT_LIMITS, &PandaLimits::JOINT_LIMITS[..]);
+    assert_eq!(Limited::<f32>::SYMBOLIC.to_string(), Limited::SYMBOLIC.to_string());
+    // A robot without limits says so for every joint.
+    assert_eq!(<jacobian_suite::TwoLink<f32> as RobotInfo>::JOINT_LIMITS, &[None, None][..]);
+}

@@ -156,6 +156,11 @@ pub fn stub(input: &TokenStream) -> TokenStream {
                 pub const DOF: usize = #n;
                 #limits
             }
+            impl<T: #p::Real> #p::RobotInfo for #name<T> {
+                const DOF: usize = #n;
+                const JOINT_LIMITS: &'static [Option<(f64, f64)>] = &[None; #n];
+                const SYMBOLIC: #p::Symbolic = #p::Symbolic::UNAVAILABLE;
+            }
             impl<T: #p::Real> #name<T> {
                 #methods
             }

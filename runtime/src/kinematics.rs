@@ -4,6 +4,7 @@ use nalgebra::{IsometryMatrix3, SMatrix, Vector3};
 
 use crate::chain::DhChain;
 use crate::transform::{change_jacobian_frame, stack};
+use crate::symbolic::Symbolic;
 use crate::Real;
 
 /// What every kinematic model offers: the generated `robot!` structs and [`DhChain`] both
@@ -27,6 +28,23 @@ pub trait Kinematics<T: Real, const N: usize> {
         let rot_t_b = self.forward(q).rotation.inverse();
         change_jacobian_frame(&rot_t_b, &self.jacobian(q))
     }
+}
+
+/// What a generated robot states about itself, for every scalar type.
+///
+/// `robot!` gives `Name<f64>` (the default, so plain `Name`) these as inherent constants,
+/// `Name::DOF`, which need no annotation; this trait gives them to `Name<T>` for every `T`
+/// (`Name::<f32>::DOF` with the trait in scope) and to generic code
+/// (`fn joints<R: RobotInfo>() -> usize { R::DOF }`).
+pub trait RobotInfo {
+    /// The number of joints.
+    const DOF: usize;
+    /// Each joint's (lower, upper) position limit \[rad, or the length unit for prismatic
+    /// joints\]: from a URDF or a table's `limits:`, `None` for a joint without (all `None`
+    /// for a robot that gives no limits).
+    const JOINT_LIMITS: &'static [Option<(f64, f64)>];
+    /// The closed forms derived from the table, as text.
+    const SYMBOLIC: Symbolic;
 }
 
 impl<T: Real, const N: usize> Kinematics<T, N> for DhChain<T, N> {

@@ -26,4 +26,4 @@ pub use symbolic::{Cost, Singularity, Symbolic, SymbolicSingularity, SymbolicTas
 pub mod __private;
 
 pub use chain::{Convention, DhChain, DhLink, Joint, StaticForces, Twist, Velocities, Wrench};
-pub use kinematics::Kinematics;
+pub use kinematics::{Kinematics, RobotInfo};

@@ -3,7 +3,7 @@
 
 pub use crate::chain::{Convention, DhChain, DhLink, Joint};
 pub use crate::symbolic::{Cost, Singularity, Symbolic, SymbolicSingularity, SymbolicTask};
-pub use crate::{Kinematics, Real};
+pub use crate::{Kinematics, Real, RobotInfo};
 pub use nalgebra::{ArrayStorage, IsometryMatrix3, Matrix3, Rotation3, SMatrix, SVector, Translation3};
 
 /// An `f64` literal from the table, as T.

@@ -25,4 +25,9 @@ fn main() {
     let small = TwoLink::<f32>::new(1.0, 0.5);
     let _ = small.jacobian_tool(&[0.1, 0.2]);
     let _ = small.forward_jacobian_det(&[0.1, 0.2]).2;
+    // Every scalar's constants, through the trait.
+    use jacobian::RobotInfo;
+    let _: usize = TwoLink::<f32>::DOF;
+    let _ = TwoLink::<f32>::SYMBOLIC.to_string();
+    let _ = TwoLink::<f32>::JOINT_LIMITS.len();
 }

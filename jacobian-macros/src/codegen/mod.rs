@@ -70,6 +70,10 @@ pub fn generate(model: &Model, formulas: &Formulas) -> TokenStream {
         quote! { #(#cfgs)* const _: &[u8] = ::core::include_bytes!(#file); }
     });
     let (urdf_limits, within_limits) = limits_items(robot).unzip();
+    let trait_limits = match urdf_limits {
+        Some(_) => quote!(&#name::<f64>::JOINT_LIMITS),
+        None => quote!(&[::core::option::Option::None; #n]),
+    };
     quote! {
         #(#attrs)*
         #[derive(::core::clone::Clone, ::core::marker::Copy, ::core::fmt::Debug, ::core::cmp::PartialEq #(, #derives)*)]
@@ -101,6 +105,13 @@ pub fn generate(model: &Model, formulas: &Formulas) -> TokenStream {
 
             /// The closed forms derived from the table, as text (`Display` prints them all).
             pub const SYMBOLIC: ::jacobian::__private::Symbolic = #symbolic;
+        }
+
+        #(#cfgs)*
+        impl<T: ::jacobian::__private::Real> ::jacobian::__private::RobotInfo for #name<T> {
+            const DOF: usize = #n;
+            const JOINT_LIMITS: &'static [::core::option::Option<(f64, f64)>] = #trait_limits;
+            const SYMBOLIC: ::jacobian::__private::Symbolic = #name::<f64>::SYMBOLIC;
         }
 
         #(#cfgs)*
