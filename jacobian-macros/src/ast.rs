@@ -26,8 +26,8 @@ pub enum Value {
     Convention(Ident),
     Params(Vec<Ident>),
     Links(Table),
-    Tool(Row),
-    Base(Row),
+    Tool(FixedInput),
+    Base(FixedInput),
     Task(TaskInput),
     Generate(Vec<Ident>),
     Urdf(crate::urdf::UrdfInput),
@@ -58,6 +58,22 @@ pub struct Table {
     pub header: Option<Row>,
     pub rows: Vec<Row>,
     pub bracket_span: Span,
+}
+
+/// A constant transform, `tool:` or `base:`.
+pub struct FixedInput {
+    pub form: FixedForm,
+    /// The whole entry's value, for errors about it as a whole.
+    pub span: Span,
+}
+
+pub enum FixedForm {
+    /// `(0, l2, 0, 0)` or `[(0, 0, 0.1, 0), (90deg, 0, 0, 0)]`: rows in the table's columns,
+    /// applied in order.
+    Rows(Vec<Row>),
+    /// `xyz(0.06, 0.26, 0.12) rpy(0, 0, 45deg)`, as a URDF `<origin>`: Trans(xyz) Rz(yaw)
+    /// Ry(pitch) Rx(roll). Either part may be left out.
+    Origin { xyz: Option<Row>, rpy: Option<Row> },
 }
 
 /// A parenthesised row of cells.

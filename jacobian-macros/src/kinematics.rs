@@ -4,7 +4,7 @@
 //! i, {T} is the tool. The user's `base:` row, if any, places {0} in the base frame {B}.
 
 use crate::budget::{Budget, Spent};
-use crate::model::{Convention, JointKind, Link, Robot, Step};
+use crate::model::{Convention, FixedFrame, JointKind, Link, Robot, Step};
 use crate::symbolic::matrix::{det_factored, Factored, Matrix};
 use crate::symbolic::poly::Poly;
 use crate::symbolic::number::Number;
@@ -127,6 +127,17 @@ pub fn link_transform(convention: Convention, link: &Link) -> Frame {
     parts.iter().skip(1).fold(parts[0].clone(), |acc, f| acc.compose(f))
 }
 
+/// A constant transform: the product of its parts (DH rows, origins) in order.
+fn fixed_transform(convention: Convention, parts: &[FixedFrame]) -> Frame {
+    parts.iter().fold(Frame::identity(), |acc, part| {
+        let f = match part {
+            FixedFrame::Link(l) => link_transform(convention, l),
+            FixedFrame::Steps(s) => steps_transform(s),
+        };
+        acc.compose(&f)
+    })
+}
+
 /// A URDF link's transform: the product of its steps.
 pub fn steps_transform(steps: &[Step]) -> Frame {
     steps.iter().fold(Frame::identity(), |acc, step| {
@@ -164,10 +175,10 @@ impl Chain {
             Some(u) => u.links.iter().map(|s| steps_transform(s)).collect(),
             None => robot.links.iter().map(|l| link_transform(robot.convention, l)).collect(),
         };
-        let base = robot.base.as_ref().map(|l| link_transform(robot.convention, l)).unwrap_or_else(Frame::identity);
+        let base = fixed_transform(robot.convention, &robot.base);
         let tool_offset = match &robot.urdf {
             Some(u) => steps_transform(&u.tool),
-            None => robot.tool.as_ref().map(|l| link_transform(robot.convention, l)).unwrap_or_else(Frame::identity),
+            None => fixed_transform(robot.convention, &robot.tool),
         };
         Chain { links, base, tool_offset }
     }

@@ -59,8 +59,10 @@ use proc_macro2::TokenStream;
 ///         (cell, cell, cell, cell),
 ///         ...
 ///     ];
-///     tool: (cell, cell, cell, cell);       // optional: constant {T} in {N}, same columns
-///     base: (cell, cell, cell, cell);       // optional: constant {0} in {B}, same columns
+///     tool: (cell, cell, cell, cell);       // optional: constant {T} in {N}, same columns,
+///                                           // or rows `[(..), (..)]` applied in order, or
+///                                           // `xyz(x, y, z) rpy(roll, pitch, yaw)` as URDF
+///     base: (cell, cell, cell, cell);       // optional: constant {0} in {B}, same forms
 ///     task: [vx, vy, ..., wz] in base|tool; // optional: the task rows and their frame
 ///     generate: det, inverse, joint_rates, singularity; // optional: which square-task methods
 ///     limits: [(-170deg, 170deg), ...];    // optional: each joint's (lower, upper), JOINT_LIMITS

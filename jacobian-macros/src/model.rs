@@ -165,6 +165,22 @@ pub struct Cells {
     pub theta: Offset,
 }
 
+/// A part of a constant transform, checked: a row in the table's columns, or an origin
+/// Trans(xyz) Rz(yaw) Ry(pitch) Rx(roll) (`xyz` lengths, `rpy` [roll, pitch, yaw] angles).
+// A few per robot (clippy's size lint is for many): boxing would only add noise.
+#[allow(clippy::large_enum_variant)]
+pub enum FrameCells {
+    Row(Cells),
+    Origin { xyz: [Offset; 3], rpy: [Offset; 3] },
+}
+
+/// A part of a constant transform in the algebra's types.
+#[allow(clippy::large_enum_variant)] // as FrameCells
+pub enum FixedFrame {
+    Link(Link),
+    Steps(Vec<Step>),
+}
+
 /// A URDF joint's `<origin>`: xyz, and rpy both as the f64 (for the quarter-turn test) and
 /// as the number written.
 #[derive(Clone)]
@@ -195,7 +211,9 @@ pub struct UrdfPath {
 // One value per expansion, moved once into `lower`: its size does not matter.
 #[allow(clippy::large_enum_variant)]
 pub enum Geometry {
-    Table { links: Vec<Cells>, tool: Option<Cells>, base: Option<Cells> },
+    /// The rows, and the constant transforms `tool` ({T} in {N}) and `base` ({0} in {B}),
+    /// each a product of its parts in order (empty: the identity).
+    Table { links: Vec<Cells>, tool: Vec<FrameCells>, base: Vec<FrameCells> },
     Urdf(UrdfPath),
 }
 
@@ -261,8 +279,10 @@ pub struct Robot {
     /// The algebra's angles, each a sum of named angles; `TrigCell`s and atoms index these.
     pub bases: Vec<AlgebraAngle>,
     pub links: Vec<Link>,
-    pub tool: Option<Link>,
-    pub base: Option<Link>,
+    /// {T} in {N} and {0} in {B}: products of their parts (empty for a URDF robot, whose
+    /// tool is in `urdf`).
+    pub tool: Vec<FixedFrame>,
+    pub base: Vec<FixedFrame>,
     pub task: Option<Task>,
     pub outputs: Outputs,
     /// Each joint's (lower, upper) limit from a DH table's `limits:` entry (a URDF's are in

@@ -81,8 +81,8 @@ fn parse_entry(input: ParseStream) -> syn::Result<Entry> {
         symbol::CONVENTION => Value::Convention(parse_word(input, "`convention: modified;` or `convention: standard;`")?),
         symbol::PARAMS => Value::Params(parse_list(input, &key, "`params: l1, l2;`")?),
         symbol::LINKS => Value::Links(parse_table(input)?),
-        symbol::TOOL => Value::Tool(parse_row(input, "`tool: (0, l2, 0, 0);`")?),
-        symbol::BASE => Value::Base(parse_row(input, "`base: (0, 0, d0, 0);`")?),
+        symbol::TOOL => Value::Tool(parse_fixed(input, symbol::TOOL)?),
+        symbol::BASE => Value::Base(parse_fixed(input, symbol::BASE)?),
         symbol::TASK => Value::Task(parse_task(input)?),
         symbol::URDF => Value::Urdf(parse_urdf(input)?),
         symbol::LIMITS => parse_limits(input)?,
@@ -93,6 +93,53 @@ fn parse_entry(input: ParseStream) -> syn::Result<Entry> {
     }
     input.parse::<Token![;]>()?;
     Ok(Entry { key, value })
+}
+
+/// A constant transform: one row `(0, l2, 0, 0)`, rows in brackets, or an origin
+/// `xyz(..) rpy(..)`.
+fn parse_fixed(input: ParseStream, key: &str) -> syn::Result<crate::ast::FixedInput> {
+    use crate::ast::{FixedForm as Fixed, FixedInput};
+    let example = format!("`{key}: (0, 0.1, 0, 0);` (a row in the table's columns), `{key}: [(..), (..)];` (rows applied in order) or `{key}: xyz(0.06, 0.26, 0.12) rpy(0, 0, 45deg);` (as a URDF origin)");
+    if input.peek(syn::token::Paren) {
+        let row = parse_row(input, &example)?;
+        let span = row.span;
+        return Ok(FixedInput { form: Fixed::Rows(vec![row]), span });
+    }
+    if input.peek(syn::token::Bracket) {
+        let content;
+        let bracket = bracketed!(content in input);
+        let mut rows = Vec::new();
+        while !content.is_empty() {
+            rows.push(parse_row(&content, &example)?);
+            if content.is_empty() {
+                break;
+            }
+            content.parse::<Token![,]>()?;
+        }
+        if rows.is_empty() {
+            return Err(syn::Error::new(bracket.span.join(), format!("no rows: write {example}")));
+        }
+        return Ok(FixedInput { form: Fixed::Rows(rows), span: bracket.span.join() });
+    }
+    let (mut xyz, mut rpy) = (None, None);
+    let mut span = None;
+    while input.peek(Ident) {
+        let word: Ident = input.call(Ident::parse_any)?;
+        let slot = match word.to_string().as_str() {
+            symbol::XYZ => &mut xyz,
+            symbol::RPY => &mut rpy,
+            other => return Err(syn::Error::new(word.span(), format!("unknown part `{other}` of an origin: write `xyz(x, y, z)` and/or `rpy(roll, pitch, yaw)`"))),
+        };
+        if slot.is_some() {
+            return Err(syn::Error::new(word.span(), format!("`{word}` is given twice")));
+        }
+        *slot = Some(parse_row(input, &example)?);
+        span.get_or_insert(word.span());
+    }
+    match span {
+        Some(span) => Ok(FixedInput { form: Fixed::Origin { xyz, rpy }, span }),
+        None => Err(input.error(format!("expected a constant transform: {example}"))),
+    }
 }
 
 /// `[(-170deg, 170deg), (-2, 2), ...]`: one (lower, upper) row per joint.

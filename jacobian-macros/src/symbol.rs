@@ -12,6 +12,9 @@ pub const TASK: &str = "task";
 pub const GENERATE: &str = "generate";
 pub const URDF: &str = "urdf";
 pub const TIP: &str = "tip";
+/// The parts of an origin in `tool:` and `base:`, as a URDF `<origin>` writes them.
+pub const XYZ: &str = "xyz";
+pub const RPY: &str = "rpy";
 pub const LIMITS: &str = "limits";
 pub const KEYS: [&str; 9] = [CONVENTION, PARAMS, LINKS, TOOL, BASE, TASK, GENERATE, URDF, LIMITS];
 

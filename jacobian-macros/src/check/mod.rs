@@ -4,7 +4,7 @@
 //! of the input (the generate entry on the task, a row on the header) is skipped when that
 //! part is already in error, so that one mistake gives one message.
 
-use crate::ast::{Cell, RobotInput, Row, Table, TaskInput, Value};
+use crate::ast::{Cell, FixedForm, FixedInput, RobotInput, Row, Table, TaskInput, Value};
 use crate::cell::{self, Linear};
 use crate::model::*;
 use crate::symbol::{self, column_alias, letters, nearest, typo_of};
@@ -14,9 +14,11 @@ use proc_macro2::{Span, TokenStream, TokenTree};
 use std::collections::BTreeMap;
 use syn::Ident;
 
+mod frames;
 mod rows;
 mod task;
 
+use frames::*;
 use rows::*;
 use task::*;
 
@@ -79,8 +81,8 @@ struct Entries<'a> {
     convention: Option<&'a Ident>,
     params: Option<&'a [Ident]>,
     links: Option<&'a Table>,
-    tool: Option<&'a Row>,
-    base: Option<&'a Row>,
+    tool: Option<&'a FixedInput>,
+    base: Option<&'a FixedInput>,
     task: Option<&'a TaskInput>,
     generate: Option<&'a [Ident]>,
     urdf: Option<&'a crate::urdf::UrdfInput>,
@@ -203,8 +205,8 @@ fn check_table_size(table: &Table, cx: &mut Ctxt) {
 #[derive(Default)]
 struct Built {
     links: Vec<Cells>,
-    tool: Option<Cells>,
-    base: Option<Cells>,
+    tool: Vec<FrameCells>,
+    base: Vec<FrameCells>,
 }
 
 /// How many angles the algebra will need (see `lower`): one per revolute joint, and one per
@@ -212,9 +214,12 @@ struct Built {
 fn angle_count(built: &Built, joints: &[Joint]) -> usize {
     let revolute = joints.iter().filter(|j| j.kind == JointKind::Revolute).count();
     let rows = built.links.iter().zip(joints).map(|(c, j)| (c, j.kind == JointKind::Revolute));
-    let frames = built.tool.iter().chain(&built.base).map(|c| (c, false));
     let symbolic = |o: &Offset| usize::from(!o.params.is_empty());
-    revolute + rows.chain(frames).map(|(c, turns)| symbolic(&c.alpha) + if turns { 0 } else { symbolic(&c.theta) }).sum::<usize>()
+    let frames = built.tool.iter().chain(&built.base).map(|part| match part {
+        FrameCells::Row(c) => symbolic(&c.alpha) + symbolic(&c.theta),
+        FrameCells::Origin { rpy, .. } => rpy.iter().map(symbolic).sum(),
+    });
+    revolute + rows.map(|(c, turns)| symbolic(&c.alpha) + if turns { 0 } else { symbolic(&c.theta) }).sum::<usize>() + frames.sum::<usize>()
 }
 
 fn check_table(table: &Table, e: &Entries, b: &mut Builder, cx: &mut Ctxt) -> Built {
@@ -236,10 +241,14 @@ fn check_table(table: &Table, e: &Entries, b: &mut Builder, cx: &mut Ctxt) -> Bu
         })
         .unzip();
     let mut frame_cx = Ctxt::default();
-    let frame_rows: Vec<(&str, Scanned)> = [(symbol::TOOL, e.tool), (symbol::BASE, e.base)]
-        .into_iter()
-        .filter_map(|(what, row)| Some((what, scan(row?, &order, format!("the {what} row"), &mut frame_cx)?)))
-        .collect();
+    let mut frame_rows: Vec<(&str, Scanned)> = Vec::new();
+    for (what, fixed) in [(symbol::TOOL, e.tool), (symbol::BASE, e.base)] {
+        let Some(FixedForm::Rows(rows)) = fixed.map(|f| &f.form) else { continue };
+        for (k, row) in rows.iter().enumerate() {
+            let name = if rows.len() == 1 { format!("the {what} row") } else { format!("{what} row {}", k + 1) };
+            frame_rows.extend(scan(row, &order, name, &mut frame_cx).map(|s| (what, s)));
+        }
+    }
     // Without the parameter list every name check would be a guess.
     let names_known = !e.broken.contains(&symbol::PARAMS);
     let owners = owners(&scans, b.params);
@@ -255,11 +264,17 @@ fn check_table(table: &Table, e: &Entries, b: &mut Builder, cx: &mut Ctxt) -> Bu
     cx.append(frame_cx);
     for (what, s) in &frame_rows {
         if names_known && check_frame_names(s, &owners, b.params, cx) {
-            let link = b.cells(s, cx);
+            let part = FrameCells::Row(b.cells(s, cx));
             match *what {
-                symbol::TOOL => out.tool = Some(link),
-                _ => out.base = Some(link),
+                symbol::TOOL => out.tool.push(part),
+                _ => out.base.push(part),
             }
+        }
+    }
+    for (what, fixed) in [(symbol::TOOL, e.tool), (symbol::BASE, e.base)] {
+        let Some(FixedForm::Origin { xyz, rpy }) = fixed.map(|f| &f.form) else { continue };
+        if let (true, Some(part)) = (names_known, check_origin(what, xyz.as_ref(), rpy.as_ref(), &owners, b.params, cx)) {
+            if what == symbol::TOOL { out.tool.push(part) } else { out.base.push(part) }
         }
     }
     out

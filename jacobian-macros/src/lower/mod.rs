@@ -37,11 +37,11 @@ fn in_algebra(c: Checked) -> Robot {
     let (links, tool, base, urdf) = match c.geometry {
         Geometry::Table { links, tool, base } => {
             let links: Vec<Link> = links.iter().enumerate().map(|(i, cells)| table::link(cells, c.joints.get(i).map(|j| (i, j)), &mut angles)).collect();
-            let tool = tool.map(|cells| table::link(&cells, None, &mut angles));
-            let base = base.map(|cells| table::link(&cells, None, &mut angles));
+            let tool = tool.iter().map(|part| table::fixed(part, &mut angles)).collect();
+            let base = base.iter().map(|part| table::fixed(part, &mut angles)).collect();
             (links, tool, base, None)
         }
-        Geometry::Urdf(path) => (Vec::new(), None, None, Some(urdf::steps(path, &c.joints, &mut angles))),
+        Geometry::Urdf(path) => (Vec::new(), Vec::new(), Vec::new(), Some(urdf::steps(path, &c.joints, &mut angles))),
     };
     Robot {
         attrs: c.attrs,

@@ -4,7 +4,7 @@
 //! constant cell is exact quarter turns or numbers (see `TrigCell::constant`); only a
 //! constant angle involving a parameter gets a named angle of its own.
 
-use crate::model::{AngleSource, BaseAngle, Cells, Joint, JointKind, Link, Offset, TrigCell};
+use crate::model::{AngleSource, BaseAngle, Cells, FixedFrame, FrameCells, Joint, JointKind, Link, Offset, Step, TrigCell};
 use crate::symbolic::number::Number;
 use crate::symbolic::poly::{Atom, Poly};
 
@@ -18,6 +18,21 @@ pub fn link(cells: &Cells, joint: Option<(usize, &Joint)>, angles: &mut Vec<Base
     let d = length(&cells.d, slide);
     let theta = angle(&cells.theta, turn, angles);
     Link { alpha, a, d, theta }
+}
+
+/// A part of a constant transform: a row, or an origin's steps Trans(xyz) Rz(yaw) Ry(pitch)
+/// Rx(roll).
+pub fn fixed(part: &FrameCells, angles: &mut Vec<BaseAngle>) -> FixedFrame {
+    match part {
+        FrameCells::Row(cells) => FixedFrame::Link(link(cells, None, angles)),
+        FrameCells::Origin { xyz, rpy } => {
+            let mut steps = vec![Step::Trans(std::array::from_fn(|i| length(&xyz[i], None)))];
+            for axis in [2, 1, 0] {
+                steps.push(Step::Rot(axis, angle(&rpy[axis], None, angles)));
+            }
+            FixedFrame::Steps(steps)
+        }
+    }
 }
 
 /// constant + sum of coef * parameter (+ sign * the prismatic variable).
