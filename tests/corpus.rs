@@ -21,7 +21,9 @@
 //! rotation by q about the normalised axis (revolute, continuous), a translation by q along it
 //! (prismatic) or nothing (fixed). Column i of the Jacobian is [z_i x (p_tip - o_i); z_i] for a
 //! revolute joint with world axis z_i through o_i, and [z_i; 0] for a prismatic one. Mimic
-//! joints are independent joints here, as in the macro.
+//! joints are independent joints move as `multiplier * q_leader + offset`; the
+//! variables are the joints without a mimic (and the leaders of mimics whose leader is off the
+//! chain), and a variable's column is the sum of its joints' columns times their multipliers.
 //!
 //! The one deliberate difference from the file is the macro's documented rule (README, "From a
 //! URDF instead of a table"): an rpy angle within 1e-6 rad of a multiple of 90 degrees is taken
@@ -70,6 +72,17 @@ struct ChainJoint {
     axis: Unit<Vector3<f64>>,
     /// `<limit lower upper>` when the file gives both.
     limits: Option<(f64, f64)>,
+    /// `<mimic joint multiplier offset>`: this joint's position is `multiplier * q_leader +
+    /// offset`, with the leader's (lower, upper) limits.
+    mimic: Option<Mimic>,
+}
+
+#[derive(Debug)]
+struct Mimic {
+    leader: String,
+    multiplier: f64,
+    offset: f64,
+    leader_limits: Option<(f64, f64)>,
 }
 
 /// How the evaluator reads the rpy angles.
@@ -81,11 +94,14 @@ enum Angles {
     QuarterTurns,
 }
 
-/// The joints from a base link down to a tip link of a URDF file.
+/// The joints from a base link down to a tip link of a URDF file, and the variables that
+/// move them: one per movable joint that is not a mimic joint, and one per mimic joint's
+/// leader that is off the chain (at its first mimic), each with its limits.
 #[derive(Debug)]
 struct UrdfChain {
     file: String,
     joints: Vec<ChainJoint>,
+    variables: Vec<(String, Option<(f64, f64)>)>,
 }
 
 fn numbers(text: &str, file: &str, what: &str) -> Vec<f64> {
@@ -118,6 +134,16 @@ fn element<'a, 'input>(node: roxmltree::Node<'a, 'input>, tag: &str) -> Option<r
     node.children().find(|c| c.has_tag_name(tag))
 }
 
+/// A joint's `<limit lower upper>` when the file gives both and the joint is bounded.
+fn joint_limits(joint: roxmltree::Node, path: &str) -> Option<(f64, f64)> {
+    let limit = element(joint, "limit")?;
+    let bound = |attribute: &str| limit.attribute(attribute).map(|t| numbers(t, path, "<limit>")[0]);
+    match (joint.attribute("type"), bound("lower"), bound("upper")) {
+        (Some("revolute" | "prismatic"), Some(lower), Some(upper)) => Some((lower, upper)),
+        _ => None,
+    }
+}
+
 /// Rz(yaw) Ry(pitch) Rx(roll).
 fn rpy_rotation([roll, pitch, yaw]: [f64; 3]) -> Rotation3<f64> {
     Rotation3::from_axis_angle(&Vector3::z_axis(), yaw) * Rotation3::from_axis_angle(&Vector3::y_axis(), pitch) * Rotation3::from_axis_angle(&Vector3::x_axis(), roll)
@@ -136,7 +162,9 @@ impl UrdfChain {
         }
         // Each link has at most one parent joint: the file is a tree.
         let mut parent_joint = HashMap::new();
+        let mut by_name = HashMap::new();
         for joint in robot.children().filter(|n| n.has_tag_name("joint")) {
+            by_name.insert(joint.attribute("name").unwrap_or("?"), joint);
             let child = element(joint, "child").and_then(|c| c.attribute("link")).unwrap_or_else(|| panic!("{path}: a joint without <child link>"));
             let previous = parent_joint.insert(child, joint);
             assert!(previous.is_none(), "{path}: link `{child}` is the child of two joints");
@@ -161,32 +189,56 @@ impl UrdfChain {
             let axis = Vector3::from(axis);
             assert!(motion == Motion::Fixed || axis.norm() > 0.0, "{path}: {}: zero axis", what(""));
             let axis = if motion == Motion::Fixed { Vector3::x_axis() } else { Unit::new_normalize(axis) };
-            let limit = element(joint, "limit");
-            let bound = |attribute: &str| limit.and_then(|l| l.attribute(attribute)).map(|t| numbers(t, path, &what("<limit>"))[0]);
-            let limits = match (motion, bound("lower"), bound("upper")) {
-                (Motion::Revolute { continuous: false } | Motion::Prismatic, Some(lower), Some(upper)) => Some((lower, upper)),
-                _ => None,
-            };
+            let limits = joint_limits(joint, path);
+            let mimic = element(joint, "mimic").filter(|_| motion != Motion::Fixed).map(|m| {
+                let leader = m.attribute("joint").unwrap_or_else(|| panic!("{path}: {}: <mimic> without joint", what(""))).to_string();
+                let number = |a: &str, default: f64| m.attribute(a).map_or(default, |t| numbers(t, path, &what("<mimic>"))[0]);
+                let leader_joint = *by_name.get(leader.as_str()).unwrap_or_else(|| panic!("{path}: {}: no leader `{leader}`", what("")));
+                Mimic { leader, multiplier: number("multiplier", 1.0), offset: number("offset", 0.0), leader_limits: joint_limits(leader_joint, path) }
+            });
             link = element(joint, "parent").and_then(|p| p.attribute("link")).unwrap_or_else(|| panic!("{path}: {}: no <parent link>", what("")));
-            joints.push(ChainJoint { name, motion, xyz: Vector3::from(xyz), rpy, axis, limits });
+            joints.push(ChainJoint { name, motion, xyz: Vector3::from(xyz), rpy, axis, limits, mimic });
         }
         joints.reverse();
-        UrdfChain { file: path.to_string(), joints }
+        let mut variables: Vec<(String, Option<(f64, f64)>)> = Vec::new();
+        for j in joints.iter().filter(|j| j.motion != Motion::Fixed) {
+            let (name, limits) = match &j.mimic {
+                None => (j.name.clone(), j.limits),
+                Some(m) if joints.iter().any(|k| k.name == m.leader) => continue,
+                Some(m) => (m.leader.clone(), m.leader_limits),
+            };
+            if !variables.iter().any(|(n, _)| *n == name) {
+                variables.push((name, limits));
+            }
+        }
+        UrdfChain { file: path.to_string(), joints, variables }
+    }
+
+    /// Which variable moves joint `j`, and its multiplier and offset.
+    fn drive(&self, j: &ChainJoint) -> (usize, f64, f64) {
+        let (name, multiplier, offset) = match &j.mimic {
+            Some(m) => (m.leader.as_str(), m.multiplier, m.offset),
+            None => (j.name.as_str(), 1.0, 0.0),
+        };
+        let v = self.variables.iter().position(|(n, _)| n == name).unwrap_or_else(|| panic!("{}: no variable for `{name}`", self.file));
+        (v, multiplier, offset)
     }
 
     fn movable(&self) -> impl Iterator<Item = &ChainJoint> {
         self.joints.iter().filter(|j| j.motion != Motion::Fixed)
     }
 
+    /// The number of variables: the movable joints, but for mimic joints.
     fn dof(&self) -> usize {
-        self.movable().count()
+        self.variables.len()
     }
 
     /// A configuration within the limits (in [-pi, pi] for joints without).
     fn sample(&self, rng: &mut Rng) -> Vec<f64> {
-        self.movable()
-            .map(|j| match j.limits {
-                Some((lower, upper)) => rng.uniform(lower, upper),
+        self.variables
+            .iter()
+            .map(|(_, limits)| match limits {
+                Some((lower, upper)) => rng.uniform(*lower, *upper),
                 None => rng.uniform(-PI, PI),
             })
             .collect()
@@ -196,35 +248,45 @@ impl UrdfChain {
     fn evaluate(&self, q: &[f64], angles: Angles) -> (IsometryMatrix3<f64>, Vec<[f64; 6]>) {
         assert_eq!(q.len(), self.dof());
         let mut pose = IsometryMatrix3::identity();
-        // (revolute?, world axis, world origin) of each movable joint.
-        let mut axes: Vec<(bool, Vector3<f64>, Vector3<f64>)> = Vec::new();
-        let mut k = 0;
+        // Each movable joint's axis in the world and what moves it.
+        struct Axis {
+            revolute: bool,
+            z: Vector3<f64>,
+            origin: Vector3<f64>,
+            variable: usize,
+            multiplier: f64,
+        }
+        let mut axes: Vec<Axis> = Vec::new();
         for joint in &self.joints {
             let rpy = joint.rpy.map(|a| snapped(a, angles));
             pose *= IsometryMatrix3::from_parts(Translation3::from(joint.xyz), rpy_rotation(rpy));
             let world_axis = pose.rotation * joint.axis.into_inner();
             let origin = pose.translation.vector;
+            if joint.motion == Motion::Fixed {
+                continue;
+            }
+            let (v, multiplier, offset) = self.drive(joint);
+            let position = multiplier * q[v] + offset;
             match joint.motion {
-                Motion::Fixed => continue,
                 Motion::Revolute { .. } => {
-                    axes.push((true, world_axis, origin));
-                    pose *= IsometryMatrix3::from_parts(Translation3::identity(), Rotation3::from_axis_angle(&joint.axis, q[k]));
+                    axes.push(Axis { revolute: true, z: world_axis, origin, variable: v, multiplier });
+                    pose *= IsometryMatrix3::from_parts(Translation3::identity(), Rotation3::from_axis_angle(&joint.axis, position));
                 }
-                Motion::Prismatic => {
-                    axes.push((false, world_axis, origin));
-                    pose *= IsometryMatrix3::from_parts(Translation3::from(joint.axis.into_inner() * q[k]), Rotation3::identity());
+                _ => {
+                    axes.push(Axis { revolute: false, z: world_axis, origin, variable: v, multiplier });
+                    pose *= IsometryMatrix3::from_parts(Translation3::from(joint.axis.into_inner() * position), Rotation3::identity());
                 }
             }
-            k += 1;
         }
         let tip = pose.translation.vector;
-        let columns = axes
-            .iter()
-            .map(|&(revolute, z, o)| {
-                let (v, w) = if revolute { (z.cross(&(tip - o)), z) } else { (z, Vector3::zeros()) };
-                [v.x, v.y, v.z, w.x, w.y, w.z]
-            })
-            .collect();
+        // A variable's column: its joints' columns, each times its multiplier (the chain rule).
+        let mut columns = vec![[0.0; 6]; self.dof()];
+        for a in &axes {
+            let (lin, ang) = if a.revolute { (a.z.cross(&(tip - a.origin)), a.z) } else { (a.z, Vector3::zeros()) };
+            for (slot, x) in columns[a.variable].iter_mut().zip([lin.x, lin.y, lin.z, ang.x, ang.y, ang.z]) {
+                *slot += a.multiplier * x;
+            }
+        }
         (pose, columns)
     }
 
@@ -234,7 +296,10 @@ impl UrdfChain {
     /// that; twice this first-order bound.
     fn quarter_turn_bound(&self, q: &[f64]) -> f64 {
         let rounded: f64 = self.joints.iter().flat_map(|j| j.rpy).map(|a| (a - snapped(a, Angles::QuarterTurns)).abs()).sum();
-        let slides: f64 = self.movable().zip(q).filter(|(j, _)| j.motion == Motion::Prismatic).map(|(_, q)| q.abs()).sum();
+        let slides: f64 = self.movable().filter(|j| j.motion == Motion::Prismatic).map(|j| {
+            let (v, multiplier, offset) = self.drive(j);
+            (multiplier * q[v] + offset).abs()
+        }).sum();
         let reach: f64 = self.joints.iter().map(|j| j.xyz.norm()).sum::<f64>() + slides;
         2.0 * rounded * (1.0 + 3.0 * reach)
     }
@@ -256,7 +321,7 @@ impl UrdfChain {
             let w = Vector3::new(skew[(2, 1)] - skew[(1, 2)], skew[(0, 2)] - skew[(2, 0)], skew[(1, 0)] - skew[(0, 1)]) / 2.0;
             let numeric = [v.x, v.y, v.z, w.x, w.y, w.z];
             let error = numeric.iter().zip(column).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
-            assert!(error <= 1e-7 * scale, "{}: the evaluator's column {i} ({}) is off its derivative by {error:e} at {q:?}", self.file, self.movable().nth(i).map_or("?", |j| j.name.as_str()));
+            assert!(error <= 1e-7 * scale, "{}: the evaluator's column {i} ({}) is off its derivative by {error:e} at {q:?}", self.file, self.variables[i].0);
         }
     }
 }
@@ -283,14 +348,14 @@ fn check_chain<R: Kinematics<f64, N>, const N: usize>(robot: &R, dof: usize, lim
     let what = format!("{path}, {base} -> {tip}");
     assert_eq!(dof, chain.dof(), "{what}: DOF is not the number of movable joints on the path");
     assert_eq!(N, chain.dof(), "{what}: the robot's joint count");
-    for (i, (macro_limits, joint)) in limits.iter().zip(chain.movable()).enumerate() {
-        match (macro_limits, joint.limits) {
+    for (i, (macro_limits, (name, file_limits))) in limits.iter().zip(&chain.variables).enumerate() {
+        match (macro_limits, *file_limits) {
             (None, None) => {}
             (Some((lo, hi)), Some((lower, upper))) => {
                 let close = |a: f64, b: f64| (a - b).abs() <= 1e-15 * a.abs().max(b.abs());
-                assert!(close(*lo, lower) && close(*hi, upper), "{what}: JOINT_LIMITS[{i}] ({}) is ({lo}, {hi}), the file says ({lower}, {upper})", joint.name);
+                assert!(close(*lo, lower) && close(*hi, upper), "{what}: JOINT_LIMITS[{i}] ({name}) is ({lo}, {hi}), the file says ({lower}, {upper})");
             }
-            (m, f) => panic!("{what}: JOINT_LIMITS[{i}] ({}) is {m:?}, the file says {f:?}", joint.name),
+            (m, f) => panic!("{what}: JOINT_LIMITS[{i}] ({name}) is {m:?}, the file says {f:?}"),
         }
     }
     let mut rng = Rng::new(seed(&what));
@@ -339,7 +404,7 @@ macro_rules! corpus_chain {
 corpus_chain!(ur5_base_to_ee_link_matches_the_urdf_specification: Ur5Corpus, "tests/corpus/ur5.urdf", "world", "ee_link", "UR5, 6 joints; 11-digit pi/2 in its origins.");
 corpus_chain!(ur10_base_to_tool0_matches_the_urdf_specification: Ur10Corpus, "tests/corpus/ur10.urdf", "world", "tool0", "UR10, 6 joints.");
 corpus_chain!(panda_to_hand_tcp_with_its_eighth_turn_matches_the_urdf_specification: PandaTcpCorpus, "tests/corpus/panda.urdf", "panda_link0", "panda_hand_tcp", "Franka Panda to the TCP, 7 joints; the hand turned by -0.7853981633974483.");
-corpus_chain!(panda_to_mimic_prismatic_finger_matches_the_urdf_specification: PandaFingerCorpus, "tests/corpus/panda.urdf", "panda_link0", "panda_rightfinger", "Franka Panda to the right finger: 7 revolute joints and a prismatic mimic joint along -y.");
+corpus_chain!(panda_to_mimic_prismatic_finger_matches_the_urdf_specification: PandaFingerCorpus, "tests/corpus/panda.urdf", "panda_link0", "panda_rightfinger", "Franka Panda to the right finger: 7 revolute joints and a prismatic mimic joint along -y, whose leader (the left finger's joint) is off the chain and is the eighth variable.");
 corpus_chain!(kinova_jaco2_to_end_effector_matches_the_urdf_specification: KinovaJaco2Corpus, "tests/corpus/kinova_j2s6s200.urdf", "base", "j2s6s200_end_effector", "Kinova JACO2 j2s6s200, 6 joints (3 continuous); 11- and 12-digit pi.");
 corpus_chain!(xarm7_to_link6_with_five_1_5708_angles_matches_the_urdf_specification: Xarm7Link6Corpus, "tests/corpus/xarm7.urdf", "world", "link6", "UFactory xArm7 to link 6, 6 joints; five `1.5708` origins (3.7e-6 off pi/2: constant angles, not quarter turns).");
 corpus_chain!(xarm6_with_four_1_5708_angles_matches_the_urdf_specification: Xarm6Corpus, "tests/corpus/xarm6.urdf", "world", "link6", "UFactory xArm6, 6 joints; four `1.5708` origins.");
@@ -348,7 +413,7 @@ corpus_chain!(kuka_iiwa7_from_pybullet_matches_the_urdf_specification: KukaIiwa7
 corpus_chain!(kuka_kr16_to_tool0_matches_the_urdf_specification: KukaKr16Corpus, "tests/corpus/kuka_kr16.urdf", "base_link", "tool0", "KUKA KR 16-2, 6 joints; axes along -z and -x.");
 corpus_chain!(kuka_kr210_with_exponent_offsets_matches_the_urdf_specification: KukaKr210Corpus, "tests/corpus/kuka_kr210.urdf", "base_link", "link_6", "KUKA KR 210 L150, 6 joints; offsets such as -9.8483E-05.");
 corpus_chain!(abb_irb2400_to_tool0_matches_the_urdf_specification: AbbIrb2400Corpus, "tests/corpus/abb_irb2400.urdf", "base_link", "tool0", "ABB IRB 2400, 6 joints.");
-corpus_chain!(abb_irb5400_offset_wrist_with_mimic_matches_the_urdf_specification: AbbIrb5400Corpus, "tests/corpus/abb_irb5400.urdf", "base_link", "tool0", "ABB IRB 5400 painting arm, 7 joints: an offset wrist with a mimic joint and three constant pitches (0.6109, -1.2217, 0.6109).");
+corpus_chain!(abb_irb5400_offset_wrist_with_mimic_matches_the_urdf_specification: AbbIrb5400Corpus, "tests/corpus/abb_irb5400.urdf", "base_link", "tool0", "ABB IRB 5400 painting arm, 7 joints and 6 variables: an offset wrist whose joint5b mimics joint5 (multiplier -1), and three constant pitches (0.6109, -1.2217, 0.6109).");
 corpus_chain!(fanuc_cr7ia_to_tool0_matches_the_urdf_specification: FanucCr7iaCorpus, "tests/corpus/fanuc_cr7ia.urdf", "base_link", "tool0", "FANUC CR-7iA (expanded from the vendor package's xacro), 6 joints.");
 corpus_chain!(motoman_sia10d_seven_axes_matches_the_urdf_specification: MotomanSia10dCorpus, "tests/corpus/motoman_sia10d.urdf", "world", "link_t", "Yaskawa Motoman SIA10D, 7 joints.");
 corpus_chain!(kinova_gen3_lite_matches_the_urdf_specification: KinovaGen3LiteCorpus, "tests/corpus/kinova_gen3_lite.urdf", "BASE", "DUMMY", "Kinova Gen3 lite, 6 joints; five `1.5708` and `-3.1416` origins.");
@@ -363,7 +428,7 @@ corpus_chain!(human_pelvis_to_foot_matches_the_urdf_specification: HumanLegCorpu
 corpus_chain!(simple_humanoid_waist_to_wrist_ten_joints_matches_the_urdf_specification: SimpleHumanoidArmCorpus, "tests/corpus/simple_humanoid.urdf", "base_link", "r_wrist", "LAAS simple humanoid from the waist to the right wrist: 10 joints.");
 corpus_chain!(romeo_leg_matches_the_urdf_specification: RomeoLegCorpus, "tests/corpus/romeo_small.urdf", "body", "l_ankle", "Aldebaran Romeo, left leg: 6 joints.");
 corpus_chain!(romeo_shoulder_with_full_rpy_origins_matches_the_urdf_specification: RomeoShoulderCorpus, "tests/corpus/romeo_small.urdf", "torso", "LElbowRollLink", "Aldebaran Romeo, left shoulder to elbow: 3 joints behind five constant angles (roll, pitch and yaw all non-zero).");
-corpus_chain!(romeo_hand_with_oblique_mimic_axes_matches_the_urdf_specification: RomeoHandCorpus, "tests/corpus/romeo.urdf", "l_wrist", "LFinger13Link", "Aldebaran Romeo, left hand: 3 joints about oblique axes ((0.121869 -0.992546 -4.37114e-08), and -y tilted by 4.4e-8), two of them mimic joints; rpy noise such as 2.98023e-08.");
+corpus_chain!(romeo_hand_with_oblique_mimic_axes_matches_the_urdf_specification: RomeoHandCorpus, "tests/corpus/romeo.urdf", "l_wrist", "LFinger13Link", "Aldebaran Romeo, left hand: 3 joints about oblique axes ((0.121869 -0.992546 -4.37114e-08), and -y tilted by 4.4e-8), two of them mimic joints of the first (one variable); rpy noise such as 2.98023e-08.");
 corpus_chain!(unitree_h1_torso_to_elbow_matches_the_urdf_specification: UnitreeH1ArmCorpus, "tests/corpus/unitree_h1.urdf", "pelvis", "left_elbow_link", "Unitree H1 from the pelvis through the torso to the left elbow: 5 joints; shoulders tilted by 0.43633 rad.");
 corpus_chain!(unitree_h1_leg_matches_the_urdf_specification: UnitreeH1LegCorpus, "tests/corpus/unitree_h1.urdf", "pelvis", "right_ankle_link", "Unitree H1, right leg: 5 joints.");
 corpus_chain!(pr2_torso_lift_and_arm_matches_the_urdf_specification: Pr2ArmCorpus, "tests/corpus/pr2.urdf", "base_footprint", "r_gripper_palm_link", "PR2 from the base: the prismatic torso lift and the right arm's 7 joints (2 continuous).");
@@ -403,3 +468,16 @@ fn the_evaluator_is_its_own_derivative_on_the_chains_the_macro_does_not_expand()
 
 // Not a vendor's file: the inputs issue #9 lists, in one chain (tests/urdf/wild.urdf).
 corpus_chain!(exporters_numbers_oblique_axes_and_a_bad_number_off_the_chain_match_the_urdf_specification: WildUrdf, "tests/urdf/wild.urdf", "base", "tip", "17-digit and exponent numbers, an oblique and a slightly-off axis, odd rpy angles, parallel z axes with a yaw between them, and a malformed number on a joint off the chain.");
+
+/// Mimic joints move with their leader: the methods take only the independent variables
+/// (counted here by hand from the files), and the evaluator above, which applies the chain
+/// rule itself, agrees with them on every chain.
+#[test]
+fn mimic_joints_are_not_variables() {
+    assert_eq!(AbbIrb5400Corpus::DOF, 6, "joint5b mimics joint5 on the chain");
+    assert_eq!(RomeoHandCorpus::DOF, 1, "LFinger12 and LFinger13 mimic LHand");
+    assert_eq!(PandaFingerCorpus::DOF, 8, "panda_finger_joint2's leader is off the chain: it is the eighth variable");
+    assert_eq!(BaxterFingerCorpus::DOF, 8, "the right finger mimics the left one, off the chain");
+    let joints = PandaFingerCorpus::SYMBOLIC.joints;
+    assert_eq!(joints.last().copied(), Some("panda_finger_joint1"), "{joints:?}");
+}

@@ -468,7 +468,7 @@ fn eval_staged(robot: &Robot, t: &TableSpec, model: &crate::derive::Model) -> (M
     use crate::formulas::staged;
     let n = robot.dof();
     let mut dag = Dag::default();
-    let pose = staged::pose(&mut dag, robot, &model.chain, model.derived.as_ref());
+    let pose = staged::pose(&mut dag, &model.chain, model.derived.as_ref());
     let jacobian = staged::jacobian(&mut dag, robot, &model.chain, model.derived.as_ref());
     let tool = staged::jacobian_tool(&mut dag, robot, &model.chain, model.derived.as_ref());
     let leaf = |node: &Node| match *node {

@@ -266,7 +266,7 @@ impl Derived {
     /// origin), expressed in every frame {k}: (k, point, J). Each has the base Jacobian's
     /// determinant (both changes have determinant 1), and some are much sparser.
     pub fn jacobians_everywhere(&self, robot: &Robot, budget: &Budget) -> Result<Vec<(usize, usize, Matrix)>, Spent> {
-        let n = robot.dof();
+        let n = robot.joints.len();
         let rel = self.relatives(budget)?;
         let mut out = Vec::new();
         for (k, rel_k) in rel.iter().enumerate() {
@@ -291,7 +291,7 @@ impl Derived {
                         m[r + 3][i] = ang[r].scale(sign);
                     }
                 }
-                out.push((k, point, m));
+                out.push((k, point, to_variables(robot, m)));
             }
         }
         Ok(out)
@@ -365,7 +365,7 @@ impl Derived {
 /// Whitney's geometric Jacobian in {B}: linear rows by differentiating the tool position,
 /// angular rows the joint axes (revolute) or zero (prismatic).
 fn base_jacobian(robot: &Robot, frames: &[Frame], base: &Frame, pose: &Frame, budget: &Budget) -> Result<Matrix, Spent> {
-    let n = robot.dof();
+    let n = robot.joints.len();
     let mut m: Matrix = vec![vec![Poly::zero(); n]; 6];
     for i in 0..n {
         let revolute = robot.joints[i].kind == JointKind::Revolute;
@@ -383,7 +383,7 @@ fn base_jacobian(robot: &Robot, frames: &[Frame], base: &Frame, pose: &Frame, bu
             }
         }
     }
-    Ok(m)
+    Ok(to_variables(robot, m))
 }
 
 /// The Jacobian in the tool frame, column by column from the tail of the chain: with
@@ -392,7 +392,7 @@ fn base_jacobian(robot: &Robot, frames: &[Frame], base: &Frame, pose: &Frame, bu
 /// hold only the joints after i, so these products stay small (forming R_BT^T J from the
 /// base Jacobian multiplies the two longest expressions of the chain and cancels most of it).
 fn tool_jacobian(robot: &Robot, links: &[Frame], tool: &Frame, budget: &Budget) -> Result<Matrix, Spent> {
-    let n = robot.dof();
+    let n = robot.joints.len();
     let mut tails = vec![tool.clone(); links.len() + 1];
     for k in (0..links.len()).rev() {
         tails[k] = links[k].compose_within(&tails[k + 1], budget)?;
@@ -414,5 +414,27 @@ fn tool_jacobian(robot: &Robot, links: &[Frame], tool: &Frame, budget: &Budget) 
             }
         }
     }
-    Ok(m)
+    Ok(to_variables(robot, m))
+}
+
+/// The columns of the joints (one per link frame) -> the columns of the methods' variables:
+/// by the chain rule, a variable's column is the sum of its joints' columns, each times its
+/// drive's multiplier (a mimic joint's column adds to its leader's).
+pub fn to_variables(robot: &Robot, joints: Matrix) -> Matrix {
+    if robot.direct() {
+        return joints;
+    }
+    joints
+        .iter()
+        .map(|row| {
+            let mut out = vec![Poly::zero(); robot.dof()];
+            for (e, joint) in row.iter().zip(&robot.joints) {
+                let v = joint.drive.variable;
+                if let Some(slot) = out.get_mut(v) {
+                    *slot = &*slot + &e.scale(joint.drive.multiplier);
+                }
+            }
+            out
+        })
+        .collect()
 }

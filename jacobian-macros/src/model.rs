@@ -46,11 +46,43 @@ pub enum JointKind {
     Prismatic,
 }
 
+/// A joint of the chain: one per link frame (row of the table, movable joint of the URDF).
 pub struct Joint {
     pub name: Ident,
     pub kind: JointKind,
     /// How the variable enters its cell: `q` (+1) or `-q` (-1).
     pub sign: i8,
+    /// Which of the methods' variables moves it, and how.
+    pub drive: Drive,
+}
+
+/// A joint's position in the methods' variables: `multiplier * q[variable] + offset`. The
+/// identity for every joint but a URDF `<mimic>` joint, which moves with its leader's
+/// variable, so that the methods take only the independent joints and the leader's Jacobian
+/// column includes the mimic's (the chain rule: `kinematics::to_variables`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Drive {
+    pub variable: usize,
+    pub multiplier: Number,
+    pub offset: Number,
+}
+
+impl Drive {
+    /// Joint `variable` moved by its own variable.
+    pub fn own(variable: usize) -> Drive {
+        Drive { variable, multiplier: Number::ONE, offset: Number::ZERO }
+    }
+
+    pub fn is_own(&self) -> bool {
+        self.multiplier == Number::ONE && self.offset.is_zero()
+    }
+}
+
+/// A variable of the generated methods, `q[i]`: a joint that moves on its own (a mimic
+/// joint's leader among them, even when the leader is off the chain).
+pub struct Variable {
+    pub name: Ident,
+    pub kind: JointKind,
 }
 
 /// A constant angle offset: `radians + pi_multiple * pi + sum(coef * param)`.
@@ -225,6 +257,7 @@ pub struct Checked {
     pub convention: Convention,
     pub params: Vec<Ident>,
     pub joints: Vec<Joint>,
+    pub variables: Vec<Variable>,
     pub task: Option<Task>,
     pub outputs: Outputs,
     /// From a DH table's `limits:` entry (a URDF's are in its path).
@@ -272,7 +305,10 @@ pub struct Robot {
     pub name: Ident,
     pub convention: Convention,
     pub params: Vec<Ident>,
+    /// The chain's joints, one per link frame.
     pub joints: Vec<Joint>,
+    /// The methods' variables (the joints without a mimic, and mimic joints' leaders).
+    pub variables: Vec<Variable>,
     /// The angles the robot names, one per revolute joint plus constant angles with
     /// parameters; the display's labels.
     pub angles: Vec<BaseAngle>,
@@ -285,8 +321,8 @@ pub struct Robot {
     pub base: Vec<FixedFrame>,
     pub task: Option<Task>,
     pub outputs: Outputs,
-    /// Each joint's (lower, upper) limit from a DH table's `limits:` entry (a URDF's are in
-    /// `urdf`).
+    /// Each variable's (lower, upper) limit from a DH table's `limits:` entry (a URDF's are
+    /// in `urdf`).
     pub limits: Option<Vec<Option<(f64, f64)>>>,
     /// Set when the robot comes from a URDF (then `links`, `tool` and `base` are empty).
     pub urdf: Option<UrdfChain>,
@@ -298,8 +334,14 @@ impl Robot {
         self.limits.as_deref().or(self.urdf.as_ref().map(|u| u.limits.as_slice()))
     }
 
+    /// The number of the methods' variables (the joints, but for mimic joints).
     pub fn dof(&self) -> usize {
-        self.joints.len()
+        self.variables.len()
+    }
+
+    /// Whether every joint is moved by its own variable (no mimic joints).
+    pub fn direct(&self) -> bool {
+        self.joints.len() == self.variables.len() && self.joints.iter().enumerate().all(|(i, j)| j.drive == Drive::own(i))
     }
 
     /// dtheta/dq of a revolute joint, dd/dq of a prismatic one: +1 (`q`) or -1 (`-q`).

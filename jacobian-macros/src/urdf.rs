@@ -14,7 +14,7 @@
 //! else the f64 written); angles within 1e-6 rad of a multiple of 90 degrees are taken as
 //! that multiple exactly, and only the joints of the requested chain are read strictly.
 
-use crate::model::{Joint, JointKind, Origin, UrdfPath, UrdfSegment};
+use crate::model::{Drive, Joint, JointKind, Origin, UrdfPath, UrdfSegment, Variable};
 use crate::symbolic::number::Number;
 use proc_macro2::Span;
 use syn::LitStr;
@@ -44,6 +44,15 @@ struct RawJoint {
     /// Read for every joint but reported only for the joints of the requested chain: a bad
     /// number elsewhere in the file does not block this chain.
     geometry: syn::Result<Geometry>,
+    /// `<mimic joint multiplier offset>`, read likewise.
+    mimic: Option<syn::Result<RawMimic>>,
+}
+
+/// A mimic joint moves as `multiplier * q_leader + offset`.
+struct RawMimic {
+    leader: String,
+    multiplier: Number,
+    offset: Number,
 }
 
 struct Geometry {
@@ -91,9 +100,20 @@ fn read_joints(doc: &roxmltree::Document, file: &str, span: Span) -> syn::Result
             return Err(error(span, file, format!("<joint name=\"{name}\"> needs <parent link=...> and <child link=...>")));
         };
         let geometry = read_geometry(j, &name, file, span);
-        out.push(RawJoint { name, kind, parent, child, geometry });
+        let mimic = j.children().find(|n| n.has_tag_name("mimic")).map(|m| read_mimic(m, &name, file, span));
+        out.push(RawJoint { name, kind, parent, child, geometry, mimic });
     }
     Ok(out)
+}
+
+fn read_mimic(m: roxmltree::Node, name: &str, file: &str, span: Span) -> syn::Result<RawMimic> {
+    let bad = |e: String| error(span, file, format!("<joint name=\"{name}\">: <mimic>: {e}"));
+    let leader = m.attribute("joint").ok_or_else(|| bad("no `joint` attribute naming the joint it follows".into()))?.to_string();
+    let number = |attr: &str, default: Number| match m.attribute(attr) {
+        None => Ok(default),
+        Some(t) => parse_number(t).ok_or_else(|| bad(format!("malformed {attr}=\"{t}\""))),
+    };
+    Ok(RawMimic { leader, multiplier: number("multiplier", Number::ONE)?, offset: number("offset", Number::ZERO)? })
 }
 
 fn read_geometry(j: roxmltree::Node, name: &str, file: &str, span: Span) -> syn::Result<Geometry> {
@@ -197,41 +217,90 @@ pub fn read(file_lit: &LitStr) -> syn::Result<Document> {
 }
 
 /// The check stage's part: the chain from `base` to `tip` (a path in a tree), its movable
-/// joints and their geometry, fixed joints folded into the next movable one (or the tip).
-pub fn check(input: &UrdfInput) -> syn::Result<(Vec<Joint>, UrdfPath)> {
+/// joints and their geometry, fixed joints folded into the next movable one (or the tip),
+/// and the methods' variables: one per movable joint, except that a `<mimic>` joint moves
+/// with its leader's (the leader's own when it is on the chain, else one named after the
+/// leader, at the first of its mimics).
+pub fn check(input: &UrdfInput) -> syn::Result<(Vec<Joint>, Vec<Variable>, UrdfPath)> {
     let doc = input.document.as_ref().map_err(Clone::clone)?;
     let file = input.file.value();
     let span = input.file.span();
     let path_joints = chain(&doc.joints, &doc.links, input, &file)?;
-    let mut joints = Vec::new();
+    let mut movable: Vec<(&RawJoint, JointKind)> = Vec::new();
     let mut segments = Vec::new();
-    let mut limits = Vec::new();
     let mut fixed: Vec<Origin> = Vec::new();
     for j in path_joints {
         let g = j.geometry.as_ref().map_err(Clone::clone)?;
-        let kind = match j.kind.as_str() {
-            "revolute" | "continuous" => JointKind::Revolute,
-            "prismatic" => JointKind::Prismatic,
-            "fixed" => {
-                fixed.push(g.origin.clone());
-                continue;
-            }
-            other => {
-                return Err(error(span, &file, format!("<joint name=\"{}\" type=\"{other}\">: only revolute, continuous, prismatic and fixed joints make a serial chain: choose `base` and `tip` below it, or make it fixed", j.name)));
-            }
+        let Some(kind) = joint_kind(j, span, &file)? else {
+            fixed.push(g.origin.clone());
+            continue;
         };
         let Some(axis) = unit(g.axis) else {
             return Err(error(span, &file, format!("<joint name=\"{}\">: the axis ({} {} {}) has no direction: write a non-zero vector", j.name, g.axis[0], g.axis[1], g.axis[2])));
         };
         segments.push(UrdfSegment { fixed: std::mem::take(&mut fixed), origin: g.origin.clone(), axis });
-        limits.push(if j.kind == "continuous" { None } else { g.limits });
-        joints.push(Joint { name: syn::Ident::new(&rust_name(&j.name), span), kind, sign: 1 });
+        movable.push((j, kind));
     }
-    if joints.is_empty() {
+    if movable.is_empty() {
         return Err(error(input.tip.span(), &file, "no movable joint between the base and the tip"));
     }
-    if joints.len() > crate::symbol::MAX_JOINTS {
-        return Err(error(span, &file, format!("{} joints: the macro supports at most {}", joints.len(), crate::symbol::MAX_JOINTS)));
+    if movable.len() > crate::symbol::MAX_JOINTS {
+        return Err(error(span, &file, format!("{} joints: the macro supports at most {}", movable.len(), crate::symbol::MAX_JOINTS)));
     }
-    Ok((joints, UrdfPath { file: doc.path.clone(), segments, tail: fixed, limits }))
+    let (joints, variables, limits) = drives(doc, &movable, span, &file)?;
+    Ok((joints, variables, UrdfPath { file: doc.path.clone(), segments, tail: fixed, limits }))
+}
+
+/// Rule: a chain's joints are revolute, continuous, prismatic or fixed (`None`).
+fn joint_kind(j: &RawJoint, span: Span, file: &str) -> syn::Result<Option<JointKind>> {
+    match j.kind.as_str() {
+        "revolute" | "continuous" => Ok(Some(JointKind::Revolute)),
+        "prismatic" => Ok(Some(JointKind::Prismatic)),
+        "fixed" => Ok(None),
+        other => Err(error(span, file, format!("<joint name=\"{}\" type=\"{other}\">: only revolute, continuous, prismatic and fixed joints make a serial chain: choose `base` and `tip` below it, or make it fixed", j.name))),
+    }
+}
+
+/// A joint's (lower, upper) position limits, if the file gives them.
+type Limits = Option<(f64, f64)>;
+
+/// The joints' drives, the variables and each variable's limits. Rule: a mimic joint's
+/// leader is a movable joint of the file that is not itself a mimic joint.
+fn drives(doc: &Document, movable: &[(&RawJoint, JointKind)], span: Span, file: &str) -> syn::Result<(Vec<Joint>, Vec<Variable>, Vec<Limits>)> {
+    // The joints whose variables these are, in order.
+    let mut owners: Vec<(&RawJoint, JointKind)> = Vec::new();
+    let mut leaders = Vec::new();
+    for &(j, kind) in movable {
+        let Some(mimic) = &j.mimic else {
+            owners.push((j, kind));
+            leaders.push(None);
+            continue;
+        };
+        let mimic = mimic.as_ref().map_err(Clone::clone)?;
+        let leader = doc.joints.iter().find(|l| l.name == mimic.leader).ok_or_else(|| {
+            let hint = crate::symbol::nearest(&mimic.leader, doc.joints.iter().map(|k| k.name.as_str())).map(|n| format!("; did you mean `{n}`?")).unwrap_or_default();
+            error(span, file, format!("<joint name=\"{}\">: <mimic joint=\"{}\">: no joint of that name{hint}", j.name, mimic.leader))
+        })?;
+        let leader_kind = joint_kind(leader, span, file)?.ok_or_else(|| error(span, file, format!("<joint name=\"{}\">: it mimics `{}`, a fixed joint: a leader moves", j.name, leader.name)))?;
+        if leader.mimic.is_some() {
+            return Err(error(span, file, format!("<joint name=\"{}\">: it mimics `{}`, which mimics another joint: name that joint as the leader (with the multipliers and offsets combined)", j.name, leader.name)));
+        }
+        let on_chain = movable.iter().any(|(m, _)| m.name == leader.name);
+        if !on_chain && !owners.iter().any(|(o, _)| o.name == leader.name) {
+            owners.push((leader, leader_kind));
+        }
+        leaders.push(Some((leader, mimic)));
+    }
+    let variable_of = |name: &str| owners.iter().position(|(o, _)| o.name == name).unwrap_or(0);
+    let mut joints = Vec::new();
+    for (&(j, kind), leader) in movable.iter().zip(leaders) {
+        let drive = match leader {
+            None => Drive::own(variable_of(&j.name)),
+            Some((leader, mimic)) => Drive { variable: variable_of(&leader.name), multiplier: mimic.multiplier, offset: mimic.offset },
+        };
+        joints.push(Joint { name: syn::Ident::new(&rust_name(&j.name), span), kind, sign: 1, drive });
+    }
+    let variables = owners.iter().map(|(o, kind)| Variable { name: syn::Ident::new(&rust_name(&o.name), span), kind: *kind }).collect();
+    let limits = owners.iter().map(|(o, _)| if o.kind == "continuous" { None } else { o.geometry.as_ref().ok().and_then(|g| g.limits) }).collect();
+    Ok((joints, variables, limits))
 }

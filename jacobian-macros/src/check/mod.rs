@@ -298,13 +298,13 @@ fn check_urdf(input: &RobotInput, entries: &Entries, urdf: &crate::urdf::UrdfInp
     }
     let task = entries.task.and_then(|t| check_task(t, &mut cx));
     let loaded = crate::urdf::check(urdf).map_err(|e| cx.push(e)).ok();
-    let dof = loaded.as_ref().map(|(joints, _)| joints.len());
+    let dof = loaded.as_ref().map(|(_, variables, _)| variables.len());
     let outputs = match entries.generate {
         Some(generate) => check_generate(generate, entries.task, task.is_some() || entries.task.is_none(), dof, &mut cx),
         None => Outputs::ALL,
     };
     cx.finish()?;
-    let Some((joints, path)) = loaded else {
+    let Some((joints, variables, path)) = loaded else {
         return Err(syn::Error::new(urdf.file.span(), "the URDF could not be loaded"));
     };
     Ok(Checked {
@@ -314,6 +314,7 @@ fn check_urdf(input: &RobotInput, entries: &Entries, urdf: &crate::urdf::UrdfInp
         convention: Convention::Urdf,
         params: Vec::new(),
         joints,
+        variables,
         task,
         outputs,
         limits: None,
@@ -369,6 +370,7 @@ pub fn check(input: &RobotInput) -> syn::Result<Checked> {
         name: input.name.clone(),
         convention,
         params: params.clone(),
+        variables: b.joints.iter().map(|j| Variable { name: j.name.clone(), kind: j.kind }).collect(),
         joints: b.joints,
         task,
         outputs,

@@ -316,7 +316,8 @@ pub(super) fn check_row(b: &mut Builder, index: usize, s: &Scanned, ctx: &RowCon
         return None;
     };
     let kind = if joint.column == 3 { JointKind::Revolute } else { JointKind::Prismatic };
-    b.joints.push(Joint { name: ident(&joint.name, joint.span), kind, sign });
+    let drive = Drive::own(b.joints.len());
+    b.joints.push(Joint { name: ident(&joint.name, joint.span), kind, sign, drive });
     if cx.count() != errors_before {
         return None;
     }

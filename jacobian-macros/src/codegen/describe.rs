@@ -56,7 +56,7 @@ fn angle_definitions(model: &Model, names: &Names) -> Vec<String> {
             let label = &a.label;
             match &a.source {
                 AngleSource::Joint { joint, sign, offset } => {
-                    let q = model.robot.joints.get(*joint).map(|j| j.name.to_string()).unwrap_or_default();
+                    let q = joint_text(model, *joint);
                     let q = if *sign < 0 { format!("-{q}") } else { q };
                     let off = if offset.is_zero() { String::new() } else { format!(" + {}", offset_text(names, offset)) };
                     format!("s{label}, c{label} = sin, cos of th{label} = {q}{off}")
@@ -67,6 +67,18 @@ fn angle_definitions(model: &Model, names: &Names) -> Vec<String> {
             }
         })
         .collect()
+}
+
+/// A joint's position in the variables: `q2`, or `-1*finger_joint1 + 0.1` for a mimic joint.
+fn joint_text(model: &Model, joint: usize) -> String {
+    let Some(j) = model.robot.joints.get(joint) else { return String::new() };
+    let d = j.drive;
+    if d.is_own() && model.robot.direct() {
+        return j.name.to_string();
+    }
+    let q = model.robot.variables.get(d.variable).map(|v| v.name.to_string()).unwrap_or_default();
+    let scaled = if d.multiplier == crate::symbolic::number::Number::ONE { q } else { format!("{}*{q}", d.multiplier) };
+    if d.offset.is_zero() { scaled } else { format!("({scaled} + {})", d.offset) }
 }
 
 fn matrix_text(names: &Names, m: &Matrix) -> Vec<Vec<String>> {
@@ -150,7 +162,7 @@ pub fn symbolic(model: &Model, costs: &[(String, Ops)]) -> TokenStream {
         Convention::Standard => "standard",
         Convention::Urdf => "urdf",
     };
-    let joints: Vec<String> = model.robot.joints.iter().map(|j| j.name.to_string()).collect();
+    let joints: Vec<String> = model.robot.variables.iter().map(|v| v.name.to_string()).collect();
     let angles = angle_definitions(model, &names);
     let Some(derived) = &model.derived else { return chain_symbolic(model, &name, convention, &joints, &angles, costs.collect()) };
     let pose = &derived.pose;
@@ -225,15 +237,25 @@ fn chain_symbolic(model: &Model, name: &str, convention: &str, joints: &[String]
     let note = format!("not in closed form: the closed forms of this {n}-joint chain are too long to print; the code composes T = T_01 T_12 ... T_N-1,N T_NT link by link");
     let position = [note.clone(), note.clone(), note.clone()];
     let rotation: Vec<TokenStream> = (0..3).map(|_| quote!([#note, #note, #note])).collect();
-    let revolute: Vec<bool> = model.robot.joints.iter().map(|j| j.kind == crate::model::JointKind::Revolute).collect();
-    let column = |r: usize, i: usize, tool: bool| {
+    // Joint j's column, and each variable's as the sum of its joints' (the chain rule).
+    let joint_column = |r: usize, j: usize, tool: bool| {
         let axis = ["x", "y", "z"][r % 3];
-        let base = match (r < 3, revolute[i]) {
-            (true, true) => format!("(z{0} x (p - o{0})).{axis}", i + 1),
-            (true, false) | (false, true) => format!("z{}.{axis}", i + 1),
+        let revolute = model.robot.joints[j].kind == crate::model::JointKind::Revolute;
+        let base = match (r < 3, revolute) {
+            (true, true) => format!("(z{0} x (p - o{0})).{axis}", j + 1),
+            (true, false) | (false, true) => format!("z{}.{axis}", j + 1),
             (false, false) => "0".to_string(),
         };
         if tool && base != "0" { format!("(R_BT^T {base})") } else { base }
+    };
+    let column = |r: usize, i: usize, tool: bool| {
+        let terms: Vec<String> = (0..model.robot.joints.len())
+            .filter(|&j| model.robot.joints[j].drive.variable == i)
+            .map(|j| (model.robot.joints[j].drive.multiplier, joint_column(r, j, tool)))
+            .filter(|(_, t)| t != "0")
+            .map(|(m, t)| if m == crate::symbolic::number::Number::ONE { t } else { format!("{m}*{t}") })
+            .collect();
+        if terms.is_empty() { "0".to_string() } else { terms.join(" + ") }
     };
     let rows = |tool: bool| -> Vec<Vec<String>> { (0..6).map(|r| (0..n).map(|i| column(r, i, tool)).collect()).collect() };
     let jacobian = rows_tokens(&rows(false));

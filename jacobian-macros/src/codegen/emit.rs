@@ -92,12 +92,32 @@ fn angle_tokens(robot: &Robot, base: usize) -> TokenStream {
     out
 }
 
+/// The run-time position of joint `joint` (of the chain) from the methods' variables: `q[v]`,
+/// or `m * q[v] + o` for a mimic joint.
+fn joint_value_tokens(robot: &Robot, joint: usize) -> TokenStream {
+    let Some(drive) = robot.joints.get(joint).map(|j| j.drive) else { return quote!(::jacobian::__private::lit::<T>(0.0)) };
+    let v = Literal::usize_unsuffixed(drive.variable);
+    let scaled = match drive.multiplier {
+        m if m == Number::ONE => quote!(q[#v]),
+        m if m == -Number::ONE => quote!(-q[#v]),
+        m => {
+            let m = lit_tokens(m);
+            quote!(#m * q[#v])
+        }
+    };
+    if drive.offset.is_zero() {
+        return scaled;
+    }
+    let o = lit_tokens(drive.offset);
+    quote!((#scaled + #o))
+}
+
 /// The run-time value of a named angle.
 fn named_angle_tokens(robot: &Robot, angle: usize) -> TokenStream {
     match robot.angles.get(angle).map(|a| &a.source) {
         Some(AngleSource::Joint { joint, sign, offset }) => {
-            let j = Literal::usize_unsuffixed(*joint);
-            let q = if *sign < 0 { quote!(-q[#j]) } else { quote!(q[#j]) };
+            let value = joint_value_tokens(robot, *joint);
+            let q = if *sign < 0 { quote!(-(#value)) } else { value };
             let off = offset_tokens(robot, offset);
             quote!(#q #off)
         }
@@ -124,10 +144,7 @@ fn operand(robot: &Robot, dag: &Dag, id: Id, inputs: &[Ident]) -> TokenStream {
             let p = param_ident(robot, *i);
             quote!(self.#p)
         }
-        Node::Joint(j) => {
-            let j = Literal::usize_unsuffixed(*j as usize);
-            quote!(q[#j])
-        }
+        Node::Joint(j) => joint_value_tokens(robot, *j as usize),
         Node::Trig(b, f) => {
             let name = trig_ident(robot, *b, *f);
             quote!(#name)
@@ -229,7 +246,14 @@ fn given_named_sin_cos(robot: &Robot, angle: usize) -> TokenStream {
     let Some(AngleSource::Joint { joint, sign, offset }) = robot.angles.get(angle).map(|a| &a.source) else {
         return quote!((::jacobian::__private::lit::<T>(0.0), ::jacobian::__private::lit::<T>(1.0)));
     };
-    let j = Literal::usize_unsuffixed(*joint);
+    // The caller's sin_cos is of the variables: a joint moved otherwise (a mimic joint) has
+    // its own computed.
+    let revolute = |v: usize| robot.variables.get(v).is_some_and(|v| v.kind == crate::model::JointKind::Revolute);
+    let Some(drive) = robot.joints.get(*joint).map(|j| j.drive).filter(|d| d.is_own() && revolute(d.variable)) else {
+        let angle = named_angle_tokens(robot, angle);
+        return quote!(::jacobian::__private::sin_cos::<T>(#angle));
+    };
+    let j = Literal::usize_unsuffixed(drive.variable);
     let sq = if *sign < 0 { quote!(-sin_cos[#j].0) } else { quote!(sin_cos[#j].0) };
     if offset.is_zero() {
         return quote!((#sq, sin_cos[#j].1));

@@ -169,7 +169,7 @@ fn jacobian_roots(model: &Model, dag: &mut Dag) -> Vec<Id> {
 }
 
 fn forward(model: &Model) -> Formula {
-    closed_or_staged(model, |d| pose_roots(model, d), |d| staged::pose(d, model.robot, &model.chain, model.derived.as_ref()), false)
+    closed_or_staged(model, |d| pose_roots(model, d), |d| staged::pose(d, &model.chain, model.derived.as_ref()), false)
 }
 
 /// The geometric rows `rows` of the Jacobian in `frame`; `m` the closed forms when the model
@@ -243,7 +243,7 @@ fn combined(model: &Model) -> Formula {
             with_det(d, r)
         },
         |d| {
-            let mut r = staged::pose(d, model.robot, &model.chain, model.derived.as_ref());
+            let mut r = staged::pose(d, &model.chain, model.derived.as_ref());
             r.extend(staged::jacobian(d, model.robot, &model.chain, model.derived.as_ref()));
             with_det(d, r)
         },

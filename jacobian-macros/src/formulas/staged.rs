@@ -112,13 +112,13 @@ fn from_frame(dag: &mut Dag, f: &Frame) -> StagedFrame {
 }
 
 /// Every link frame in {B} (index 0 = the base), then the tool.
-pub fn frames(dag: &mut Dag, robot: &Robot, chain: &Chain, exact: Option<&Derived>) -> (Vec<StagedFrame>, StagedFrame) {
+pub fn frames(dag: &mut Dag, chain: &Chain, exact: Option<&Derived>) -> (Vec<StagedFrame>, StagedFrame) {
     let mut out = vec![from_frame(dag, &chain.base)];
     for (i, link) in chain.links.iter().enumerate() {
         let next = compose(dag, &out[i], link, exact.map(|d| &d.frames_in_base[i + 1]));
         out.push(next);
     }
-    let n = robot.dof();
+    let n = chain.links.len();
     let tool = compose(dag, &out[n], &chain.tool_offset, exact.map(|d| &d.pose));
     (out, tool)
 }
@@ -131,8 +131,8 @@ pub(super) fn resolve(dag: &mut Dag, s: S) -> super::dag::Id {
 }
 
 /// [px, py, pz, r00 .. r22] of the tool in {B}.
-pub fn pose(dag: &mut Dag, robot: &Robot, chain: &Chain, exact: Option<&Derived>) -> Vec<super::dag::Id> {
-    let (_, tool) = frames(dag, robot, chain, exact);
+pub fn pose(dag: &mut Dag, chain: &Chain, exact: Option<&Derived>) -> Vec<super::dag::Id> {
+    let (_, tool) = frames(dag, chain, exact);
     let mut out: Vec<S> = tool.p.to_vec();
     out.extend(tool.r.iter().flatten().copied());
     out.into_iter().map(|s| resolve(dag, s)).collect()
@@ -165,10 +165,14 @@ pub fn jacobian_tool(dag: &mut Dag, robot: &Robot, chain: &Chain, exact: Option<
     out.into_iter().map(|s| resolve(dag, s)).collect()
 }
 
-/// The base Jacobian as staged scalars (row-major 6 x N), and the tool frame.
+/// The base Jacobian as staged scalars (row-major 6 x N, N the methods' variables), and the
+/// tool frame.
 fn base_jacobian(dag: &mut Dag, robot: &Robot, chain: &Chain, exact: Option<&Derived>) -> (Vec<S>, StagedFrame) {
-    let n = robot.dof();
-    let (frames, tool) = frames(dag, robot, chain, exact);
+    let n = robot.joints.len();
+    // The closed forms' columns are the variables'; a joint's own column has one only when
+    // they are the same (no mimic joints).
+    let column_normal = exact.filter(|_| robot.direct());
+    let (frames, tool) = frames(dag, chain, exact);
     // Levers r_k = p_T - o_k for k = N down to 0, accumulated from the tip.
     let lever_normal = |k: usize, a: usize| exact.map(|d| &d.pose.p[a] - &d.frames_in_base[k].p[a]);
     let mut levers: Vec<[S; 3]> = vec![[None, None, None]; n + 1];
@@ -197,7 +201,7 @@ fn base_jacobian(dag: &mut Dag, robot: &Robot, chain: &Chain, exact: Option<&Der
                 let r = &levers[a];
                 let lin = std::array::from_fn(|row| {
                     let (j, k) = ((row + 1) % 3, (row + 2) % 3);
-                    let normal = exact.map(|d| &d.jacobian[row][i]);
+                    let normal = column_normal.map(|d| &d.jacobian[row][i]);
                     exact_or(dag, normal, |dag| {
                         let x = mul(dag, z[j], r[k]);
                         let y = mul(dag, z[k], r[j]);
@@ -212,7 +216,7 @@ fn base_jacobian(dag: &mut Dag, robot: &Robot, chain: &Chain, exact: Option<&Der
                 // The variable's coefficient in the d cell (-1 for `-q3 + 0.5`).
                 let k = robot.joint_scale(i);
                 let lin = std::array::from_fn(|row| {
-                    let normal = exact.map(|d| &d.jacobian[row][i]);
+                    let normal = column_normal.map(|d| &d.jacobian[row][i]);
                     exact_or(dag, normal, |dag| {
                         let k = constant(dag, k);
                         mul(dag, z[row], k)
@@ -226,5 +230,26 @@ fn base_jacobian(dag: &mut Dag, robot: &Robot, chain: &Chain, exact: Option<&Der
             m[r + 3][i] = ang[r];
         }
     }
-    (m.into_iter().flatten().collect(), tool)
+    (to_variables(dag, robot, m).into_iter().flatten().collect(), tool)
+}
+
+/// `kinematics::to_variables` for staged columns.
+fn to_variables(dag: &mut Dag, robot: &Robot, joints: Vec<Vec<S>>) -> Vec<Vec<S>> {
+    if robot.direct() {
+        return joints;
+    }
+    joints
+        .into_iter()
+        .map(|row| {
+            let mut out: Vec<S> = vec![None; robot.dof()];
+            for (e, joint) in row.into_iter().zip(&robot.joints) {
+                let k = constant(dag, joint.drive.multiplier);
+                let term = mul(dag, e, k);
+                if let Some(slot) = out.get_mut(joint.drive.variable) {
+                    *slot = add(dag, *slot, term);
+                }
+            }
+            out
+        })
+        .collect()
 }

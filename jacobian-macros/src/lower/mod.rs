@@ -50,6 +50,7 @@ fn in_algebra(c: Checked) -> Robot {
         convention: c.convention,
         params: c.params,
         joints: c.joints,
+        variables: c.variables,
         bases: Robot::identity_bases(&angles),
         angles,
         links,
