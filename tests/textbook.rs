@@ -200,3 +200,31 @@ fn joint_rates_reproduce_the_task_velocity() {
     let qd = arm.joint_rates(&q, &v).unwrap();
     assert!((arm.task_jacobian(&q) * qd - v).amax() < 1e-12);
 }
+
+jacobian::robot! {
+    /// A spherical wrist on its own, its joints named as on the arm (q4, q5, q6).
+    pub struct Wrist;
+    convention: modified;
+    links: [
+        (alpha,  a, d, theta),
+        (0,      0, 0, q4),
+        (90deg,  0, 0, q5),
+        (-90deg, 0, 0, q6),
+    ];
+    task: [wx, wy, wz] in base;
+}
+
+/// Formulas use the user's joint numbers: the wrist's middle joint q5 prints as s5, and its
+/// singularity (joints 4 and 6 aligned) as th5 = 0 or pi, not as "s2".
+#[test]
+fn formulas_use_the_joint_names_numbers() {
+    let task = Wrist::SYMBOLIC.task.as_ref().expect("a square task");
+    let det = task.det.unwrap_or_default();
+    assert!(det == "s5" || det == "-s5", "{det}");
+    let conditions: Vec<&str> = task.singularities.iter().map(|s| s.condition).collect();
+    assert_eq!(conditions, ["s5 = 0: th5 = 0 or pi"]);
+    // The numbers are the names': the det vanishes exactly where sin(q5) does.
+    let wrist: Wrist = Wrist::new();
+    assert!(wrist.det(&[0.4, 0.0, -1.2]).abs() < 1e-15);
+    assert!((wrist.det(&[0.4, 0.7, -1.2]).abs() - 0.7f64.sin()).abs() < 1e-15);
+}

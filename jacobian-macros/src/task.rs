@@ -244,7 +244,7 @@ fn singular_factor(robot: &Robot, names: &Names, f: &Poly) -> SingularFactor {
 /// What a named angle is, in the condition's words: `th2`, or a constant angle's label.
 fn angle_meaning(robot: &Robot, named: usize) -> String {
     match robot.angles.get(named).map(|a| &a.source) {
-        Some(AngleSource::Joint { joint, .. }) => format!("th{}", joint + 1),
+        Some(AngleSource::Joint { .. }) => format!("th{}", robot.angles[named].label),
         _ => robot.angles.get(named).map(|a| a.label.clone()).unwrap_or_default(),
     }
 }

@@ -43,6 +43,7 @@ fn in_algebra(c: Checked) -> Robot {
         }
         Geometry::Urdf(path) => (Vec::new(), Vec::new(), Vec::new(), Some(urdf::steps(path, &c.joints, &mut angles))),
     };
+    number_joint_angles(&mut angles, &c.joints);
     Robot {
         attrs: c.attrs,
         vis: c.vis,
@@ -61,6 +62,32 @@ fn in_algebra(c: Checked) -> Robot {
         limits: c.limits,
         urdf,
     }
+}
+
+/// Labels the joints' angles with the user's numbers where the joints' names carry distinct
+/// ones (a wrist of `q4, q5, q6` prints s5 for q5, `panda_joint2` prints s2), else with
+/// their positions in the chain (1, 2, ...), which the description's angle list maps to the
+/// names.
+fn number_joint_angles(angles: &mut [crate::model::BaseAngle], joints: &[crate::model::Joint]) {
+    let numbers: Vec<Option<u32>> = joints.iter().map(|j| trailing_number(&j.name.to_string())).collect();
+    let mut distinct: Vec<u32> = numbers.iter().flatten().copied().collect();
+    distinct.sort_unstable();
+    distinct.dedup();
+    let usable = distinct.len() == joints.len();
+    for a in angles.iter_mut() {
+        if let crate::model::AngleSource::Joint { joint, .. } = a.source {
+            a.label = match (usable, numbers.get(joint).copied().flatten()) {
+                (true, Some(k)) => k.to_string(),
+                _ => (joint + 1).to_string(),
+            };
+        }
+    }
+}
+
+/// `5` for `q5`, `2` for `panda_joint2`; `None` for a name without a trailing number.
+fn trailing_number(name: &str) -> Option<u32> {
+    let digits = name.len() - name.trim_end_matches(|c: char| c.is_ascii_digit()).len();
+    name.get(name.len() - digits..).filter(|d| !d.is_empty() && d.len() <= 4)?.parse().ok()
 }
 
 /// An exact zero twist: the axes before and after it are parallel.
