@@ -96,6 +96,12 @@ fn methods(dof: usize, task: Option<(usize, bool)>, body: &TokenStream) -> Token
         pub fn jacobian_sin_cos(&self, #q, sin_cos: &[(T, T); #n]) -> #jac { #body }
         pub fn joint_torques(&self, #q, wrench: &#p::SVector<T, 6>) -> #p::SVector<T, #n> { #body }
         pub fn joint_torques_tool(&self, #q, wrench: &#p::SVector<T, 6>) -> #p::SVector<T, #n> { #body }
+        pub fn jacobian_dot(&self, #q, qd: &[T; #n]) -> #jac { #body }
+        pub fn jacobian_dot_qd(&self, #q, qd: &[T; #n]) -> #p::SVector<T, 6> { #body }
+        pub fn jacobian_dot_qd_sin_cos(&self, #q, sin_cos: &[(T, T); #n], qd: &[T; #n]) -> #p::SVector<T, 6> { #body }
+        pub fn hessian(&self, #q) -> [#jac; #n] { #body }
+        pub fn link_poses(&self, #q) -> [#iso; #n] { #body }
+        pub fn link_jacobians(&self, #q) -> [#jac; #n] { #body }
     };
     let Some((m, euler)) = task.filter(|&(m, _)| m > 0 && m <= 6) else {
         out.extend(quote!(pub fn forward_and_jacobian(&self, #q) -> (#iso, #jac) { #body }));
@@ -123,8 +129,11 @@ fn methods(dof: usize, task: Option<(usize, bool)>, body: &TokenStream) -> Token
             pub fn joint_rates(&self, #q, v: &#p::SVector<T, #n>) -> Option<#p::SVector<T, #n>> { #body }
             pub fn singularity(&self, #q, tol: T) -> Option<#p::Singularity<T>> { #body }
         });
-    } else if m < dof && m <= 3 && !euler {
-        out.extend(quote!(pub fn manipulability(&self, #q) -> T { #body }));
+    } else if m < dof && !euler {
+        if m <= 3 {
+            out.extend(quote!(pub fn manipulability(&self, #q) -> T { #body }));
+        }
+        out.extend(quote!(pub fn manipulability_gradient(&self, #q) -> Option<#p::SVector<T, #n>> { #body }));
     }
     out
 }

@@ -417,6 +417,20 @@ fn tool_jacobian(robot: &Robot, links: &[Frame], tool: &Frame, budget: &Budget) 
     Ok(to_variables(robot, m))
 }
 
+/// d p / d q_v for the methods' variable v: the sum over the joints that v moves of their
+/// multipliers times the derivative by the joint (its angle's rates, or its slide).
+pub fn variable_derivative(robot: &Robot, p: &Poly, v: usize) -> Poly {
+    let mut out = Poly::zero();
+    for (i, joint) in robot.joints.iter().enumerate().filter(|(_, j)| j.drive.variable == v) {
+        let d = match joint.kind {
+            JointKind::Revolute => p.derivative(None, &robot.angle_rates(i)),
+            JointKind::Prismatic => p.derivative(Some(crate::symbolic::poly::Atom::Slide(i as u16)), &[]),
+        };
+        out = &out + &d.scale(joint.drive.multiplier);
+    }
+    out
+}
+
 /// The columns of the joints (one per link frame) -> the columns of the methods' variables:
 /// by the chain rule, a variable's column is the sum of its joints' columns, each times its
 /// drive's multiplier (a mimic joint's column adds to its leader's).

@@ -363,7 +363,7 @@ impl<T: Real, const N: usize> DhChain<T, N> {
 
     /// The frame whose z axis is joint k's axis (k counted from 0), as a pose in {B}:
     /// {k+1} for the modified convention, {k} for the standard one.
-    fn axis_frame(&self, frames: &[IsometryMatrix3<T>; N], k: usize) -> IsometryMatrix3<T> {
+    pub(crate) fn axis_frame(&self, frames: &[IsometryMatrix3<T>; N], k: usize) -> IsometryMatrix3<T> {
         match self.convention {
             Convention::Modified => frames[k],
             Convention::Standard => match k.checked_sub(1) {

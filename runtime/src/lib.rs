@@ -15,6 +15,7 @@ pub mod chain;
 pub mod kinematics;
 mod real;
 pub mod redundancy;
+mod second_order;
 pub mod symbolic;
 pub mod transform;
 

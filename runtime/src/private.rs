@@ -172,3 +172,30 @@ mod tests {
         assert!(d.is_nan() && is_negligible(d, s, 1e-12));
     }
 }
+
+pub use crate::redundancy::manipulability_gradient;
+
+/// The rows `rows` of each of a Hessian's N matrices (a task's rows), without a panicking
+/// index (rows are below 6 by construction; a missing one reads as 0).
+pub fn rows_of<T: Real, const M: usize, const N: usize>(h: &[SMatrix<T, 6, N>; N], rows: [usize; M]) -> [SMatrix<T, M, N>; N] {
+    core::array::from_fn(|a| SMatrix::from_fn(|r, c| h.get(a).zip(rows.get(r)).and_then(|(m, &row)| m.get((row, c)).copied()).unwrap_or_else(T::zero)))
+}
+
+/// The Hessian of the tool-frame Jacobian from the base frame's: with B = blockdiag(R, R), R
+/// the tool's rotation in {B}, and w_a the base Jacobian's angular column a,
+/// dJ_tool/dq_a = B^T (h\[a\] - [w_a x J_v; w_a x J_w]) (d R^T/dq_a = -R^T [w_a]x).
+pub fn hessian_in_tool<T: Real, const N: usize>(h: &[SMatrix<T, 6, N>; N], j: &SMatrix<T, 6, N>, rotation: &Rotation3<T>) -> [SMatrix<T, 6, N>; N] {
+    core::array::from_fn(|a| {
+        let mut out = SMatrix::<T, 6, N>::zeros();
+        let (Some(ha), Some(wa)) = (h.get(a), (a < N).then(|| j.fixed_view::<3, 1>(3, a.min(N.saturating_sub(1))).into_owned())) else { return out };
+        for k in 0..N {
+            let lin: nalgebra::Vector3<T> = j.fixed_view::<3, 1>(0, k).into_owned();
+            let ang: nalgebra::Vector3<T> = j.fixed_view::<3, 1>(3, k).into_owned();
+            let dl = ha.fixed_view::<3, 1>(0, k).into_owned() - wa.cross(&lin);
+            let da = ha.fixed_view::<3, 1>(3, k).into_owned() - wa.cross(&ang);
+            out.fixed_view_mut::<3, 1>(0, k).copy_from(&rotation.inverse_transform_vector(&dl));
+            out.fixed_view_mut::<3, 1>(3, k).copy_from(&rotation.inverse_transform_vector(&da));
+        }
+        out
+    })
+}

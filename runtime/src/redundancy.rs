@@ -260,6 +260,22 @@ pub fn manipulability<T: Real, const M: usize, const N: usize>(j: &SMatrix<T, M,
     d.singular_values.iter().fold(T::one(), |p, &s| p * s)
 }
 
+/// The gradient of [`manipulability`] w = sqrt(det(J J^T)) of an M-row task at q, from the
+/// task Jacobian `j` and its derivatives `h[a]` = dJ/dq_a (the task rows of a robot's
+/// `hessian`): dw/dq_a = w tr((J J^T)^-1 J h\[a\]^T) (Jacobi's formula for det). `None` where
+/// J J^T is singular to within sqrt(epsilon) of its scale: w = 0 has no gradient.
+pub fn manipulability_gradient<T: Real, const M: usize, const N: usize>(j: &SMatrix<T, M, N>, h: &[SMatrix<T, M, N>; N]) -> Option<SVector<T, N>> {
+    let gram = j * j.transpose();
+    let (det, scale) = crate::__private::det_and_scale(&gram);
+    if crate::__private::is_negligible(det, scale, crate::__private::default_tolerance::<T>()) || det <= T::zero() {
+        return None;
+    }
+    let inverse = crate::__private::lu_inverse(gram)?;
+    let w = det.sqrt();
+    let gradient = SVector::<T, N>::from_fn(|a, _| w * (inverse * j * h[a].transpose()).trace());
+    gradient.iter().all(|x| x.is_finite()).then_some(gradient)
+}
+
 /// The absolute threshold `tol * largest singular value`, with a negative `tol` read as 0.
 fn cutoff<T: Real, const M: usize>(singular_values: &SVector<T, M>, tol: T) -> T {
     let largest = singular_values.iter().fold(T::zero(), |m, &s| m.max(s));
@@ -274,6 +290,28 @@ fn kept<T: Real>(s: T, cut: T) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The gradient by Jacobi's formula equals central differences of `manipulability` of a
+    /// redundant planar arm's [vx, vy] rows, with their Hessian by differences too.
+    #[test]
+    fn manipulability_gradient_is_the_derivative_of_manipulability() {
+        let chain = DhChain::new(Convention::Modified, [rev(0.0, 0.0, 0.0, 0.0), rev(0.0, 1.0, 0.0, 0.0), rev(0.0, 0.7, 0.0, 0.0)]).with_tool(nalgebra::IsometryMatrix3::translation(0.4, 0.0, 0.0));
+        let task = |q: &[f64; 3]| -> SMatrix<f64, 2, 3> { chain.jacobian(q).fixed_rows::<2>(0).into() };
+        let mut rng = Rng::new(9);
+        for _ in 0..20 {
+            let q: [f64; 3] = rng.joints();
+            let h = 1e-6;
+            let shifted = |a: usize, t: f64| core::array::from_fn(|i| if i == a { q[i] + t } else { q[i] });
+            let hessian: [SMatrix<f64, 2, 3>; 3] = core::array::from_fn(|a| (task(&shifted(a, h)) - task(&shifted(a, -h))) / (2.0 * h));
+            let Some(gradient) = manipulability_gradient(&task(&q), &hessian) else { continue };
+            for a in 0..3 {
+                let numeric = (manipulability(&task(&shifted(a, h))) - manipulability(&task(&shifted(a, -h)))) / (2.0 * h);
+                assert!((gradient[a] - numeric).abs() < 1e-6, "{a}: {} vs {numeric}", gradient[a]);
+            }
+        }
+        // Stretched out, J J^T is singular: no gradient.
+        assert!(manipulability_gradient(&task(&[0.3, 0.0, 0.0]), &[SMatrix::zeros(); 3]).is_none());
+    }
     use crate::chain::fixtures::{rev, Rng};
     use crate::chain::{Convention, DhChain};
     use core::f64::consts::FRAC_PI_2;

@@ -32,6 +32,10 @@ pub struct Symbolic {
     pub joint_torques: &'static [&'static str],
     /// The same for a wrench expressed in the tool frame (Craig's ^N F).
     pub joint_torques_tool: &'static [&'static str],
+    /// dJ/dt of the base Jacobian, entries in the joint rates (`qd1`, ...), for arms of up to
+    /// three joints with closed forms (empty otherwise: `jacobian_dot`'s rustdoc gives the
+    /// formula it computes).
+    pub jacobian_dot: Rows,
     /// The declared task, if any.
     pub task: Option<SymbolicTask>,
     /// What each generated closed-form method costs per call.
@@ -53,6 +57,7 @@ impl Symbolic {
         jacobian_tool: &[],
         joint_torques: &[],
         joint_torques_tool: &[],
+        jacobian_dot: &[],
         task: None,
         costs: &[],
     };
@@ -171,6 +176,10 @@ impl fmt::Display for Symbolic {
             for (i, t) in torques.iter().enumerate() {
                 writeln!(f, "  tau{} = {t}", i + 1)?;
             }
+        }
+        if !self.jacobian_dot.is_empty() {
+            writeln!(f, "jacobian_dot (base frame, in the joint rates):")?;
+            write_rows(f, &SIX, self.jacobian_dot)?;
         }
         if let Some(task) = &self.task {
             write!(f, "{task}")?;

@@ -179,6 +179,10 @@ pub fn symbolic(model: &Model, costs: &[(String, Ops)]) -> TokenStream {
     let jacobian_tool = rows_tokens(&matrix_text(&names, &derived.jacobian_tool));
     let torques = torques_text(&names, &derived.jacobian);
     let torques_tool = torques_text(&names, &derived.jacobian_tool);
+    let jacobian_dot = match jacobian_dot_rows(model) {
+        Some(rows) => rows_tokens(&rows),
+        None => quote!(&[]),
+    };
     let task = match (&model.task, &model.robot.task) {
         (Some(t), Some(decl)) => {
             let rows = task_rows(model);
@@ -224,9 +228,45 @@ pub fn symbolic(model: &Model, costs: &[(String, Ops)]) -> TokenStream {
         name: #name, convention: #convention, joints: &[#(#joints),*], angles: &[#(#angles),*],
         position: [#(#position),*], rotation: [#(#rotation),*],
         jacobian: #jacobian, jacobian_tool: #jacobian_tool,
-        joint_torques: &[#(#torques),*], joint_torques_tool: &[#(#torques_tool),*], task: #task,
+        joint_torques: &[#(#torques),*], joint_torques_tool: &[#(#torques_tool),*], jacobian_dot: #jacobian_dot, task: #task,
         costs: &[#(#costs),*],
     })
+}
+
+/// J_dot of a small arm (up to three variables) with closed forms, as text: sum over the
+/// variables v of qd_v dJ/dq_v, each entry differentiated exactly and recombined (c12), the
+/// rates named after the joints (`q1` -> `qd1`, `theta` -> `theta_dot`).
+pub fn jacobian_dot_rows(model: &Model) -> Option<Vec<Vec<String>>> {
+    let derived = model.derived.as_ref()?;
+    let robot = model.robot;
+    if robot.dof() > 3 {
+        return None;
+    }
+    let mut names = robot.names();
+    let first = names.params.len();
+    names.params.extend(robot.variables.iter().map(|v| rate_name(&v.name.to_string())));
+    let rate = |v: usize| crate::symbolic::poly::Poly::atom(crate::symbolic::poly::Atom::Param((first + v) as u16));
+    let rows = derived
+        .jacobian
+        .iter()
+        .map(|row| {
+            row.iter()
+                .map(|entry| {
+                    let dot = (0..robot.dof()).fold(crate::symbolic::poly::Poly::zero(), |acc, v| &acc + &(&rate(v) * &crate::kinematics::variable_derivative(robot, entry, v)));
+                    names.poly(&recombine(&dot))
+                })
+                .collect()
+        })
+        .collect();
+    Some(rows)
+}
+
+/// `qd1` for `q1`, `theta_dot` for `theta`.
+fn rate_name(q: &str) -> String {
+    match q.strip_prefix('q') {
+        Some(rest) if !rest.is_empty() && rest.chars().all(|c| c.is_ascii_digit()) => format!("qd{rest}"),
+        _ => format!("{q}_dot"),
+    }
 }
 
 /// What a chain without closed forms prints: each quantity in terms of the chain's own
@@ -283,7 +323,7 @@ fn chain_symbolic(model: &Model, name: &str, convention: &str, joints: &[String]
         name: #name, convention: #convention, joints: &[#(#joints),*], angles: &[#(#angles),*],
         position: [#(#position),*], rotation: [#(#rotation),*],
         jacobian: #jacobian, jacobian_tool: #jacobian_tool,
-        joint_torques: &[#(#torques),*], joint_torques_tool: &[#(#torques),*], task: #task,
+        joint_torques: &[#(#torques),*], joint_torques_tool: &[#(#torques),*], jacobian_dot: &[], task: #task,
         costs: &[#(#costs),*],
     })
 }
@@ -299,20 +339,20 @@ fn inverse_method_text(sq: &SquareTask) -> String {
     }
 }
 
-fn ops_text(ops: Ops) -> String {
+pub(super) fn ops_text(ops: Ops) -> String {
     format!(
         "Cost: {} additions, {} multiplications, {} divisions, {} negations/abs, {} `sin_cos` ({} ops counting sin and cos as one op each, as SymForce does).",
         ops.add, ops.mul, ops.div, ops.neg, ops.sin_cos, ops.total()
     )
 }
 
-fn angles_text(model: &Model) -> String {
+pub(super) fn angles_text(model: &Model) -> String {
     let names = model.robot.names();
     let defs = angle_definitions(model, &names);
     format!("Notation: {}.", defs.join("; "))
 }
 
-fn code_block(lines: &[String]) -> String {
+pub(super) fn code_block(lines: &[String]) -> String {
     format!("```text\n{}\n```", lines.join("\n"))
 }
 

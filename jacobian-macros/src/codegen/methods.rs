@@ -12,7 +12,7 @@ use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 
 /// `SMatrix::from_array_storage(ArrayStorage([[col 0], [col 1], ...]))` from row-major outputs.
-fn matrix_tokens(outputs: &[TokenStream], rows: usize, cols: usize) -> TokenStream {
+pub(super) fn matrix_tokens(outputs: &[TokenStream], rows: usize, cols: usize) -> TokenStream {
     let columns = (0..cols).map(|c| {
         let entries = (0..rows).map(|r| &outputs[r * cols + c]);
         quote!([#(#entries),*])
@@ -20,25 +20,25 @@ fn matrix_tokens(outputs: &[TokenStream], rows: usize, cols: usize) -> TokenStre
     quote!(::jacobian::__private::SMatrix::from_array_storage(::jacobian::__private::ArrayStorage([#(#columns),*])))
 }
 
-fn vector_tokens(outputs: &[TokenStream]) -> TokenStream {
+pub(super) fn vector_tokens(outputs: &[TokenStream]) -> TokenStream {
     quote!(::jacobian::__private::SVector::from_array_storage(::jacobian::__private::ArrayStorage([[#(#outputs),*]])))
 }
 
 /// A formula as code: the statements (with the guards' checks after them) and one
 /// expression per output.
-struct Emitted {
-    statements: TokenStream,
-    outputs: Vec<TokenStream>,
-    ops: crate::formulas::dag::Ops,
+pub(super) struct Emitted {
+    pub(super) statements: TokenStream,
+    pub(super) outputs: Vec<TokenStream>,
+    pub(super) ops: crate::formulas::dag::Ops,
 }
 
 impl Model<'_> {
-    fn n_lit(&self) -> Literal {
+    pub(super) fn n_lit(&self) -> Literal {
         Literal::usize_unsuffixed(self.robot.dof())
     }
 
     /// `inputs`: the names of the method's vector arguments, in `Node::Input` order.
-    fn emit(&self, f: &Formula, inputs: &[&str], given_trig: bool) -> Emitted {
+    pub(super) fn emit(&self, f: &Formula, inputs: &[&str], given_trig: bool) -> Emitted {
         let inputs: Vec<_> = inputs.iter().map(|i| format_ident!("{}", i)).collect();
         let b = body(self.robot, &f.dag, &f.roots(), &inputs, given_trig);
         let (guards, outputs) = b.outputs.split_at(2 * f.guards.len());
@@ -274,6 +274,7 @@ impl Model<'_> {
             self.torques_method("joint_torques", &f.joint_torques, derived.map(|d| &d.jacobian), "base"),
             self.torques_method("joint_torques_tool", &f.joint_torques_tool, derived.map(|d| &d.jacobian_tool), "tool"),
         ];
+        out.extend(self.second_order_methods(f));
         let (Some(decl), Some(task_jacobian)) = (&self.robot.task, &f.task_jacobian) else { return out };
         let analysis = self.task.as_ref();
         out.push(self.jacobian_method("task_jacobian", task_jacobian, analysis.map(|t| &t.jacobian), "task", decl.rows.len()));
@@ -298,7 +299,7 @@ impl Model<'_> {
 }
 
 /// The pose from outputs [px, py, pz, r00 .. r22].
-fn pose_tokens(o: &[TokenStream]) -> TokenStream {
+pub(super) fn pose_tokens(o: &[TokenStream]) -> TokenStream {
     let (px, py, pz) = (&o[0], &o[1], &o[2]);
     let r = &o[3..12];
     quote! {

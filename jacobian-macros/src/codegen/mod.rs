@@ -8,6 +8,7 @@ mod emit;
 mod hygiene;
 mod methods;
 mod numeric;
+mod second_order;
 
 pub use crate::derive::Model;
 use crate::formulas::Formulas;

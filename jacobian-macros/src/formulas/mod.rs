@@ -14,6 +14,7 @@
 
 mod block;
 pub mod dag;
+mod second_order;
 pub mod staged;
 mod task;
 
@@ -70,6 +71,19 @@ pub struct Formulas {
     /// det, inverse, joint rates and singular factors of a square task with a closed-form det
     /// (a square task without one gets LU at run time: `codegen/numeric.rs`).
     pub square: Option<SquareFormulas>,
+    /// dJ/dt for the rates `qd` (input 0), 6 x N.
+    pub jacobian_dot: Formula,
+    /// J_dot qd, and the same from the caller's sines and cosines.
+    pub jacobian_dot_qd: Formula,
+    pub jacobian_dot_qd_sin_cos: Formula,
+    /// dJ/dq_a for every variable a: N matrices 6 x N.
+    pub hessian: Formula,
+    /// Every link frame's pose, and the Jacobian of its origin.
+    pub link_poses: Formula,
+    pub link_jacobians: Formula,
+    /// The gradient of manipulability where its minors have closed forms (else, for a
+    /// redundant task, it is computed from `hessian` at run time).
+    pub manipulability_gradient: Option<Formula>,
 }
 
 impl Model<'_> {
@@ -100,6 +114,13 @@ pub fn formulas(model: &Model) -> Formulas {
         task_jacobian,
         manipulability: analysis.and_then(|t| t.minors.as_deref()).map(task::manipulability),
         square: analysis.and_then(|t| t.square.as_ref().map(|sq| task::square(model, t, sq))),
+        jacobian_dot: second_order::jacobian_dot(model),
+        jacobian_dot_qd: second_order::jacobian_dot_qd(model, false),
+        jacobian_dot_qd_sin_cos: second_order::jacobian_dot_qd(model, true),
+        hessian: second_order::hessian(model),
+        link_poses: second_order::link_poses(model),
+        link_jacobians: second_order::link_jacobians(model),
+        manipulability_gradient: second_order::manipulability_gradient(model),
     }
 }
 

@@ -54,7 +54,7 @@ pub(super) fn neg(a: S) -> S {
 
 /// The quantity's constant value if its normal form is known and constant, else `build()`
 /// (without closed forms every quantity is built, which is correct if not always minimal).
-fn exact_or(dag: &mut Dag, normal: Option<&Poly>, build: impl FnOnce(&mut Dag) -> S) -> S {
+pub(super) fn exact_or(dag: &mut Dag, normal: Option<&Poly>, build: impl FnOnce(&mut Dag) -> S) -> S {
     match normal.and_then(Poly::as_constant) {
         Some(c) => constant(dag, c),
         None => build(dag),
@@ -91,7 +91,7 @@ fn compose(dag: &mut Dag, prev: &StagedFrame, link: &Frame, normal: Option<&Fram
 }
 
 /// Row `a` of `frame.r * v` for a small constant-structure vector `v`.
-fn rotate(dag: &mut Dag, frame: &StagedFrame, a: usize, v: &[Poly; 3]) -> S {
+pub(super) fn rotate(dag: &mut Dag, frame: &StagedFrame, a: usize, v: &[Poly; 3]) -> S {
     (0..3).fold(None, |acc, k| {
         let x = small(dag, &v[k]);
         let t = mul(dag, frame.r[a][k], x);
@@ -168,6 +168,13 @@ pub fn jacobian_tool(dag: &mut Dag, robot: &Robot, chain: &Chain, exact: Option<
 /// The base Jacobian as staged scalars (row-major 6 x N, N the methods' variables), and the
 /// tool frame.
 fn base_jacobian(dag: &mut Dag, robot: &Robot, chain: &Chain, exact: Option<&Derived>) -> (Vec<S>, StagedFrame) {
+    let (columns, tool) = joint_columns(dag, robot, chain, exact);
+    (to_variables(dag, robot, columns).into_iter().flatten().collect(), tool)
+}
+
+/// Each joint's column of the base Jacobian (6 rows x one column per joint of the chain, which
+/// are the variables' columns but for mimic joints), and the tool frame.
+pub(super) fn joint_columns(dag: &mut Dag, robot: &Robot, chain: &Chain, exact: Option<&Derived>) -> (Vec<Vec<S>>, StagedFrame) {
     let n = robot.joints.len();
     // The closed forms' columns are the variables'; a joint's own column has one only when
     // they are the same (no mimic joints).
@@ -195,46 +202,50 @@ fn base_jacobian(dag: &mut Dag, robot: &Robot, chain: &Chain, exact: Option<&Der
     for i in 0..n {
         let a = Derived::axis_frame(robot, i);
         let z: [S; 3] = std::array::from_fn(|r| frames[a].r[r][2]);
-        let sign = robot.joint_sign(i) < 0;
-        let (lin, ang): ([S; 3], [S; 3]) = match robot.joints[i].kind {
-            JointKind::Revolute => {
-                let r = &levers[a];
-                let lin = std::array::from_fn(|row| {
-                    let (j, k) = ((row + 1) % 3, (row + 2) % 3);
-                    let normal = column_normal.map(|d| &d.jacobian[row][i]);
-                    exact_or(dag, normal, |dag| {
-                        let x = mul(dag, z[j], r[k]);
-                        let y = mul(dag, z[k], r[j]);
-                        let t = add(dag, x, neg(y));
-                        if sign { neg(t) } else { t }
-                    })
-                });
-                let ang = z.map(|s| if sign { neg(s) } else { s });
-                (lin, ang)
-            }
-            JointKind::Prismatic => {
-                // The variable's coefficient in the d cell (-1 for `-q3 + 0.5`).
-                let k = robot.joint_scale(i);
-                let lin = std::array::from_fn(|row| {
-                    let normal = column_normal.map(|d| &d.jacobian[row][i]);
-                    exact_or(dag, normal, |dag| {
-                        let k = constant(dag, k);
-                        mul(dag, z[row], k)
-                    })
-                });
-                (lin, [None, None, None])
-            }
-        };
+        let (lin, ang) = whitney(dag, robot, i, &z, &levers[a], |row| column_normal.map(|d| &d.jacobian[row][i]));
         for r in 0..3 {
             m[r][i] = lin[r];
             m[r + 3][i] = ang[r];
         }
     }
-    (to_variables(dag, robot, m).into_iter().flatten().collect(), tool)
+    (m, tool)
+}
+
+/// Joint i's column [z x r; z] (revolute) or [z; 0] (prismatic) for the axis z and the lever r
+/// from the axis to the point, with the joint's sign; `normal(row)` the linear entries' exact
+/// normal forms where known.
+pub(super) fn whitney<'a>(dag: &mut Dag, robot: &Robot, i: usize, z: &[S; 3], r: &[S; 3], normal: impl Fn(usize) -> Option<&'a Poly>) -> ([S; 3], [S; 3]) {
+    let sign = robot.joint_sign(i) < 0;
+    match robot.joints[i].kind {
+        JointKind::Revolute => {
+            let lin = std::array::from_fn(|row| {
+                let (j, k) = ((row + 1) % 3, (row + 2) % 3);
+                exact_or(dag, normal(row), |dag| {
+                    let x = mul(dag, z[j], r[k]);
+                    let y = mul(dag, z[k], r[j]);
+                    let t = add(dag, x, neg(y));
+                    if sign { neg(t) } else { t }
+                })
+            });
+            let ang = z.map(|s| if sign { neg(s) } else { s });
+            (lin, ang)
+        }
+        JointKind::Prismatic => {
+            // The variable's coefficient in the d cell (-1 for `-q3 + 0.5`).
+            let k = robot.joint_scale(i);
+            let lin = std::array::from_fn(|row| {
+                exact_or(dag, normal(row), |dag| {
+                    let k = constant(dag, k);
+                    mul(dag, z[row], k)
+                })
+            });
+            (lin, [None, None, None])
+        }
+    }
 }
 
 /// `kinematics::to_variables` for staged columns.
-fn to_variables(dag: &mut Dag, robot: &Robot, joints: Vec<Vec<S>>) -> Vec<Vec<S>> {
+pub(super) fn to_variables(dag: &mut Dag, robot: &Robot, joints: Vec<Vec<S>>) -> Vec<Vec<S>> {
     if robot.direct() {
         return joints;
     }

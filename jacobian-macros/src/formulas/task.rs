@@ -77,7 +77,7 @@ fn magnitude<'a>(dag: &mut Dag, terms: impl IntoIterator<Item = (&'a Monomial, N
     sum
 }
 
-fn factored_scale(dag: &mut Dag, f: &Factored, reach: Id) -> Id {
+pub(super) fn factored_scale(dag: &mut Dag, f: &Factored, reach: Id) -> Id {
     let mut acc = dag.lit(f.constant.abs());
     for (p, e) in &f.factors {
         let s = scale_node(dag, p, reach);
@@ -163,7 +163,7 @@ impl Denoms {
 /// scale: the sum of the magnitudes of every constant length of the chain (link offsets,
 /// tool and base), with |parameter| for a parameter; 1 for a chain without any (then
 /// lengths are measured in the table's unit).
-fn reach(model: &Model, dag: &mut Dag) -> Id {
+pub(super) fn reach(model: &Model, dag: &mut Dag) -> Id {
     let frames = model.chain.links.iter().chain([&model.chain.base, &model.chain.tool_offset]);
     let terms = frames.flat_map(|f| f.p.iter()).flat_map(|p| p.terms());
     magnitude(dag, terms, None).unwrap_or_else(|| dag.lit(Number::ONE))

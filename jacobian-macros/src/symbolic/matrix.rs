@@ -93,7 +93,6 @@ impl Factored {
     }
 
     /// The product, expanded in normal form.
-    #[cfg(test)]
     pub fn expand(&self) -> Poly {
         let mut out = Poly::constant(self.constant);
         for (f, e) in &self.factors {
