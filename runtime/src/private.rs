@@ -148,31 +148,6 @@ pub fn det_and_scale<T: Real, const N: usize>(j: &SMatrix<T, N, N>) -> (T, T) {
     (det, scale)
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use nalgebra::Matrix3;
-
-    #[test]
-    fn lu_determinant_equals_the_cofactor_expansion() {
-        let j = Matrix3::<f64>::new(0.3, -1.2, 2.0, 4.0, 0.5, -0.7, 1.1, 2.2, 0.9);
-        let (det, scale) = det_and_scale(&j);
-        assert!((det - j.determinant()).abs() < 1e-12);
-        assert!(det.abs() <= scale);
-        // Rows swapped: the sign flips.
-        let (d2, _) = det_and_scale(&Matrix3::<f64>::new(4.0, 0.5, -0.7, 0.3, -1.2, 2.0, 1.1, 2.2, 0.9));
-        assert!((d2 + det).abs() < 1e-12);
-    }
-
-    #[test]
-    fn a_singular_or_nan_matrix_has_a_negligible_determinant() {
-        let (d, s) = det_and_scale(&Matrix3::<f64>::new(1.0, 2.0, 3.0, 2.0, 4.0, 6.0, 0.0, 1.0, 1.0));
-        assert!(is_negligible(d, s, 1e-12));
-        let (d, s) = det_and_scale(&Matrix3::<f64>::new(f64::NAN, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0));
-        assert!(d.is_nan() && is_negligible(d, s, 1e-12));
-    }
-}
-
 pub use crate::redundancy::manipulability_gradient;
 
 /// The rows `rows` of each of a Hessian's N matrices (a task's rows), without a panicking
@@ -198,4 +173,29 @@ pub fn hessian_in_tool<T: Real, const N: usize>(h: &[SMatrix<T, 6, N>; N], j: &S
         }
         out
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::Matrix3;
+
+    #[test]
+    fn lu_determinant_equals_the_cofactor_expansion() {
+        let j = Matrix3::<f64>::new(0.3, -1.2, 2.0, 4.0, 0.5, -0.7, 1.1, 2.2, 0.9);
+        let (det, scale) = det_and_scale(&j);
+        assert!((det - j.determinant()).abs() < 1e-12);
+        assert!(det.abs() <= scale);
+        // Rows swapped: the sign flips.
+        let (d2, _) = det_and_scale(&Matrix3::<f64>::new(4.0, 0.5, -0.7, 0.3, -1.2, 2.0, 1.1, 2.2, 0.9));
+        assert!((d2 + det).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_singular_or_nan_matrix_has_a_negligible_determinant() {
+        let (d, s) = det_and_scale(&Matrix3::<f64>::new(1.0, 2.0, 3.0, 2.0, 4.0, 6.0, 0.0, 1.0, 1.0));
+        assert!(is_negligible(d, s, 1e-12));
+        let (d, s) = det_and_scale(&Matrix3::<f64>::new(f64::NAN, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0));
+        assert!(d.is_nan() && is_negligible(d, s, 1e-12));
+    }
 }

@@ -126,7 +126,7 @@ fn jacobian_dot_joints(dag: &mut Dag, model: &Model, cols: &[Column]) -> Vec<[S;
         let t = times(dag, &cols[k].0, rates[k]);
         v = plus(dag, &v, &t);
     }
-    let per_joint = (0..n)
+    (0..n)
         .map(|k| {
             let a = cross(dag, &prefix[k], &cols[k].0);
             let b = cross(dag, &cols[k].1, &suffix[k]);
@@ -134,8 +134,7 @@ fn jacobian_dot_joints(dag: &mut Dag, model: &Model, cols: &[Column]) -> Vec<[S;
             let ang = cross(dag, &before[k], &cols[k].1);
             six(lin, ang)
         })
-        .collect();
-    per_joint
+        .collect()
 }
 
 /// `jacobian_dot`: dJ/dt for the rates `qd` (input 0), 6 x N row-major.
