@@ -29,6 +29,39 @@ unsafe impl GlobalAlloc for Counting {
 #[global_allocator]
 static GLOBAL: Counting = Counting;
 
+jacobian::robot! {
+    /// The Panda with a six-row task: its manipulability gradient comes from the Hessian and
+    /// an LU at run time.
+    pub struct PandaTask;
+    convention: modified;
+    links: [
+        (a,       d,     alpha,  theta),
+        (0,       0.333, 0,      q1),
+        (0,       0,     -90deg, q2),
+        (0,       0.316, 90deg,  q3),
+        (0.0825,  0,     90deg,  q4),
+        (-0.0825, 0.384, -90deg, q5),
+        (0,       0,     90deg,  q6),
+        (0.088,   0,     90deg,  q7),
+    ];
+    tool: (0, 0.107, 0, 0);
+    task: [vx, vy, vz, wx, wy, wz] in tool;
+}
+
+/// Calls the second-order methods every robot has.
+macro_rules! exercise_second_order {
+    ($r:expr, $q:expr) => {{
+        let (r, q) = ($r, $q);
+        let qd = black_box(q.map(|x: f64| 0.5 - x));
+        black_box(r.jacobian_dot(&q, &qd));
+        black_box(r.jacobian_dot_qd(&q, &qd));
+        black_box(r.jacobian_dot_qd_sin_cos(&q, &q.map(f64::sin_cos), &qd));
+        black_box(r.hessian(&q));
+        black_box(r.link_poses(&q));
+        black_box(r.link_jacobians(&q));
+    }};
+}
+
 /// Calls every method the macro generated for a robot with a square task.
 macro_rules! exercise_square {
     ($robot:expr, $n:literal) => {{
@@ -47,6 +80,7 @@ macro_rules! exercise_square {
         black_box(r.jacobian_sin_cos(&q, &q.map(f64::sin_cos)));
         black_box(r.joint_torques(&q, &SVector::<f64, 6>::repeat(1.0)));
         black_box(r.joint_torques_tool(&q, &SVector::<f64, 6>::repeat(1.0)));
+        exercise_second_order!(r, q);
         // A singular configuration takes the `None` paths.
         let zero = [0.0; $n];
         black_box(r.inverse(&zero));
@@ -74,10 +108,14 @@ fn generated_methods_never_allocate() {
     black_box(panda.jacobian_sin_cos(&q, &q.map(f64::sin_cos)));
     black_box(panda.joint_torques(&q, &SVector::<f64, 6>::repeat(1.0)));
     black_box(panda.joint_torques_tool(&q, &SVector::<f64, 6>::repeat(1.0)));
+    exercise_second_order!(panda, q);
+    black_box(black_box(PandaTask::new()).manipulability_gradient(&q));
     let three = black_box(ThreeLinkPosition::new(1.0, 0.8, 0.4));
     let q = black_box([0.3, 0.7, -0.5]);
     black_box(three.task_jacobian(&q));
     black_box(three.manipulability(&q));
+    black_box(three.manipulability_gradient(&q));
+    black_box(three.manipulability_gradient(&[0.3, 0.0, 0.0]));
     black_box(three.forward_and_jacobian(&q));
     {
         let arm = Puma560Rpy::new(0.4318, 0.0203, 0.15005, 0.4318);

@@ -86,3 +86,26 @@ fn jacobians_need_one_sin_cos_per_joint_that_moves_them() {
     assert_eq!(jacobian_cost(&Puma560Numeric::SYMBOLIC).sin_cos, 5);
     assert_eq!(jacobian_cost(&Panda::SYMBOLIC).sin_cos, 6);
 }
+
+/// The second-order methods (issue #15) of the PUMA 560 and the Panda: each within the count
+/// it has today (a change that makes one more expensive fails), J_dot qd cheaper than forming
+/// J_dot and multiplying by qd (6 rows of N products and N - 1 sums), the Hessian and J_dot
+/// on the Jacobian's own sines and cosines, and the link frames on one set for the chain.
+#[test]
+fn second_order_costs_hold_their_line() {
+    let bounds = [(Puma560Numeric::SYMBOLIC, 6, [("jacobian_dot", 159), ("jacobian_dot_qd", 170), ("hessian", 133), ("link_poses", 129), ("link_jacobians", 113)]), (Panda::SYMBOLIC, 7, [("jacobian_dot", 363), ("jacobian_dot_qd", 349), ("hessian", 410), ("link_poses", 149), ("link_jacobians", 211)])];
+    for (symbolic, n, methods) in bounds {
+        for (method, bound) in methods {
+            let cost = symbolic.cost(method).unwrap_or_else(|| panic!("{} has no cost for {method}", symbolic.name));
+            println!("{}::{method}: {cost:?}, total {}", symbolic.name, cost.total());
+            assert!(cost.total() <= bound, "{}::{method} costs {} ops, at most {bound} before", symbolic.name, cost.total());
+        }
+        let cost = |m: &str| symbolic.cost(m).map(|c| c.total()).unwrap_or(usize::MAX);
+        assert!(cost("jacobian_dot_qd") < cost("jacobian_dot") + 6 * (2 * n - 1), "{}: J_dot qd is not cheaper than J_dot times qd", symbolic.name);
+        let sin_cos = |m: &str| symbolic.cost(m).map(|c| c.sin_cos);
+        assert_eq!(sin_cos("jacobian_dot"), sin_cos("jacobian"));
+        assert_eq!(sin_cos("hessian"), sin_cos("jacobian"));
+        assert_eq!(sin_cos("link_poses"), sin_cos("forward"));
+        assert_eq!(sin_cos("jacobian_dot_qd_sin_cos"), Some(0));
+    }
+}

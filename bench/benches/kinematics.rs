@@ -77,6 +77,11 @@ fn forward_and_jacobian<G, const N: usize, const M: usize>(
         b.iter(|| robot.generated.jacobian_sin_cos(black_box(q), black_box(&trig)))
     });
     sin_cos_floor::<N, M>(&mut group, q);
+    // Second order beside it: J_dot qd generated, and by the chain's recursion times qd.
+    let qd: [f64; N] = std::array::from_fn(|i| 0.3 - 0.1 * i as f64);
+    group.bench_function("jacobian_dot_qd", |b| b.iter(|| robot.generated.jacobian_dot_qd(black_box(q), black_box(&qd))));
+    let qd_vector = SVector::<f64, N>::from_column_slice(&qd);
+    group.bench_function("chain_jacobian_dot_qd", |b| b.iter(|| robot.chain.jacobian_dot(black_box(q), black_box(&qd)) * qd_vector));
     group.finish();
 }
 

@@ -168,6 +168,9 @@ fn robot_report(out: &mut String, run: &Run, spec: &Spec) -> std::fmt::Result {
     )?;
     writeln!(out, "| `jacobian_sin_cos` (trig given) | {} | / jacobian = {} |", ns(&given), x(&given_vs_jac))?;
     writeln!(out, "| `{}` | {} | / jacobian = {} |", spec.combined, ns(&combined), x(&combined_vs_jac))?;
+    let (dot, chain_dot) = (t("jacobian", "jacobian_dot_qd"), t("jacobian", "chain_jacobian_dot_qd"));
+    writeln!(out, "| `jacobian_dot_qd` | {} | / jacobian = {} |", ns(&dot), x(&ratios(&dot, &jac)))?;
+    writeln!(out, "| `DhChain::jacobian_dot` times qd | {} | / generated `jacobian_dot_qd` = {} |", ns(&chain_dot), x(&ratios(&chain_dot, &dot)))?;
 
     let ops = |m: &str| spec.symbolic.cost(m).map_or("-".into(), |c| c.total().to_string());
     writeln!(

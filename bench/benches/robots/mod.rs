@@ -29,17 +29,25 @@ fn revolute(alpha: f64, a: f64, d: f64) -> DhLink<f64> {
 pub trait Generated<const N: usize>: jacobian::Kinematics<f64, N> {
     /// The base Jacobian from the caller's (sin q_i, cos q_i).
     fn jacobian_sin_cos(&self, q: &[f64; N], sin_cos: &[(f64, f64); N]) -> SMatrix<f64, 6, N>;
+    /// J_dot qd, the tool's velocity-product acceleration.
+    fn jacobian_dot_qd(&self, q: &[f64; N], qd: &[f64; N]) -> jacobian::nalgebra::SVector<f64, 6>;
 }
 
 impl Generated<6> for Puma560Numeric {
     fn jacobian_sin_cos(&self, q: &[f64; 6], sin_cos: &[(f64, f64); 6]) -> SMatrix<f64, 6, 6> {
         Puma560Numeric::jacobian_sin_cos(self, q, sin_cos)
     }
+    fn jacobian_dot_qd(&self, q: &[f64; 6], qd: &[f64; 6]) -> jacobian::nalgebra::SVector<f64, 6> {
+        Puma560Numeric::jacobian_dot_qd(self, q, qd)
+    }
 }
 
 impl Generated<7> for Panda {
     fn jacobian_sin_cos(&self, q: &[f64; 7], sin_cos: &[(f64, f64); 7]) -> SMatrix<f64, 6, 7> {
         Panda::jacobian_sin_cos(self, q, sin_cos)
+    }
+    fn jacobian_dot_qd(&self, q: &[f64; 7], qd: &[f64; 7]) -> jacobian::nalgebra::SVector<f64, 6> {
+        Panda::jacobian_dot_qd(self, q, qd)
     }
 }
 

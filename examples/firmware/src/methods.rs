@@ -77,6 +77,15 @@ macro_rules! methods {
                 (r.forward_jacobian_det(q), r.jacobian_sin_cos(q, &sc))
             }
 
+            #[inline(never)]
+            pub fn second_order(r: &Robot, q: &Q, qd: &Q) -> (SMatrix<f32, 6, $n>, SVector<f32, 6>, [SMatrix<f32, 6, $n>; $n]) {
+                (r.jacobian_dot(q, qd), r.jacobian_dot_qd(q, qd), r.hessian(q))
+            }
+            #[inline(never)]
+            pub fn links(r: &Robot, q: &Q) -> ([IsometryMatrix3<f32>; $n], [SMatrix<f32, 6, $n>; $n]) {
+                (r.link_poses(q), r.link_jacobians(q))
+            }
+
             /// Calls every method once, on inputs the optimiser cannot see through.
             pub fn call(r: &Robot, q: &Q, v: &SVector<f32, $n>, tol: f32) -> Results<$n, $k> {
                 let (r, q, v, tol) = (black_box(r), black_box(q), black_box(v), black_box(tol));
@@ -90,6 +99,8 @@ macro_rules! methods {
                 // checked on the host (tests/statics.rs), not reported from here.
                 black_box(joint_torques(r, q, black_box(&SVector::<f32, 6>::repeat(1.0))));
                 black_box(shared_trig(r, q));
+                black_box(second_order(r, q, black_box(q)));
+                black_box(links(r, q));
                 Results {
                     pose,
                     jacobian,
