@@ -384,6 +384,25 @@ fn check_chain<R: Kinematics<f64, N>, const N: usize>(robot: &R, dof: usize, lim
     }
 }
 
+/// The second-order methods of a corpus robot (issue #15) against central differences of its
+/// own Jacobian, and J_dot = sum_a H_a qd_a, at two configurations.
+fn check_second_order<R: Kinematics<f64, N>, const N: usize>(robot: &R, jacobian_dot: impl Fn(&[f64; N], &[f64; N]) -> SMatrix<f64, 6, N>, hessian: impl Fn(&[f64; N]) -> [SMatrix<f64, 6, N>; N], what: &str) {
+    let mut rng = Rng::new(seed(what));
+    let h = 1e-5;
+    for _ in 0..2 {
+        let q: [f64; N] = std::array::from_fn(|_| rng.uniform(-1.0, 1.0));
+        let qd: [f64; N] = std::array::from_fn(|_| rng.uniform(-1.0, 1.0));
+        let along = |t: f64| -> [f64; N] { std::array::from_fn(|i| q[i] + t * qd[i]) };
+        let numeric = (robot.jacobian(&along(h)) - robot.jacobian(&along(-h))) / (2.0 * h);
+        let j_dot = jacobian_dot(&q, &qd);
+        let scale = 1.0_f64.max(j_dot.amax());
+        assert!((j_dot - numeric).amax() <= 1e-7 * scale, "{what}: jacobian_dot is off the Jacobian's differences by {:e}", (j_dot - numeric).amax());
+        let slabs = hessian(&q);
+        let sum = slabs.iter().zip(&qd).fold(SMatrix::<f64, 6, N>::zeros(), |acc, (slab, rate)| acc + slab * *rate);
+        assert!((sum - j_dot).amax() <= 1e-12 * scale, "{what}: sum of hessian[a] qd[a] is not jacobian_dot");
+    }
+}
+
 /// One chain: the macro's robot from `file` between `base` and `tip`, and a test of it.
 macro_rules! corpus_chain {
     ($test:ident: $name:ident, $file:tt, $base:tt, $tip:tt, $doc:tt) => {
@@ -396,6 +415,8 @@ macro_rules! corpus_chain {
         #[test]
         fn $test() {
             check_chain(&<$name>::new(), <$name>::DOF, &<$name>::JOINT_LIMITS, concat!(env!("CARGO_MANIFEST_DIR"), "/", $file), $base, $tip);
+            let robot: $name = <$name>::new();
+            check_second_order(&robot, |q, qd| robot.jacobian_dot(q, qd), |q| robot.hessian(q), concat!($file, " to ", $tip));
         }
     };
 }
