@@ -55,41 +55,54 @@ pub fn finite<T: Real, const R: usize, const C: usize>(m: SMatrix<T, R, C>) -> O
 /// pivot vanishes or the result is not finite.
 ///
 /// Written by hand because nalgebra's LU needs `DimMin` bounds that a `const N` cannot
-/// satisfy generically.
+/// satisfy generically, and with unchecked indexing because every index is a loop counter
+/// below N or K: at `opt-level = "s"` or `"z"` LLVM keeps the bounds checks of checked
+/// indexing (it inlines less), and each check is a panicking path the firmware's link-time
+/// check would refuse. Pivoting swaps rows as it scans them, so no index is ever computed.
 #[inline]
 pub fn lu_solve_many<T: Real, const N: usize, const K: usize>(j: SMatrix<T, N, N>, b: SMatrix<T, N, K>) -> Option<SMatrix<T, N, K>> {
     let mut a = j;
     let mut x = b;
     let scale = a.amax();
+    // SAFETY (every `unchecked` below): r, k and m range over 0..N, c over 0..N or 0..K,
+    // which are the matrices' row and column counts.
+    let at = |m: &SMatrix<T, N, N>, r: usize, c: usize| unsafe { *m.get_unchecked((r, c)) };
+    let xt = |m: &SMatrix<T, N, K>, r: usize, c: usize| unsafe { *m.get_unchecked((r, c)) };
     for k in 0..N {
-        let (pivot, value) = (k..N)
-            .map(|r| (r, a[(r, k)].abs()))
-            .fold((k, T::zero()), |best, c| if c.1 > best.1 { c } else { best });
+        for r in k + 1..N {
+            if at(&a, r, k).abs() > at(&a, k, k).abs() {
+                for c in 0..N {
+                    unsafe { a.swap_unchecked((k, c), (r, c)) };
+                }
+                for c in 0..K {
+                    unsafe { x.swap_unchecked((k, c), (r, c)) };
+                }
+            }
+        }
+        let pivot = at(&a, k, k);
         #[allow(clippy::neg_cmp_op_on_partial_ord)] // NaN is a vanishing pivot too
-        if !(value > T::default_epsilon() * scale) {
+        if !(pivot.abs() > T::default_epsilon() * scale) {
             return None;
         }
-        a.swap_rows(k, pivot);
-        x.swap_rows(k, pivot);
         for r in k + 1..N {
-            let f = a[(r, k)] / a[(k, k)];
+            let f = at(&a, r, k) / pivot;
             for c in k..N {
-                let akc = a[(k, c)];
-                a[(r, c)] -= f * akc;
+                let v = at(&a, r, c) - f * at(&a, k, c);
+                unsafe { *a.get_unchecked_mut((r, c)) = v };
             }
             for c in 0..K {
-                let xkc = x[(k, c)];
-                x[(r, c)] -= f * xkc;
+                let v = xt(&x, r, c) - f * xt(&x, k, c);
+                unsafe { *x.get_unchecked_mut((r, c)) = v };
             }
         }
     }
     for k in (0..N).rev() {
         for c in 0..K {
-            let mut sum = x[(k, c)];
+            let mut sum = xt(&x, k, c);
             for m in k + 1..N {
-                sum -= a[(k, m)] * x[(m, c)];
+                sum -= at(&a, k, m) * xt(&x, m, c);
             }
-            x[(k, c)] = sum / a[(k, k)];
+            unsafe { *x.get_unchecked_mut((k, c)) = sum / at(&a, k, k) };
         }
     }
     x.iter().all(|e| e.is_finite()).then_some(x)

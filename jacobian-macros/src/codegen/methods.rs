@@ -190,22 +190,24 @@ impl Model<'_> {
         let (inverse, joint_rates, how) = match solve {
             Solve::Adjugate { inverse, joint_rates } => (inverse, joint_rates, "adjugate"),
             Solve::Block { inverse, joint_rates } => (inverse, joint_rates, "block"),
-            Solve::Lu { guard } => {
-                let e = self.emit(guard, &[], false);
-                let guard = &e.statements;
-                let j = if self.task.as_ref().is_some_and(|t| t.is_rational()) { quote!(self.task_jacobian(q)?) } else { quote!(self.task_jacobian(q)) };
+            Solve::Lu { guarded_jacobian } => {
+                // The guard and the matrix from one set of sines and cosines, then LU.
+                let dof = self.robot.dof();
+                let e = self.emit(guarded_jacobian, &[], false);
+                let (stmts, j) = (&e.statements, matrix_tokens(&e.outputs, dof, dof));
+                let (inverse_ops, rates_ops) = (e.ops + crate::formulas::lu_ops(dof, dof), e.ops + crate::formulas::lu_ops(dof, 1));
                 return [
                     Method {
                         name: "inverse".into(),
-                        ops: None,
-                        doc: describe::inverse_doc(self, sq, None, "LU"),
-                        tokens: quote!(#inverse_sig { #guard ::jacobian::__private::lu_inverse(#j) }),
+                        ops: Some(inverse_ops),
+                        doc: describe::inverse_doc(self, sq, Some(inverse_ops), "LU"),
+                        tokens: quote!(#inverse_sig { #stmts ::jacobian::__private::lu_inverse(#j) }),
                     },
                     Method {
                         name: "joint_rates".into(),
-                        ops: None,
-                        doc: describe::joint_rates_doc(sq, None, "LU"),
-                        tokens: quote!(#rates_sig { #guard ::jacobian::__private::lu_solve(#j, v) }),
+                        ops: Some(rates_ops),
+                        doc: describe::joint_rates_doc(sq, Some(rates_ops), "LU"),
+                        tokens: quote!(#rates_sig { #stmts ::jacobian::__private::lu_solve(#j, v) }),
                     },
                 ];
             }
@@ -277,7 +279,9 @@ impl Model<'_> {
         out.extend(self.second_order_methods(f));
         let (Some(decl), Some(task_jacobian)) = (&self.robot.task, &f.task_jacobian) else { return out };
         let analysis = self.task.as_ref();
-        out.push(self.jacobian_method("task_jacobian", task_jacobian, analysis.map(|t| &t.jacobian), "task", decl.rows.len()));
+        let task_method = self.jacobian_method("task_jacobian", task_jacobian, analysis.map(|t| &t.jacobian), "task", decl.rows.len());
+        let task_ops = task_method.ops;
+        out.push(task_method);
         if let (Some(formula), Some(minors)) = (&f.manipulability, analysis.and_then(|t| t.minors.as_ref())) {
             out.push(self.manipulability_method(formula, minors));
         }
@@ -285,7 +289,7 @@ impl Model<'_> {
             (Some(sq), Some(formulas)) => self.square_methods(sq, formulas),
             // A square task without a closed-form determinant (within the budget, or without
             // closed forms at all): LU at run time.
-            _ if decl.rows.len() == self.robot.dof() => numeric::methods(self),
+            _ if decl.rows.len() == self.robot.dof() => numeric::methods(self, task_ops),
             _ => return out,
         };
         let wanted = self.robot.outputs;

@@ -3,14 +3,16 @@
 //! a chain without closed forms): LU with partial pivoting on the generated task Jacobian at
 //! run time, singular when |det| <= tol * (product of the columns' norms), Hadamard's bound.
 
-use super::{Method, Model};
+use super::{Method, Model, Ops};
+use crate::formulas::{det_and_scale_ops, lu_ops};
 use proc_macro2::{Literal, TokenStream};
 use quote::quote;
 
 const CONDITION: &str = "det J = 0 (the determinant has no closed form for this robot; it is computed by LU and measured against the product of the Jacobian's column norms)";
 
-/// [det, inverse, joint_rates, singularity, singular_factors].
-pub(super) fn methods(model: &Model) -> [Method; 5] {
+/// [det, inverse, joint_rates, singularity, singular_factors]; `task_ops` what `task_jacobian`
+/// costs, to which each method's LU is added.
+pub(super) fn methods(model: &Model, task_ops: Option<Ops>) -> [Method; 5] {
     let n = Literal::usize_unsuffixed(model.robot.dof());
     let p = quote!(::jacobian::__private);
     let rational = model.task.as_ref().is_some_and(|t| t.is_rational());
@@ -68,14 +70,20 @@ pub(super) fn methods(model: &Model) -> [Method; 5] {
             [#relative]
         }
     };
-    let doc = |what: &str| format!("{what}\n\nThe determinant of this task has no closed form within the macro's budget, so this method factors the task Jacobian by LU with partial pivoting at run time (fixed size, no allocation). A configuration is singular when |det J| <= tol * scale, with scale the product of the Jacobian's column norms (Hadamard's bound, so the relative value is at most 1); tol is sqrt(epsilon) of T where not given. Never returns inf or NaN in `Some`.");
-    let method = |name: &str, what: &str, tokens: TokenStream| Method { name: name.into(), doc: doc(what), tokens, ops: None };
+    let doc = |what: &str, ops: Option<Ops>| {
+        let cost = ops.map(|o| format!("\n\nCost: {} add, {} mul, {} div, {} neg, {} sin_cos: the task Jacobian's closed-form arithmetic and the elimination's, counted as it runs.", o.add, o.mul, o.div, o.neg, o.sin_cos)).unwrap_or_default();
+        format!("{what}\n\nThe determinant of this task has no closed form within the macro's budget, so this method factors the task Jacobian by LU with partial pivoting at run time (fixed size, no allocation, one set of sines and cosines). A configuration is singular when |det J| <= tol * scale, with scale the product of the Jacobian's column norms (Hadamard's bound, so the relative value is at most 1); tol is sqrt(epsilon) of T where not given. Never returns inf or NaN in `Some`.{cost}")
+    };
+    let dof = model.robot.dof();
+    let with = |extra: Ops| task_ops.map(|t| t + det_and_scale_ops(dof) + extra);
+    let one_div = Ops { div: 1, ..Ops::default() };
+    let method = |name: &str, what: &str, tokens: TokenStream, ops: Option<Ops>| Method { name: name.into(), doc: doc(what, ops), tokens, ops };
     [
-        method("det", "The determinant of the square task Jacobian.", det_tokens),
-        method("inverse", "The inverse of the square task Jacobian, or `None` at a singular configuration.", inverse),
-        method("joint_rates", "The joint rates that produce the task velocity `v`: J^-1 v, or `None` at a singular configuration.", joint_rates),
-        method("singularity", "`Some` when the configuration is singular to within `tol` (relative).", singularity),
-        method("singular_factors", "det J divided by its scale (Hadamard's bound), in [-1, 1]: 0 at a singularity.", factors),
+        method("det", "The determinant of the square task Jacobian.", det_tokens, with(Ops::default())),
+        method("inverse", "The inverse of the square task Jacobian, or `None` at a singular configuration.", inverse, with(lu_ops(dof, dof))),
+        method("joint_rates", "The joint rates that produce the task velocity `v`: J^-1 v, or `None` at a singular configuration.", joint_rates, with(lu_ops(dof, 1))),
+        method("singularity", "`Some` when the configuration is singular to within `tol` (relative).", singularity, with(one_div)),
+        method("singular_factors", "det J divided by its scale (Hadamard's bound), in [-1, 1]: 0 at a singularity.", factors, with(one_div)),
     ]
 }
 

@@ -107,6 +107,13 @@ pub struct Ops {
     pub sin_cos: usize,
 }
 
+impl std::ops::Add for Ops {
+    type Output = Ops;
+    fn add(self, o: Ops) -> Ops {
+        Ops { add: self.add + o.add, mul: self.mul + o.mul, div: self.div + o.div, neg: self.neg + o.neg, sin_cos: self.sin_cos + o.sin_cos }
+    }
+}
+
 impl Ops {
     /// Total with sin and cos counted as one op each.
     pub fn total(&self) -> usize {

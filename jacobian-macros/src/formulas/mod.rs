@@ -98,10 +98,7 @@ impl Model<'_> {
 pub fn formulas(model: &Model) -> Formulas {
     let derived = model.derived.as_ref();
     let all_rows = [0, 1, 2, 3, 4, 5];
-    let task_jacobian = model.robot.task.as_ref().map(|decl| match &model.task {
-        Some(task) if task.is_rational() => rational_task_jacobian(model, task),
-        task => jacobian(model, task.as_ref().map(|t| &t.jacobian), decl.frame, &decl.rows),
-    });
+    let task_jacobian = task_jacobian(model);
     let analysis = model.task.as_ref();
     Formulas {
         forward: forward(model),
@@ -122,6 +119,50 @@ pub fn formulas(model: &Model) -> Formulas {
         link_jacobians: second_order::link_jacobians(model),
         manipulability_gradient: second_order::manipulability_gradient(model),
     }
+}
+
+/// The declared task's Jacobian: the geometric rows, or the Euler-rate rows guarded by D.
+fn task_jacobian(model: &Model) -> Option<Formula> {
+    let decl = model.robot.task.as_ref()?;
+    Some(match &model.task {
+        Some(task) if task.is_rational() => rational_task_jacobian(model, task),
+        task => jacobian(model, task.as_ref().map(|t| &t.jacobian), decl.frame, &decl.rows),
+    })
+}
+
+/// What `__private::lu_solve_many` (Gaussian elimination with partial pivoting) costs for an
+/// N x N matrix and K right-hand sides, counted as the arenas are: per column k of the
+/// elimination N - k - 1 divisions, (N - k - 1)(N - k + K) multiply-subtracts and
+/// 2(N - k - 1) plus one absolute values for the pivot search and check (and N^2 for the
+/// scale); back substitution K N divisions and K N (N - 1) / 2 multiply-subtracts.
+pub fn lu_ops(n: usize, k: usize) -> dag::Ops {
+    // The scale |J|_max: an absolute value per entry.
+    let mut ops = dag::Ops { neg: n * n, ..dag::Ops::default() };
+    for col in 0..n {
+        let below = n - col - 1;
+        ops.div += below;
+        ops.mul += below * (n - col + k);
+        ops.neg += 2 * below + 1;
+    }
+    ops.div += k * n;
+    ops.mul += k * n * n.saturating_sub(1) / 2;
+    ops.add = ops.mul;
+    ops
+}
+
+/// What `__private::det_and_scale` costs for an N x N matrix: the column norms' product
+/// (N^2 multiplications, N (N - 1) additions, N square roots, N products) and the
+/// elimination of [`lu_ops`] without right-hand sides, with the pivots' product.
+pub fn det_and_scale_ops(n: usize) -> dag::Ops {
+    let mut ops = dag::Ops { mul: n * n + n, add: n * n.saturating_sub(1), div: n, ..dag::Ops::default() };
+    for col in 0..n {
+        let below = n - col - 1;
+        ops.div += below;
+        ops.mul += below * (n - col) + 1;
+        ops.add += below * (n - col);
+        ops.neg += 2 * below + 1;
+    }
+    ops
 }
 
 /// A matrix in presentation form (angle sums recombined: c12, s23).

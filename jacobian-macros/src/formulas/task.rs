@@ -184,8 +184,9 @@ pub enum Solve {
     Adjugate { inverse: Formula, joint_rates: Formula },
     /// The block-triangular solve of a 6 x 6 task with a spherical wrist.
     Block { inverse: Formula, joint_rates: Formula },
-    /// The closed-form det's guard only; the method then runs LU on the task Jacobian.
-    Lu { guard: Formula },
+    /// The closed-form det's guards and the task Jacobian in one arena (one set of sines and
+    /// cosines for both), N x N row-major; the method then runs LU on it.
+    Lu { guarded_jacobian: Formula },
 }
 
 pub fn square(model: &Model, analysis: &TaskAnalysis, sq: &SquareTask) -> SquareFormulas {
@@ -193,9 +194,16 @@ pub fn square(model: &Model, analysis: &TaskAnalysis, sq: &SquareTask) -> Square
         (Some(blk), _) => block_solve(model, blk),
         (None, Some(adj)) => adjugate_solve(model, analysis, sq, adj),
         (None, None) => {
-            let mut dag = Dag::default();
-            let guards = det_guards(model, analysis, sq, &mut dag);
-            Solve::Lu { guard: Formula { dag, guards, outputs: Vec::new() } }
+            let mut f = super::task_jacobian(model).unwrap_or_else(|| Formula { dag: Dag::default(), guards: Vec::new(), outputs: Vec::new() });
+            let mut guards = det_guards(model, analysis, sq, &mut f.dag);
+            // An Euler task's D guard is in both: once is enough.
+            for g in std::mem::take(&mut f.guards) {
+                if !guards.contains(&g) {
+                    guards.push(g);
+                }
+            }
+            f.guards = guards;
+            Solve::Lu { guarded_jacobian: f }
         }
     };
     SquareFormulas { det: det(analysis, sq), solve, singular: singular(model, sq) }
