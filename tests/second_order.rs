@@ -276,3 +276,32 @@ fn f32_second_order_follows_f64() {
     let (a, b) = (r32.jacobian_dot_qd(&q, &qd), r64.jacobian_dot_qd(&q.map(f64::from), &qd.map(f64::from)));
     assert!((0..6).all(|i| (f64::from(a[i]) - b[i]).abs() < 1e-5));
 }
+
+jacobian::robot! {
+    /// The same Panda asking `generate:` for the gradient alone: it still has the Hessian it
+    /// needs, and none of the square-task or other second-order methods.
+    pub struct PandaGradientOnly;
+    convention: modified;
+    links: [
+        (a,       d,     alpha,  theta),
+        (0,       0.333, 0,      q1),
+        (0,       0,     -90deg, q2),
+        (0,       0.316, 90deg,  q3),
+        (0.0825,  0,     90deg,  q4),
+        (-0.0825, 0.384, -90deg, q5),
+        (0,       0,     90deg,  q6),
+        (0.088,   0,     90deg,  q7),
+    ];
+    tool: (0, 0.107, 0, 0);
+    task: [vx, vy, vz, wx, wy, wz] in tool;
+    generate: manipulability_gradient;
+}
+
+#[test]
+fn generate_can_ask_for_the_gradient_alone() {
+    let (all, one): (PandaTask, PandaGradientOnly) = (PandaTask::new(), PandaGradientOnly::new());
+    let q = [0.1, -0.3, 0.2, -1.8, 0.1, 1.6, 0.4];
+    assert_eq!(all.manipulability_gradient(&q), one.manipulability_gradient(&q));
+    let names: Vec<&str> = PandaGradientOnly::SYMBOLIC.costs.iter().map(|c| c.method).collect();
+    assert!(names.contains(&"hessian") && !names.contains(&"jacobian_dot") && !names.contains(&"link_poses"), "{names:?}");
+}

@@ -286,17 +286,36 @@ pub struct Task {
 }
 
 /// Which optional methods to generate. Without a `generate:` entry, everything that applies
-/// to the task (square tasks get det, inverse, joint rates and singularity checks).
+/// (square tasks get det, inverse, joint rates and singularity checks; every robot the
+/// second-order methods; redundant tasks the manipulability gradient).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Outputs {
     pub det: bool,
     pub inverse: bool,
     pub joint_rates: bool,
     pub singularity: bool,
+    pub second_order: SecondOrder,
+}
+
+/// The second-order methods wanted (`jacobian_dot_qd` with its `_sin_cos` variant).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct SecondOrder {
+    pub jacobian_dot: bool,
+    pub jacobian_dot_qd: bool,
+    pub hessian: bool,
+    pub link_poses: bool,
+    pub link_jacobians: bool,
+    pub manipulability_gradient: bool,
+}
+
+impl SecondOrder {
+    pub const ALL: SecondOrder = SecondOrder { jacobian_dot: true, jacobian_dot_qd: true, hessian: true, link_poses: true, link_jacobians: true, manipulability_gradient: true };
+    pub const NONE: SecondOrder = SecondOrder { jacobian_dot: false, jacobian_dot_qd: false, hessian: false, link_poses: false, link_jacobians: false, manipulability_gradient: false };
 }
 
 impl Outputs {
-    pub const ALL: Outputs = Outputs { det: true, inverse: true, joint_rates: true, singularity: true };
+    pub const ALL: Outputs = Outputs { det: true, inverse: true, joint_rates: true, singularity: true, second_order: SecondOrder::ALL };
+    pub const NONE: Outputs = Outputs { det: false, inverse: false, joint_rates: false, singularity: false, second_order: SecondOrder::NONE };
 }
 
 pub struct Robot {

@@ -38,12 +38,19 @@ pub const TASK_ROWS: [&str; 12] = ["vx", "vy", "vz", "wx", "wy", "wz", "roll", "
 pub const FRAME_BASE: &str = "base";
 pub const FRAME_TOOL: &str = "tool";
 
-/// The optional methods a `generate:` entry may name; each needs a square task.
+/// The optional methods a `generate:` entry may name: the first four need a square task, the
+/// second-order ones any robot, the gradient a redundant task.
 pub const DET: &str = "det";
 pub const INVERSE: &str = "inverse";
 pub const JOINT_RATES: &str = "joint_rates";
 pub const SINGULARITY: &str = "singularity";
-pub const OUTPUTS: [&str; 4] = [DET, INVERSE, JOINT_RATES, SINGULARITY];
+pub const JACOBIAN_DOT: &str = "jacobian_dot";
+pub const JACOBIAN_DOT_QD: &str = "jacobian_dot_qd";
+pub const HESSIAN: &str = "hessian";
+pub const LINK_POSES: &str = "link_poses";
+pub const LINK_JACOBIANS: &str = "link_jacobians";
+pub const MANIPULABILITY_GRADIENT: &str = "manipulability_gradient";
+pub const OUTPUTS: [&str; 10] = [DET, INVERSE, JOINT_RATES, SINGULARITY, JACOBIAN_DOT, JACOBIAN_DOT_QD, HESSIAN, LINK_POSES, LINK_JACOBIANS, MANIPULABILITY_GRADIENT];
 
 /// The largest robot the macro accepts: a humanoid's foot-to-hand chain has 14 to 16 joints,
 /// a snake arm a few more. The limit is the engine's angle table (`symbolic::poly::MAX_ANGLES`:

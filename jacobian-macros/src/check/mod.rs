@@ -444,9 +444,11 @@ mod tests {
     fn generate_names_the_methods_wanted() {
         let source = format!("{TWO_LINK} generate: joint_rates, det;");
         let outputs = check_str(&source).map(|r| r.outputs).ok();
-        assert_eq!(outputs, Some(Outputs { det: true, inverse: false, joint_rates: true, singularity: false }));
+        assert_eq!(outputs, Some(Outputs { det: true, joint_rates: true, ..Outputs::NONE }));
         let none = check_str(&format!("{TWO_LINK} generate: ;")).map(|r| r.outputs).ok();
-        assert_eq!(none, Some(Outputs { det: false, inverse: false, joint_rates: false, singularity: false }));
+        assert_eq!(none, Some(Outputs::NONE));
+        let second = check_str(&format!("{TWO_LINK} generate: jacobian_dot_qd, link_poses;")).map(|r| r.outputs).ok();
+        assert_eq!(second.map(|o| o.second_order), Some(crate::model::SecondOrder { jacobian_dot_qd: true, link_poses: true, ..crate::model::SecondOrder::NONE }));
     }
 
     #[test]

@@ -52,7 +52,7 @@ pub(super) fn example_task(dof: usize) -> Option<&'static str> {
 /// rows as joints). `generate: det;` with `task: [vx, vy]` on 3 joints -> "`det` needs a square
 /// task: [vx, vy] has 2 rows for 3 joints".
 pub(super) fn check_generate(items: &[Ident], task: Option<&TaskInput>, task_known: bool, dof: Option<usize>, cx: &mut Ctxt) -> Outputs {
-    let mut out = Outputs { det: false, inverse: false, joint_rates: false, singularity: false };
+    let mut out = Outputs::NONE;
     let mut seen: Vec<&str> = Vec::new();
     for item in items {
         let name = item.to_string();
@@ -66,13 +66,30 @@ pub(super) fn check_generate(items: &[Ident], task: Option<&TaskInput>, task_kno
             continue;
         }
         seen.push(known);
+        let second = &mut out.second_order;
         match known {
             symbol::DET => out.det = true,
             symbol::INVERSE => out.inverse = true,
             symbol::JOINT_RATES => out.joint_rates = true,
-            _ => out.singularity = true,
+            symbol::SINGULARITY => out.singularity = true,
+            symbol::JACOBIAN_DOT => second.jacobian_dot = true,
+            symbol::JACOBIAN_DOT_QD => second.jacobian_dot_qd = true,
+            symbol::HESSIAN => second.hessian = true,
+            symbol::LINK_POSES => second.link_poses = true,
+            symbol::LINK_JACOBIANS => second.link_jacobians = true,
+            _ => second.manipulability_gradient = true,
         }
         let Some(n) = dof else { continue };
+        if known == symbol::MANIPULABILITY_GRADIENT {
+            let rows = task.map(|t| t.rows.len());
+            if task_known && rows.is_none_or(|m| m >= n) {
+                cx.error(item.span(), format!("`{name}` needs a redundant task (fewer rows than the {n} joints): with as many rows as joints there is no null space to move in; use `det` or `singularity` to stay away from singular configurations"));
+            }
+            continue;
+        }
+        if !matches!(known, symbol::DET | symbol::INVERSE | symbol::JOINT_RATES | symbol::SINGULARITY) {
+            continue;
+        }
         if let Some(why) = not_square(&name, task, task_known, n) {
             cx.error(item.span(), why);
         }

@@ -14,16 +14,22 @@ const BASE: &str = "in the base frame {B}, rows [vx, vy, vz, wx, wy, wz] as `jac
 
 impl Model<'_> {
     /// Every second-order method for this robot.
+    /// The second-order methods `generate:` asks for (all of them without the entry).
     pub(super) fn second_order_methods(&self, f: &Formulas) -> Vec<Method> {
-        let mut out = vec![
-            self.jacobian_dot_method(&f.jacobian_dot),
-            self.jacobian_dot_qd_method(&f.jacobian_dot_qd, false),
-            self.jacobian_dot_qd_method(&f.jacobian_dot_qd_sin_cos, true),
-            self.hessian_method(&f.hessian),
-            self.link_poses_method(&f.link_poses),
-            self.link_jacobians_method(&f.link_jacobians),
-        ];
-        out.extend(self.manipulability_gradient_method(f.manipulability_gradient.as_ref()));
+        let wanted = self.robot.outputs.second_order;
+        let mut out = Vec::new();
+        out.extend(f.jacobian_dot.as_ref().map(|f| self.jacobian_dot_method(f)));
+        if let Some((plain, given)) = &f.jacobian_dot_qd {
+            out.push(self.jacobian_dot_qd_method(plain, false));
+            out.push(self.jacobian_dot_qd_method(given, true));
+        }
+        // (Also when only the run-time manipulability gradient asked for it.)
+        out.extend(f.hessian.as_ref().map(|f| self.hessian_method(f)));
+        out.extend(f.link_poses.as_ref().map(|f| self.link_poses_method(f)));
+        out.extend(f.link_jacobians.as_ref().map(|f| self.link_jacobians_method(f)));
+        if wanted.manipulability_gradient {
+            out.extend(self.manipulability_gradient_method(f.manipulability_gradient.as_ref()));
+        }
         out
     }
 

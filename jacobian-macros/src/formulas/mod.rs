@@ -71,16 +71,16 @@ pub struct Formulas {
     /// det, inverse, joint rates and singular factors of a square task with a closed-form det
     /// (a square task without one gets LU at run time: `codegen/numeric.rs`).
     pub square: Option<SquareFormulas>,
-    /// dJ/dt for the rates `qd` (input 0), 6 x N.
-    pub jacobian_dot: Formula,
+    /// dJ/dt for the rates `qd` (input 0), 6 x N. The second-order formulas are built only
+    /// for the methods `generate:` asks for (all without the entry).
+    pub jacobian_dot: Option<Formula>,
     /// J_dot qd, and the same from the caller's sines and cosines.
-    pub jacobian_dot_qd: Formula,
-    pub jacobian_dot_qd_sin_cos: Formula,
+    pub jacobian_dot_qd: Option<(Formula, Formula)>,
     /// dJ/dq_a for every variable a: N matrices 6 x N.
-    pub hessian: Formula,
+    pub hessian: Option<Formula>,
     /// Every link frame's pose, and the Jacobian of its origin.
-    pub link_poses: Formula,
-    pub link_jacobians: Formula,
+    pub link_poses: Option<Formula>,
+    pub link_jacobians: Option<Formula>,
     /// The gradient of manipulability where its minors have closed forms (else, for a
     /// redundant task, it is computed from `hessian` at run time).
     pub manipulability_gradient: Option<Formula>,
@@ -99,6 +99,10 @@ pub fn formulas(model: &Model) -> Formulas {
     let derived = model.derived.as_ref();
     let all_rows = [0, 1, 2, 3, 4, 5];
     let task_jacobian = task_jacobian(model);
+    let wanted = model.robot.outputs.second_order;
+    let closed_gradient = wanted.manipulability_gradient.then(|| second_order::manipulability_gradient(model)).flatten();
+    // Without closed-form minors the gradient is computed from `hessian` at run time.
+    let gradient_needs_hessian = wanted.manipulability_gradient && closed_gradient.is_none();
     let analysis = model.task.as_ref();
     Formulas {
         forward: forward(model),
@@ -111,13 +115,12 @@ pub fn formulas(model: &Model) -> Formulas {
         task_jacobian,
         manipulability: analysis.and_then(|t| t.minors.as_deref()).map(task::manipulability),
         square: analysis.and_then(|t| t.square.as_ref().map(|sq| task::square(model, t, sq))),
-        jacobian_dot: second_order::jacobian_dot(model),
-        jacobian_dot_qd: second_order::jacobian_dot_qd(model, false),
-        jacobian_dot_qd_sin_cos: second_order::jacobian_dot_qd(model, true),
-        hessian: second_order::hessian(model),
-        link_poses: second_order::link_poses(model),
-        link_jacobians: second_order::link_jacobians(model),
-        manipulability_gradient: second_order::manipulability_gradient(model),
+        jacobian_dot: wanted.jacobian_dot.then(|| second_order::jacobian_dot(model)),
+        jacobian_dot_qd: wanted.jacobian_dot_qd.then(|| (second_order::jacobian_dot_qd(model, false), second_order::jacobian_dot_qd(model, true))),
+        hessian: (wanted.hessian || gradient_needs_hessian).then(|| second_order::hessian(model)),
+        link_poses: wanted.link_poses.then(|| second_order::link_poses(model)),
+        link_jacobians: wanted.link_jacobians.then(|| second_order::link_jacobians(model)),
+        manipulability_gradient: closed_gradient,
     }
 }
 
