@@ -64,7 +64,7 @@ use proc_macro2::TokenStream;
 ///                                           // `xyz(x, y, z) rpy(roll, pitch, yaw)` as URDF
 ///     base: (cell, cell, cell, cell);       // optional: constant {0} in {B}, same forms
 ///     task: [vx, vy, ..., wz] in base|tool; // optional: the task rows and their frame
-///     generate: det, inverse, joint_rates, singularity; // optional: which square-task methods
+///     generate: det, joint_rates, jacobian_dot_qd; // optional: which optional methods
 ///     limits: [(-170deg, 170deg), ...];    // optional: each joint's (lower, upper), JOINT_LIMITS
 /// }
 /// ```
@@ -76,12 +76,14 @@ use proc_macro2::TokenStream;
 /// - `task` selects rows of the geometric Jacobian (`vx vy vz` linear, `wx wy wz` angular
 ///   velocity) in the base or tool frame. A square task (as many rows as joints) gets
 ///   `det`, `inverse`, `joint_rates` and `singularity`.
-/// - `generate` names the square-task methods wanted, so that a firmware build pays only for
-///   what it calls: `generate: joint_rates;` emits `joint_rates` and not the others, and
-///   `generate: ;` none of them. Without the entry every method that applies is generated.
-///   Each named method needs a square task; for a redundant arm (fewer rows than joints) use
-///   `jacobian::redundancy::{pseudo_inverse, min_norm_rates, damped_least_squares}` on
-///   `task_jacobian` instead.
+/// - `generate` names the optional methods wanted (the square-task `det`, `inverse`,
+///   `joint_rates`, `singularity`; the second-order `jacobian_dot`, `jacobian_dot_qd`,
+///   `hessian`, `link_poses`, `link_jacobians`; `manipulability_gradient`), so that a build
+///   pays only for what it calls: `generate: joint_rates;` emits `joint_rates` and none of
+///   the others, `generate: ;` none of them. Without the entry every method that applies is
+///   generated. The square-task methods need a square task; for a redundant arm (fewer rows
+///   than joints) use `jacobian::redundancy::{pseudo_inverse, min_norm_rates,
+///   damped_least_squares}` on `task_jacobian` instead.
 ///
 /// Mistakes are reported at the offending cell, all at once; on error the macro still emits
 /// a stub of the struct so that its uses do not add errors of their own.
