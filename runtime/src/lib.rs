@@ -18,6 +18,7 @@ pub mod redundancy;
 mod second_order;
 pub mod symbolic;
 pub mod transform;
+pub mod trig;
 
 pub use real::Real;
 pub use symbolic::{Cost, Singularity, Symbolic, SymbolicSingularity, SymbolicTask};

@@ -72,12 +72,18 @@ pub fn run(report: &mut Report) {
         line.str("#   ").str(robot).str(" ").str(method).str(": ").uint(per_call as u32);
         report.comment_line(&mut line);
     };
-    // What every generated method starts with: one (sin, cos) per joint angle, through
-    // nalgebra to libm's sincosf, which reduces and evaluates in f64 (soft-float on the M4F).
+    // What every generated method starts with: one (sin, cos) per joint angle, in f32 only
+    // (`jacobian::trig`), and beside it libm's sincosf, which reduces and evaluates in f64
+    // (soft-float on the M4F) and was what the generated code called before.
     for x in [0.5f32, 1.1, 2.8] {
-        show("libm", "sin_cos", ticks(|| {
+        show("generated", "sin_cos", ticks(|| {
             for _ in 0..black_box(CALLS) {
                 black_box(jacobian::__private::sin_cos::<f32>(black_box(x)));
+            }
+        }));
+        show("libm", "sincosf", ticks(|| {
+            for _ in 0..black_box(CALLS) {
+                black_box(jacobian::nalgebra::ComplexField::sin_cos(black_box(x)));
             }
         }));
     }

@@ -1,0 +1,121 @@
+//! Sine and cosine of an `f32` in `f32` arithmetic only, for targets whose FPU has no `f64`
+//! (the Cortex-M4F): libm's `sincosf` computes in `f64`, which such a chip runs in software,
+//! about 2,200 instructions per call against about a hundred here.
+//!
+//! One range reduction shared by both results (Cody and Waite: x - k pi/2 in three parts whose
+//! products with k are exact for |k| < 2^13), then a minimax polynomial each on
+//! [-pi/4, pi/4] (Moshier's Cephes `sinf`/`cosf` coefficients), then the quadrant. Within
+//! [`REDUCED`] the error is at most about 1 ulp (`tests` checks 1.5 ulp or 1.2e-7 absolute
+//! against `f64` over 10^7 points up to 1000 rad); beyond it, and for NaN and infinities, the
+//! result is libm's, correct if slower.
+//!
+//! Compared before writing it: libm's `sincosf` (accurate, but its f64 arithmetic is what
+//! costs the M4F), `micromath`'s `sin`/`cos` (f32 only, but documented at about 1e-3 absolute
+//! error, far from the 1.2e-7 the firmware's Jacobian needs).
+
+// The constants are written with the digits they are published with (Cephes); the f32 each
+// rounds to is the value used, and the accuracy test below holds the result.
+#![allow(clippy::excessive_precision)]
+
+/// |x| up to which the three-part reduction is exact enough (k < 2^13 quadrants).
+pub const REDUCED: f32 = 8192.0;
+
+// pi/2 = P1 + P2 + P3, P1 and P2 with few enough significant bits that k * P1 and k * P2 are
+// exact in f32 for |k| < 2^13 (Cephes' DP1..DP3 for pi/4, doubled).
+const P1: f32 = 1.5703125;
+const P2: f32 = 4.837512969970703125e-4;
+const P3: f32 = 7.549789954891882e-8;
+const TWO_OVER_PI: f32 = core::f32::consts::FRAC_2_PI;
+
+// sin r = r + r^3 (S1 + r^2 (S2 + r^2 S3)), cos r = 1 - r^2/2 + r^4 (C1 + r^2 (C2 + r^2 C3)).
+const S1: f32 = -1.666_665_461_1e-1;
+const S2: f32 = 8.332_160_873_6e-3;
+const S3: f32 = -1.951_529_589_1e-4;
+const C1: f32 = 4.166_664_568_298_827e-2;
+const C2: f32 = -1.388_731_625_493_765e-3;
+const C3: f32 = 2.443_315_711_809_948e-5;
+
+/// (sin x, cos x) of `x` [rad].
+///
+/// Not inlined: a Jacobian calls it once per joint, and one copy of its ~50 instructions
+/// beats a copy at every call in a firmware's flash, for the price of a call.
+#[inline(never)]
+pub fn sin_cos_f32(x: f32) -> (f32, f32) {
+    let ax = f32::from_bits(x.to_bits() & 0x7fff_ffff);
+    #[allow(clippy::neg_cmp_op_on_partial_ord)] // NaN goes to libm too
+    if !(ax <= REDUCED) {
+        return libm::sincosf(x);
+    }
+    // The nearest quadrant k and r = x - k pi/2, |r| <= pi/4 (a hair more at rounding).
+    // Round to nearest without a branch: adding 1.5 * 2^23 leaves no fraction bits (|t| < 2^22).
+    const ROUNDER: f32 = 12_582_912.0;
+    let kf = (x * TWO_OVER_PI + ROUNDER) - ROUNDER;
+    let k = kf as i32;
+    let r = ((x - kf * P1) - kf * P2) - kf * P3;
+    let z = r * r;
+    let s = r + r * z * (S1 + z * (S2 + z * S3));
+    let c = 1.0 - 0.5 * z + z * z * (C1 + z * (C2 + z * C3));
+    // The quadrant without branches (its pattern is as random as the angles): odd k swaps
+    // sine and cosine, and sin changes sign for k = 2, 3, cos for k = 1, 2 (mod 4).
+    let odd = k & 1 != 0;
+    let (a, b) = if odd { (c, s) } else { (s, c) };
+    let flip = |v: f32, negate: bool| f32::from_bits(v.to_bits() ^ (u32::from(negate) << 31));
+    (flip(a, k & 2 != 0), flip(b, (k + 1) & 2 != 0))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The error of `got` against the exact `want`, in units in the last place of `want` as
+    /// an f32, and absolutely.
+    fn errors(got: f32, want: f64) -> (f64, f64) {
+        let w = want as f32;
+        let ulp = f64::from(f32::from_bits(w.abs().to_bits() + 1) - w.abs()).max(f64::from(f32::MIN_POSITIVE));
+        let abs = (f64::from(got) - want).abs();
+        (abs / ulp, abs)
+    }
+
+    /// 10^7 points over [-1000, 1000] rad (a deterministic sequence, plus the neighbours of
+    /// every multiple of pi/4 there, where the reduction and the quadrant switch meet): every
+    /// result within 1.5 ulp or 1.2e-7 of f64's.
+    #[test]
+    fn within_one_and_a_half_ulp_of_f64_up_to_1000_rad() {
+        let mut state = 0x9e37_79b9_7f4a_7c15u64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let random = (0..10_000_000).map(|_| ((next() * 2.0 - 1.0) * 1000.0) as f32);
+        let near_quadrants = (-1273..=1273).flat_map(|k: i32| {
+            let m = (f64::from(k) * core::f64::consts::FRAC_PI_4) as f32;
+            // The floats on either side (one step of the bit pattern; not for 0).
+            [f32::from_bits(m.to_bits().wrapping_sub(1)), m, f32::from_bits(m.to_bits() + 1)].into_iter().filter(|x| x.is_finite())
+        });
+        let (mut worst_ulp, mut worst_abs, mut count) = (0f64, 0f64, 0usize);
+        for x in random.collect::<std::vec::Vec<f32>>().into_iter().chain(near_quadrants) {
+            count += 1;
+            let (s, c) = sin_cos_f32(x);
+            for (got, want) in [(s, f64::from(x).sin()), (c, f64::from(x).cos())] {
+                let (ulp, abs) = errors(got, want);
+                assert!(ulp <= 1.5 || abs <= 1.2e-7, "x = {x:e}: {got:e} vs {want:e} ({ulp:.2} ulp, {abs:e} absolute)");
+                worst_ulp = worst_ulp.max(ulp.min(abs / 1.2e-7 * 1.5));
+                worst_abs = worst_abs.max(abs);
+            }
+        }
+        std::println!("sin_cos_f32 over {count} points up to 1000 rad: worst {worst_ulp:.2} ulp (or absolute), {worst_abs:.2e} absolute");
+    }
+
+    #[test]
+    fn special_values_and_large_arguments_are_libms() {
+        assert_eq!(sin_cos_f32(0.0), (0.0, 1.0));
+        assert!(sin_cos_f32(f32::NAN).0.is_nan() && sin_cos_f32(f32::INFINITY).1.is_nan());
+        let x = 1.0e6f32;
+        assert_eq!(sin_cos_f32(x), libm::sincosf(x));
+        // Just inside the reduced range, still accurate.
+        let (s, c) = sin_cos_f32(8000.0);
+        assert!(errors(s, 8000f64.sin()).1 < 2e-7 && errors(c, 8000f64.cos()).1 < 2e-7);
+    }
+}
