@@ -10,8 +10,8 @@
 //! result is libm's, correct if slower.
 //!
 //! Compared before writing it: libm's `sincosf` (accurate, but its f64 arithmetic is what
-//! costs the M4F), `micromath`'s `sin`/`cos` (f32 only, but documented at about 1e-3 absolute
-//! error, far from the 1.2e-7 the firmware's Jacobian needs).
+//! costs the M4F), `micromath`'s `sin`/`cos` (f32 only, but documented to a maximum error of 0.002,
+//! far from the 1.2e-7 the firmware's Jacobian needs).
 
 // The constants are written with the digits they are published with (Cephes); the f32 each
 // rounds to is the value used, and the accuracy test below holds the result.
