@@ -68,6 +68,13 @@ if ! grep -q "the firmware has a panicking path" "$FW_TARGET_DIR/canary.log"; th
 fi
 echo "ok: the canary's panicking path is rejected at link time"
 
+step "panic-free at every opt-level, with an arm whose inverse is an LU at run time (UR5)"
+for level in 3 s z; do
+    CARGO_PROFILE_RELEASE_OPT_LEVEL=$level CARGO_TARGET_DIR="$FW_TARGET_DIR/opt-$level" \
+        cargo build --quiet --release --features lu-path
+    echo "ok: opt-level $level links (no panicking path)"
+done
+
 # --- 4. code size -----------------------------------------------------------------------
 step "code size (.text; the size builds print nothing but one number)"
 fw_cargo build --release --no-default-features --features kinematics

@@ -47,6 +47,8 @@ fn main() -> ! {
         #[cfg(feature = "kinematics")]
         methods::call_all();
     }
+    #[cfg(feature = "lu-path")]
+    methods::lu_path();
     #[cfg(feature = "panic-canary")]
     {
         let digits = [1u32, 2, 3];

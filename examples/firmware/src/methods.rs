@@ -152,6 +152,18 @@ pub const TWO_LINK_PARAMS: [f32; 2] = [1.0, 0.5];
 /// The size probe: every method of both arms called once, on inputs the optimiser cannot
 /// see, the results discarded through `black_box` (nothing printed, nothing checked).
 #[cfg(not(feature = "report"))]
+/// The LU path's methods, on inputs the optimiser cannot see through (feature `lu-path`).
+#[cfg(feature = "lu-path")]
+#[inline(never)]
+pub fn lu_path() {
+    let arm = black_box(crate::robots::Ur5::<f32>::new());
+    let q = black_box([0.3f32, -1.2, 1.1, -0.5, 0.8, 0.2]);
+    let v = black_box(SVector::<f32, 6>::repeat(0.1));
+    black_box(arm.inverse(&q));
+    black_box(arm.joint_rates(&q, &v));
+    black_box(arm.det(&q));
+}
+
 pub fn call_all() {
     let [l1, l2] = TWO_LINK_PARAMS;
     let arm = TwoLink::new(l1, l2);

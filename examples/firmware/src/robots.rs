@@ -17,6 +17,24 @@ jacobian::robot! {
 }
 
 jacobian::robot! {
+    /// The UR5 (standard DH, the manufacturer's parameters): no closed-form inverse, so its
+    /// `inverse` and `joint_rates` run the runtime's LU (feature `lu-path`).
+    #[cfg(feature = "lu-path")]
+    pub struct Ur5;
+    convention: standard;
+    links: [
+        (theta, d,        a,        alpha),
+        (q1,    0.089159, 0,        90deg),
+        (q2,    0,        -0.425,   0),
+        (q3,    0,        -0.39225, 0),
+        (q4,    0.10915,  0,        90deg),
+        (q5,    0.09465,  0,        -90deg),
+        (q6,    0.0823,   0,        0),
+    ];
+    task: [vx, vy, vz, wx, wy, wz] in base;
+}
+
+jacobian::robot! {
     /// The PUMA 560 with Craig's (modified) DH table and symbolic link parameters.
     pub struct Puma560;
     convention: modified;
