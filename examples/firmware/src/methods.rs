@@ -149,9 +149,6 @@ pub const PUMA_PARAMS: [f32; 4] = [0.4318, 0.0203, 0.15005, 0.4318];
 /// The 2R arm's l1, l2 [m].
 pub const TWO_LINK_PARAMS: [f32; 2] = [1.0, 0.5];
 
-/// The size probe: every method of both arms called once, on inputs the optimiser cannot
-/// see, the results discarded through `black_box` (nothing printed, nothing checked).
-#[cfg(not(feature = "report"))]
 /// The LU path's methods, on inputs the optimiser cannot see through (feature `lu-path`).
 #[cfg(feature = "lu-path")]
 #[inline(never)]
@@ -164,6 +161,9 @@ pub fn lu_path() {
     black_box(arm.det(&q));
 }
 
+/// The size probe: every method of both arms called once, on inputs the optimiser cannot
+/// see, the results discarded through `black_box` (nothing printed, nothing checked).
+#[cfg(not(feature = "report"))]
 pub fn call_all() {
     let [l1, l2] = TWO_LINK_PARAMS;
     let arm = TwoLink::new(l1, l2);
