@@ -6,13 +6,17 @@
 #   4. builds it with the generated methods only and with none, for the code-size figure;
 #   5. runs it under QEMU (mps2-an386, Cortex-M4F, counting instructions) with a timeout:
 #      exit 0 only if the firmware's own checks passed;
-#   6. compares every value it printed with the host's f64 result (examples/firmware_compare.rs)
+#   5b. builds the same firmware for a Cortex-M3 without an FPU (thumbv7m-none-eabi) and runs it
+#      on QEMU's mps2-an385;
+#   6. compares every value both printed with the host's f64 result (examples/firmware_compare.rs)
 #      and prints the f32 accuracy test's numbers.
 set -euo pipefail
 
 FIRMWARE="$(cd "$(dirname "$0")" && pwd)"
 ROOT="$(cd "$FIRMWARE/../.." && pwd)"
 TARGET=thumbv7em-none-eabihf
+# The second MCU class: a Cortex-M3 without an FPU, run on QEMU's mps2-an385.
+M3_TARGET=thumbv7m-none-eabi
 # The firmware has its own workspace and target directory, whatever the caller's is.
 FW_TARGET_DIR="$FIRMWARE/target"
 ELF="$FW_TARGET_DIR/$TARGET/release/jacobian-firmware"
@@ -23,9 +27,11 @@ step() { printf '\n== firmware: %s\n' "$*"; }
 
 # --- 1. tools --------------------------------------------------------------------------
 step "tools"
-if ! rustup target list --installed | grep -qx "$TARGET"; then
-    rustup target add "$TARGET"
-fi
+for t in "$TARGET" "$M3_TARGET"; do
+    if ! rustup target list --installed | grep -qx "$t"; then
+        rustup target add "$t"
+    fi
+done
 packages=()
 command -v qemu-system-arm >/dev/null || packages+=(qemu-system-arm)
 if command -v llvm-size >/dev/null; then
@@ -110,10 +116,25 @@ if [ "$status" -ne 0 ]; then
     exit 1
 fi
 
+# --- 5b. the same firmware on a Cortex-M3 (no FPU: every float in software) --------------
+step "Cortex-M3: build for $M3_TARGET and run under QEMU (mps2-an385)"
+fw_cargo build --release --target "$M3_TARGET"
+M3_OUTPUT="$FW_TARGET_DIR/qemu-output-m3.txt"
+status=0
+timeout "$QEMU_TIMEOUT" qemu-system-arm -machine mps2-an385 -display none -monitor none -serial none \
+    -semihosting-config enable=on,target=native -icount shift=0 \
+    -kernel "$FW_TARGET_DIR/$M3_TARGET/release/jacobian-firmware" <"/dev/null" >"$M3_OUTPUT" || status=$?
+grep -E '^(#|check .* FAIL|FAIL|PASS)' "$M3_OUTPUT" || true
+if [ "$status" -ne 0 ]; then
+    echo "FAIL: the Cortex-M3 firmware reported failure (exit status $status)" >&2
+    exit 1
+fi
+
 # --- 6. the host's f64 values -----------------------------------------------------------
-step "compare with the host's f64 results"
+step "compare with the host's f64 results (Cortex-M4F, then Cortex-M3)"
 cd "$ROOT"
 cargo run --quiet --example firmware_compare -- "$OUTPUT"
+cargo run --quiet --example firmware_compare -- "$M3_OUTPUT"
 
 step "f32 accuracy over 10,000 random PUMA 560 configurations"
 cargo test --quiet --test f32_accuracy -- --nocapture

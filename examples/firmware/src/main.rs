@@ -32,7 +32,10 @@ use report::Line;
 #[entry]
 fn main() -> ! {
     let mut report = Report { out: report::stdout(), values: 0, checks: 0, failures: 0 };
+    #[cfg(target_abi = "eabihf")]
     report.comment("jacobian firmware: thumbv7em-none-eabihf (Cortex-M4F), f32, robot! kinematics");
+    #[cfg(not(target_abi = "eabihf"))]
+    report.comment("jacobian firmware: thumbv7m-none-eabi (Cortex-M3, no FPU: f32 in software), f32, robot! kinematics");
     #[cfg(feature = "report")]
     {
         checks::run(&mut report);
