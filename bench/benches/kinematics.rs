@@ -163,6 +163,28 @@ fn panda(c: &mut Criterion, prefix: &str, robot: &Robot<jacobian_suite::Panda, 7
     group.finish();
 }
 
+/// The UR5 (issue #14): no closed-form inverse, so `joint_rates` is one arena (the det guard
+/// and the task Jacobian from one set of sines and cosines) and the run-time LU; against its
+/// own `jacobian`, and the Jacobian followed by nalgebra's LU, what a user would write.
+fn ur5(c: &mut Criterion, prefix: &str, arm: &jacobian_suite::Ur5) {
+    let q = [0.3, -1.2, 1.1, -0.5, 0.8, 0.2];
+    let v = SVector::<f64, 6>::new(0.1, -0.2, 0.3, 0.05, -0.1, 0.2);
+    let mut group = c.benchmark_group(format!("{prefix}ur5/joint_rates"));
+    group.bench_function("generated", |b| b.iter(|| arm.joint_rates(black_box(&q), black_box(&v))));
+    group.bench_function("jacobian", |b| b.iter(|| arm.jacobian(black_box(&q))));
+    group.bench_function("jacobian_and_nalgebra_lu", |b| b.iter(|| arm.jacobian(black_box(&q)).lu().solve(black_box(&v))));
+    group.finish();
+}
+
+fn checked_ur5() -> jacobian_suite::Ur5 {
+    let arm = jacobian_suite::Ur5::new();
+    let (q, v) = ([0.3, -1.2, 1.1, -0.5, 0.8, 0.2], SVector::<f64, 6>::new(0.1, -0.2, 0.3, 0.05, -0.1, 0.2));
+    let rates = arm.joint_rates(&q, &v).expect("the benchmarked UR5 configuration is not singular");
+    let lu = arm.jacobian(&q).lu().solve(&v).expect("nalgebra's LU solves it");
+    assert!((rates - lu).amax() <= 1e-10 * (1.0 + lu.amax()), "UR5 joint rates: {rates} vs {lu}");
+    arm
+}
+
 fn checked_panda() -> Robot<jacobian_suite::Panda, 7> {
     let robot = robots::panda();
     let worst = robots::disagreement(&robot, 1000, 2);
@@ -190,11 +212,12 @@ fn main() {
         .measurement_time(Duration::from_millis(600))
         .nresamples(20_000)
         .configure_from_args();
-    let (puma, panda_robot) = (PumaCase::new(), checked_panda());
+    let (puma, panda_robot, ur5_arm) = (PumaCase::new(), checked_panda(), checked_ur5());
     for round in 1..=rounds {
         let prefix = format!("round{round}/");
         puma.bench(&mut c, &prefix);
         panda(&mut c, &prefix, &panda_robot);
+        ur5(&mut c, &prefix, &ur5_arm);
     }
     c.final_summary();
     if measuring {

@@ -141,6 +141,20 @@ const SPECS: [Spec; 2] = [
     },
 ];
 
+/// The UR5's LU path against its Jacobian and the Jacobian plus nalgebra's LU (issue #14).
+fn ur5_report(out: &mut String, run: &Run) -> std::fmt::Result {
+    let t = |function: &str| run.times("ur5/joint_rates", function);
+    let (rates, jac, lu) = (t("generated"), t("jacobian"), t("jacobian_and_nalgebra_lu"));
+    let (vs_jac, vs_lu) = (ratios(&rates, &jac), ratios(&rates, &lu));
+    writeln!(out, "#### UR5 (standard DH, 6 joints, `Ur5`: `joint_rates` by the run-time LU)\n")?;
+    writeln!(out, "| `joint_rates` | `jacobian` | `jacobian` + nalgebra LU | joint_rates / jacobian | joint_rates / (jacobian + LU) |")?;
+    writeln!(out, "|---:|---:|---:|---:|---:|")?;
+    writeln!(out, "| {} | {} | {} | {} | {} |\n", ns(&rates), ns(&jac), ns(&lu), x(&vs_jac), x(&vs_lu))?;
+    writeln!(out, "| target | measured | |\n|---|---:|---|")?;
+    writeln!(out, "| `joint_rates` <= 1.5x `jacobian` | {} | {} |", x(&vs_jac), verdict(&vs_jac, 1.5, false))?;
+    writeln!(out, "| `joint_rates` faster than `jacobian` + nalgebra LU | {} | {} |\n", x(&vs_lu), verdict(&vs_lu, 1.0, false))
+}
+
 fn robot_report(out: &mut String, run: &Run, spec: &Spec) -> std::fmt::Result {
     let t = |method: &str, function: &str| run.times(&format!("{}/{method}", spec.group), function);
     writeln!(out, "#### {}\n", spec.title)?;
@@ -228,5 +242,6 @@ pub fn report(dir: &Path, started: SystemTime, load: Option<String>, rounds: usi
     for spec in &SPECS {
         robot_report(&mut out, &run, spec).expect("writing to a String cannot fail");
     }
+    ur5_report(&mut out, &run).expect("writing to a String cannot fail");
     out
 }
