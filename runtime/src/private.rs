@@ -31,6 +31,23 @@ pub fn sin_cos<T: Real>(x: T) -> (T, T) {
     x.sin_cos()
 }
 
+/// (sin, cos) of every angle a method uses, in one call: on x86-64, f64 angles go through
+/// [`crate::trig::sin_cos_f64`], two SIMD lanes at a time; everything else through
+/// [`sin_cos`] per angle. The type test folds away at monomorphisation.
+#[inline(always)]
+pub fn sin_cos_all<T: Real, const M: usize>(x: [T; M]) -> [(T, T); M] {
+    #[cfg(target_arch = "x86_64")]
+    if let Some(&v) = (&x as &dyn core::any::Any).downcast_ref::<[f64; M]>() {
+        let lanes = crate::trig::sin_cos_f64(v);
+        let mut out = x.map(|x| (x, x));
+        if let Some(o) = (&mut out as &mut dyn core::any::Any).downcast_mut::<[(f64, f64); M]>() {
+            *o = lanes;
+        }
+        return out;
+    }
+    x.map(sin_cos)
+}
+
 #[inline(always)]
 pub fn abs<T: Real>(x: T) -> T {
     x.abs()

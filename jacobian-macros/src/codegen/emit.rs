@@ -137,6 +137,22 @@ pub fn sin_cos_statement(robot: &Robot, base: u16) -> TokenStream {
     quote!(let (#s, #c) = ::jacobian::__private::sin_cos::<T>(#angle);)
 }
 
+/// The prologue computing (s, c) of every base angle a body uses: one call for all of them,
+/// so that the runtime can evaluate them side by side (SIMD lanes for f64 on x86-64)
+/// instead of one library call per joint.
+pub fn sin_cos_prologue(robot: &Robot, bases: &[u16]) -> TokenStream {
+    if bases.len() < 2 {
+        return bases.iter().map(|&b| sin_cos_statement(robot, b)).collect();
+    }
+    let pairs = bases.iter().map(|&b| {
+        let (s, c) = (trig_ident(robot, b, TrigFn::Sin), trig_ident(robot, b, TrigFn::Cos));
+        quote!((#s, #c))
+    });
+    let angles = bases.iter().map(|&b| angle_tokens(robot, b as usize));
+    let n = Literal::usize_unsuffixed(bases.len());
+    quote!(let [#(#pairs),*] = ::jacobian::__private::sin_cos_all::<T, #n>([#(#angles),*]);)
+}
+
 fn operand(robot: &Robot, dag: &Dag, id: Id, inputs: &[Ident]) -> TokenStream {
     match &dag.nodes[id] {
         Node::Lit(r) => lit_tokens(*r),
@@ -189,9 +205,7 @@ fn emit(robot: &Robot, dag: &Dag, roots: &[Id], inputs: &[Ident], given_trig: bo
     bases.sort_unstable();
     bases.dedup();
     if !given_trig {
-        for &b in &bases {
-            statements.extend(sin_cos_statement(robot, b));
-        }
+        statements.extend(sin_cos_prologue(robot, &bases));
     }
     for (id, node) in dag.nodes.iter().enumerate() {
         if !live[id] {

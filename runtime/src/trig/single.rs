@@ -1,6 +1,4 @@
-//! Sine and cosine of an `f32` in `f32` arithmetic only, for targets whose FPU has no `f64`
-//! (the Cortex-M4F): libm's `sincosf` computes in `f64`, which such a chip runs in software,
-//! about 2,200 instructions per call against about a hundred here.
+//! `f32` sine and cosine in `f32` arithmetic only (see the module above for why).
 //!
 //! One range reduction shared by both results (Cody and Waite: x - k pi/2 in three parts whose
 //! products with k are exact for |k| < 2^13), then a minimax polynomial each on
@@ -8,10 +6,6 @@
 //! [`REDUCED`] the error is at most about 1 ulp (`tests` checks 1.5 ulp or 1.2e-7 absolute
 //! against `f64` over 10^7 points up to 1000 rad); beyond it, and for NaN and infinities, the
 //! result is libm's, correct if slower.
-//!
-//! Compared before writing it: libm's `sincosf` (accurate, but its f64 arithmetic is what
-//! costs the M4F), `micromath`'s `sin`/`cos` (f32 only, but documented to a maximum error of 0.002,
-//! far from the 1.2e-7 the firmware's Jacobian needs).
 
 // The constants are written with the digits they are published with (Cephes); the f32 each
 // rounds to is the value used, and the accuracy test below holds the result.
