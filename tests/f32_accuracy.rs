@@ -10,9 +10,10 @@ use jacobian::nalgebra::SMatrix;
 use jacobian_suite::Puma560;
 use std::f32::consts::PI;
 
-/// The bound the README states, and the firmware comparison's tolerance for the Jacobians:
-/// about 8 units in the last place of an entry of magnitude 1.
-const BOUND: f64 = 1e-6;
+/// Issue #14's bound (1.7 f32 epsilon). It holds because the running sum q2 + q3 is
+/// corrected by its own rounding error before its sine (`__private::sum_corrected`);
+/// without that the worst is 3e-7.
+const BOUND: f64 = 2e-7;
 
 const CONFIGURATIONS: usize = 10_000;
 
@@ -41,7 +42,7 @@ fn normwise<const R: usize, const C: usize>(low: &SMatrix<f32, R, C>, high: &SMa
 }
 
 #[test]
-fn puma_jacobian_in_f32_is_within_1e_6_of_f64() {
+fn puma_jacobian_in_f32_is_within_2e_7_of_f64() {
     let arm32 = Puma560::<f32>::new(0.4318, 0.0203, 0.15005, 0.4318);
     let arm64 = Puma560::<f64>::new(arm32.a2.into(), arm32.a3.into(), arm32.d3.into(), arm32.d4.into());
     let mut rng = SplitMix(560);

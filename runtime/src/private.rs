@@ -48,6 +48,33 @@ pub fn sin_cos_all<T: Real, const M: usize>(x: [T; M]) -> [(T, T); M] {
     x.map(sin_cos)
 }
 
+/// (sin, cos) of `terms[0] + terms[1] + ...` from (sin, cos) of that sum as rounded left to
+/// right: in f32, corrected to first order by the sum's rounding errors (TwoSum at each
+/// step), which in f32 are as large as the sine's own error (half an ulp of 2 pi is 2.4e-7);
+/// their square is far below f32's precision. Other types: unchanged (the type test folds
+/// away, and with it the terms).
+#[inline(always)]
+pub fn sum_corrected<T: Real, const K: usize>(sin_cos: (T, T), terms: [T; K]) -> (T, T) {
+    let (Some(&t), Some(&(s, c))) =
+        ((&terms as &dyn core::any::Any).downcast_ref::<[f32; K]>(), (&sin_cos as &dyn core::any::Any).downcast_ref::<(f32, f32)>())
+    else {
+        return sin_cos;
+    };
+    let Some((&first, rest)) = t.split_first() else { return sin_cos };
+    let (mut sum, mut error) = (first, 0.0f32);
+    for &b in rest {
+        let next = sum + b;
+        let bb = next - sum;
+        error += (sum - (next - bb)) + (b - bb);
+        sum = next;
+    }
+    let mut out = sin_cos;
+    if let Some(o) = (&mut out as &mut dyn core::any::Any).downcast_mut::<(f32, f32)>() {
+        *o = (s + error * c, c - error * s);
+    }
+    out
+}
+
 #[inline(always)]
 pub fn abs<T: Real>(x: T) -> T {
     x.abs()

@@ -134,7 +134,27 @@ pub fn sin_cos_statement(robot: &Robot, base: u16) -> TokenStream {
     let s = trig_ident(robot, base, TrigFn::Sin);
     let c = trig_ident(robot, base, TrigFn::Cos);
     let angle = angle_tokens(robot, base as usize);
-    quote!(let (#s, #c) = ::jacobian::__private::sin_cos::<T>(#angle);)
+    let mut out = quote!(let (#s, #c) = ::jacobian::__private::sin_cos::<T>(#angle););
+    out.extend(sum_correction(robot, base));
+    out
+}
+
+/// For a base that is a sum of named angles (a running sum q2 + q3), corrects its (s, c) by
+/// the rounding error of that sum: in f32 it is up to half an ulp of the sum, 2.4e-7 rad at
+/// 2 pi, as large as the sine's own error. The runtime does nothing for f64.
+fn sum_correction(robot: &Robot, base: u16) -> TokenStream {
+    let terms = base_terms(robot, base as usize);
+    if terms.len() < 2 {
+        return TokenStream::new();
+    }
+    let s = trig_ident(robot, base, TrigFn::Sin);
+    let c = trig_ident(robot, base, TrigFn::Cos);
+    let values = terms.iter().map(|&(a, k)| {
+        let value = named_angle_tokens(robot, a);
+        if k < 0 { quote!(-(#value)) } else { value }
+    });
+    let n = Literal::usize_unsuffixed(terms.len());
+    quote!(let (#s, #c) = ::jacobian::__private::sum_corrected::<T, #n>((#s, #c), [#(#values),*]);)
 }
 
 /// The prologue computing (s, c) of every base angle a body uses: one call for all of them,
@@ -150,7 +170,9 @@ pub fn sin_cos_prologue(robot: &Robot, bases: &[u16]) -> TokenStream {
     });
     let angles = bases.iter().map(|&b| angle_tokens(robot, b as usize));
     let n = Literal::usize_unsuffixed(bases.len());
-    quote!(let [#(#pairs),*] = ::jacobian::__private::sin_cos_all::<T, #n>([#(#angles),*]);)
+    let mut out = quote!(let [#(#pairs),*] = ::jacobian::__private::sin_cos_all::<T, #n>([#(#angles),*]););
+    out.extend(bases.iter().map(|&b| sum_correction(robot, b)));
+    out
 }
 
 fn operand(robot: &Robot, dag: &Dag, id: Id, inputs: &[Ident]) -> TokenStream {
