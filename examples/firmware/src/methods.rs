@@ -73,7 +73,9 @@ macro_rules! methods {
             }
             #[inline(never)]
             pub fn shared_trig(r: &Robot, q: &Q) -> ((IsometryMatrix3<f32>, SMatrix<f32, 6, $n>, f32), SMatrix<f32, 6, $n>) {
-                let sc = q.map(|x| jacobian::nalgebra::ComplexField::sin_cos(x));
+                // The caller's own sines and cosines, as a firmware would take them: the f32
+                // ones that never touch f64 (nalgebra's, without std, are libm's sincosf).
+                let sc = q.map(jacobian::trig::sin_cos_f32);
                 (r.forward_jacobian_det(q), r.jacobian_sin_cos(q, &sc))
             }
 

@@ -4,8 +4,8 @@
 //! products with k are exact for |k| < 2^13), then a minimax polynomial each on
 //! [-pi/4, pi/4] (Moshier's Cephes `sinf`/`cosf` coefficients), then the quadrant. Within
 //! [`REDUCED`] the error is at most about 1 ulp (`tests` checks 1.5 ulp or 1.2e-7 absolute
-//! against `f64` over 10^7 points up to 1000 rad); beyond it, and for NaN and infinities, the
-//! result is libm's, correct if slower.
+//! against `f64` over 10^7 points up to 1000 rad); beyond it the reduction is Payne and
+//! Hanek's in integer arithmetic, correct if slower, so that no f64 code is linked.
 
 // The constants are written with the digits they are published with (Cephes); the f32 each
 // rounds to is the value used, and the accuracy test below holds the result.
@@ -36,16 +36,21 @@ const C3: f32 = 2.443_315_711_809_948e-5;
 #[inline(never)]
 pub fn sin_cos_f32(x: f32) -> (f32, f32) {
     let ax = f32::from_bits(x.to_bits() & 0x7fff_ffff);
-    #[allow(clippy::neg_cmp_op_on_partial_ord)] // NaN goes to libm too
+    #[allow(clippy::neg_cmp_op_on_partial_ord)] // NaN goes to the large path too
     if !(ax <= REDUCED) {
-        return libm::sincosf(x);
+        return large(x);
     }
     // The nearest quadrant k and r = x - k pi/2, |r| <= pi/4 (a hair more at rounding).
     // Round to nearest without a branch: adding 1.5 * 2^23 leaves no fraction bits (|t| < 2^22).
     const ROUNDER: f32 = 12_582_912.0;
     let kf = (x * TWO_OVER_PI + ROUNDER) - ROUNDER;
-    let k = kf as i32;
     let r = ((x - kf * P1) - kf * P2) - kf * P3;
+    kernels(r, kf as i32)
+}
+
+/// (sin, cos) of k pi/2 + r from the polynomials on [-pi/4, pi/4] and the quadrant.
+#[inline(always)]
+fn kernels(r: f32, k: i32) -> (f32, f32) {
     let z = r * r;
     let s = r + r * z * (S1 + z * (S2 + z * S3));
     let c = 1.0 - 0.5 * z + z * z * (C1 + z * (C2 + z * C3));
@@ -55,6 +60,51 @@ pub fn sin_cos_f32(x: f32) -> (f32, f32) {
     let (a, b) = if odd { (c, s) } else { (s, c) };
     let flip = |v: f32, negate: bool| f32::from_bits(v.to_bits() ^ (u32::from(negate) << 31));
     (flip(a, k & 2 != 0), flip(b, (k + 1) & 2 != 0))
+}
+
+/// The first 224 fraction bits of 2/pi, most significant first (fdlibm's `ipio2`).
+const TWO_OVER_PI_BITS: [u32; 7] = [0xa2f9_836e, 0x4e44_1529, 0xfc27_57d1, 0xf534_ddc0, 0xdb62_9599, 0x3c43_9041, 0xfe51_63ab];
+
+/// |x| beyond [`REDUCED`] (and NaN, infinities): Payne and Hanek's reduction in integers, so
+/// that no f64 (software on the M4F) and no libm is linked. x = m 2^e with m < 2^24; only
+/// the bits of 2/pi from 2^-(e-2) on matter mod 4, so a 96-bit window of them times m gives
+/// k mod 4 and the fraction to 2^-90 or better.
+#[cold]
+fn large(x: f32) -> (f32, f32) {
+    if !x.is_finite() {
+        return (f32::NAN, f32::NAN);
+    }
+    let bits = x.to_bits();
+    let m = (bits & 0x007f_ffff) | 0x0080_0000;
+    let e = ((bits >> 23) & 0xff) as i32 - 150; // x = m 2^e; e >= -10 here
+    let start = (e - 2).max(0) as u32; // the window's first bit of 2/pi
+    let shift = e - start as i32; // x 2/pi = m 2^shift (window / 2^96) mod 4
+    let word = (start / 32) as usize;
+    let mut wide = 0u128;
+    for w in TWO_OVER_PI_BITS.iter().skip(word).take(4) {
+        wide = (wide << 32) | u128::from(*w);
+    }
+    let window = (wide << (start % 32)) >> 32; // 96 bits
+    // m window 2^(shift - 96): its fraction has `frac` bits.
+    let product = u128::from(m) * window;
+    let frac = (96 - shift) as u32;
+    let rounded = product + (1u128 << (frac - 1));
+    let k = ((rounded >> frac) & 3) as i32;
+    let f = (rounded & ((1u128 << frac) - 1)) as i128 - (1i128 << (frac - 1)); // in 2^-frac
+    // r = f 2^-frac pi/2, with f's top 48 bits as two exact f32s and pi/2 as two parts.
+    let magnitude = f.unsigned_abs();
+    if magnitude == 0 {
+        return kernels(0.0, k);
+    }
+    let top = 127 - magnitude.leading_zeros() as i32; // f's highest set bit
+    let bits48 = if top >= 47 { (magnitude >> (top - 47)) as u64 } else { (magnitude << (47 - top)) as u64 };
+    let scale = |p: i32| f32::from_bits(((p + 127) as u32) << 23); // 2^p, normal here
+    let hi = (bits48 >> 24) as f32 * scale(top - 23 - frac as i32);
+    let lo = (bits48 & 0x00ff_ffff) as f32 * scale(top - 47 - frac as i32);
+    const PIO2_HI: f32 = 1.570_796_4;
+    const PIO2_LO: f32 = -4.371_139e-8;
+    let r = hi * PIO2_HI + (hi * PIO2_LO + lo * PIO2_HI);
+    kernels(if f < 0 { -r } else { r }, k)
 }
 
 #[cfg(test)]
@@ -103,13 +153,42 @@ mod tests {
     }
 
     #[test]
-    fn special_values_and_large_arguments_are_libms() {
+    fn special_values() {
         assert_eq!(sin_cos_f32(0.0), (0.0, 1.0));
-        assert!(sin_cos_f32(f32::NAN).0.is_nan() && sin_cos_f32(f32::INFINITY).1.is_nan());
-        let x = 1.0e6f32;
-        assert_eq!(sin_cos_f32(x), libm::sincosf(x));
+        assert!(sin_cos_f32(f32::NAN).0.is_nan() && sin_cos_f32(f32::INFINITY).1.is_nan() && sin_cos_f32(f32::NEG_INFINITY).0.is_nan());
         // Just inside the reduced range, still accurate.
         let (s, c) = sin_cos_f32(8000.0);
         assert!(errors(s, 8000f64.sin()).1 < 2e-7 && errors(c, 8000f64.cos()).1 < 2e-7);
+    }
+
+    /// The table is 2/pi (its first 64 bits against f64's 2/pi).
+    #[test]
+    fn the_table_is_two_over_pi() {
+        let v = (f64::from(TWO_OVER_PI_BITS[0]) + f64::from(TWO_OVER_PI_BITS[1]) / 4_294_967_296.0) / 4_294_967_296.0;
+        assert!((v - core::f64::consts::FRAC_2_PI).abs() < 1e-17);
+    }
+
+    /// Beyond the reduced range, every exponent up to f32::MAX: within 1.5 ulp or 1.2e-7 of
+    /// libm's `sin`/`cos` of the same f32 in f64 (whose own reduction is exact).
+    #[test]
+    fn large_arguments_are_accurate_to_the_top_of_f32() {
+        let mut state = 0x2545_f491_4f6c_dd1du64;
+        let mut worst = 0f64;
+        for exponent in 13..128 {
+            for _ in 0..2000 {
+                state ^= state << 13;
+                state ^= state >> 7;
+                state ^= state << 17;
+                let bits = ((exponent + 127) << 23) | (state as u32 & 0x007f_ffff) | ((state >> 40) as u32 & 0x8000_0000);
+                let x = f32::from_bits(bits);
+                let (s, c) = sin_cos_f32(x);
+                for (got, want) in [(s, libm::sin(f64::from(x))), (c, libm::cos(f64::from(x)))] {
+                    let (ulp, abs) = errors(got, want);
+                    assert!(ulp <= 1.5 || abs <= 1.2e-7, "x = {x:e}: {got:e} vs {want:e} ({ulp:.2} ulp)");
+                    worst = worst.max(abs);
+                }
+            }
+        }
+        std::println!("sin_cos_f32 beyond 8192 rad: worst {worst:.2e} absolute");
     }
 }
