@@ -32,18 +32,24 @@ pub fn sin_cos<T: Real>(x: T) -> (T, T) {
 }
 
 /// (sin, cos) of every angle a method uses, in one call: on x86-64, f64 angles go through
-/// [`crate::trig::sin_cos_f64`], two SIMD lanes at a time; everything else through
-/// [`sin_cos`] per angle. The type test folds away at monomorphisation.
+/// [`crate::trig::sin_cos_f64`], two SIMD lanes at a time, and f32 angles through
+/// [`crate::trig::sin_cos_f32s`], four at a time (faster there than the platform's f32
+/// calls, and the same results as the firmware's `sin_cos_f32`); everything else through
+/// [`sin_cos`] per angle. The type tests fold away at monomorphisation.
 #[inline(always)]
 pub fn sin_cos_all<T: Real, const M: usize>(x: [T; M]) -> [(T, T); M] {
     #[cfg(target_arch = "x86_64")]
-    if let Some(&v) = (&x as &dyn core::any::Any).downcast_ref::<[f64; M]>() {
-        let lanes = crate::trig::sin_cos_f64(v);
+    {
+        use core::any::Any;
         let mut out = x.map(|x| (x, x));
-        if let Some(o) = (&mut out as &mut dyn core::any::Any).downcast_mut::<[(f64, f64); M]>() {
-            *o = lanes;
+        if let (Some(&v), Some(o)) = ((&x as &dyn Any).downcast_ref::<[f64; M]>(), (&mut out as &mut dyn Any).downcast_mut::<[(f64, f64); M]>()) {
+            *o = crate::trig::sin_cos_f64(v);
+            return out;
         }
-        return out;
+        if let (Some(&v), Some(o)) = ((&x as &dyn Any).downcast_ref::<[f32; M]>(), (&mut out as &mut dyn Any).downcast_mut::<[(f32, f32); M]>()) {
+            *o = crate::trig::sin_cos_f32s(v);
+            return out;
+        }
     }
     x.map(sin_cos)
 }

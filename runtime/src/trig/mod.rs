@@ -4,6 +4,8 @@
 //! - [`sin_cos_f32`]: an `f32` sine and cosine that never touches `f64`, for targets whose FPU
 //!   has no double precision (the Cortex-M4F), where libm's `sincosf` computes in `f64` in
 //!   software: about 2,200 instructions per call against about a hundred here.
+//! - [`sin_cos_f32s`]: [`sin_cos_f32`] of several angles at once, four SSE lanes at a time
+//!   on x86-64, bit for bit the same results.
 //! - [`sin_cos_f64`]: the `f64` sines and cosines of all of a method's angles at once,
 //!   branch-free so that they run in SIMD lanes, instead of one platform call per joint.
 //!
@@ -13,7 +15,9 @@
 //! [`lanes`](self::sin_cos_f64).
 
 mod lanes;
+mod quads;
 mod single;
 
 pub use lanes::{sin_cos_f64, REDUCED as REDUCED_F64};
+pub use quads::sin_cos_f32s;
 pub use single::{sin_cos_f32, REDUCED};

@@ -11,23 +11,29 @@
 // rounds to is the value used, and the accuracy test below holds the result.
 #![allow(clippy::excessive_precision)]
 
+// The constants are shared with the SIMD lanes (`quads.rs`), which compute what
+// `sin_cos_f32` does lane by lane.
+
+/// Adding 1.5 * 2^23 rounds to an integer without a branch (no fraction bits are left for
+/// |t| < 2^22), and leaves that integer in the sum's low bits.
+pub(super) const ROUNDER: f32 = 12_582_912.0;
 /// |x| up to which the three-part reduction is exact enough (k < 2^13 quadrants).
 pub const REDUCED: f32 = 8192.0;
 
 // pi/2 = P1 + P2 + P3, P1 and P2 with few enough significant bits that k * P1 and k * P2 are
 // exact in f32 for |k| < 2^13 (Cephes' DP1..DP3 for pi/4, doubled).
-const P1: f32 = 1.5703125;
-const P2: f32 = 4.837512969970703125e-4;
-const P3: f32 = 7.549789954891882e-8;
-const TWO_OVER_PI: f32 = core::f32::consts::FRAC_2_PI;
+pub(super) const P1: f32 = 1.5703125;
+pub(super) const P2: f32 = 4.837512969970703125e-4;
+pub(super) const P3: f32 = 7.549789954891882e-8;
+pub(super) const TWO_OVER_PI: f32 = core::f32::consts::FRAC_2_PI;
 
 // sin r = r + r^3 (S1 + r^2 (S2 + r^2 S3)), cos r = 1 - r^2/2 + r^4 (C1 + r^2 (C2 + r^2 C3)).
-const S1: f32 = -1.666_665_461_1e-1;
-const S2: f32 = 8.332_160_873_6e-3;
-const S3: f32 = -1.951_529_589_1e-4;
-const C1: f32 = 4.166_664_568_298_827e-2;
-const C2: f32 = -1.388_731_625_493_765e-3;
-const C3: f32 = 2.443_315_711_809_948e-5;
+pub(super) const S1: f32 = -1.666_665_461_1e-1;
+pub(super) const S2: f32 = 8.332_160_873_6e-3;
+pub(super) const S3: f32 = -1.951_529_589_1e-4;
+pub(super) const C1: f32 = 4.166_664_568_298_827e-2;
+pub(super) const C2: f32 = -1.388_731_625_493_765e-3;
+pub(super) const C3: f32 = 2.443_315_711_809_948e-5;
 
 /// (sin x, cos x) of `x` [rad].
 ///
@@ -41,8 +47,7 @@ pub fn sin_cos_f32(x: f32) -> (f32, f32) {
         return large(x);
     }
     // The nearest quadrant k and r = x - k pi/2, |r| <= pi/4 (a hair more at rounding).
-    // Round to nearest without a branch: adding 1.5 * 2^23 leaves no fraction bits (|t| < 2^22).
-    const ROUNDER: f32 = 12_582_912.0;
+    // Round to nearest without a branch (see ROUNDER).
     let kf = (x * TWO_OVER_PI + ROUNDER) - ROUNDER;
     let r = ((x - kf * P1) - kf * P2) - kf * P3;
     kernels(r, kf as i32)

@@ -1,0 +1,111 @@
+//! `f32` sines and cosines of several angles at once, four SSE lanes at a time on x86-64: the
+//! arithmetic of [`super::sin_cos_f32`], operation for operation, so every lane's result is
+//! that function's, bit for bit (the tests check it). Elsewhere, and for lanes beyond its
+//! reduced range, it is that function per angle.
+
+use super::single::{self as K, REDUCED};
+
+/// (sin x, cos x) of every `x[i]` [rad], as [`super::sin_cos_f32`] computes them.
+#[inline]
+pub fn sin_cos_f32s<const M: usize>(x: [f32; M]) -> [(f32, f32); M] {
+    #[cfg(target_arch = "x86_64")]
+    {
+        let mut out = [(0.0, 0.0); M];
+        let mut i = 0;
+        while i < M {
+            let lane = |j: usize| if i + j < M { x[i + j] } else { 0.0 };
+            let (s, c) = sse::reduced([lane(0), lane(1), lane(2), lane(3)]);
+            for j in 0..4 {
+                if i + j < M {
+                    out[i + j] = (s[j], c[j]);
+                }
+            }
+            i += 4;
+        }
+        for (o, &x) in out.iter_mut().zip(&x) {
+            #[allow(clippy::neg_cmp_op_on_partial_ord)] // NaN goes to the scalar path too
+            if !(x.abs() <= REDUCED) {
+                *o = super::sin_cos_f32(x);
+            }
+        }
+        out
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    x.map(super::sin_cos_f32)
+}
+
+/// Four f32 lanes in one SSE register (every x86-64 has SSE2).
+#[cfg(target_arch = "x86_64")]
+#[allow(unused_unsafe)] // the intrinsics are safe to call from Rust 1.87, unsafe before
+mod sse {
+    use super::K;
+    use core::arch::x86_64::*;
+
+    // SAFETY (every block below): SSE and SSE2 are part of the x86-64 baseline, so these
+    // instructions exist on every target this module is compiled for; none touches memory.
+    #[inline(always)]
+    pub fn reduced(x: [f32; 4]) -> ([f32; 4], [f32; 4]) {
+        unsafe {
+            let splat = |v: f32| _mm_set1_ps(v);
+            let (add, sub, mul) = (|a, b| _mm_add_ps(a, b), |a, b| _mm_sub_ps(a, b), |a, b| _mm_mul_ps(a, b));
+            let x = _mm_set_ps(x[3], x[2], x[1], x[0]);
+            // As sin_cos_f32: k by the rounder, r in three parts, the polynomials.
+            let t = add(mul(x, splat(K::TWO_OVER_PI)), splat(K::ROUNDER));
+            let kf = sub(t, splat(K::ROUNDER));
+            let r = sub(sub(sub(x, mul(kf, splat(K::P1))), mul(kf, splat(K::P2))), mul(kf, splat(K::P3)));
+            let z = mul(r, r);
+            let s = add(r, mul(mul(r, z), add(splat(K::S1), mul(z, add(splat(K::S2), mul(z, splat(K::S3)))))));
+            let c = add(
+                sub(splat(1.0), mul(splat(0.5), z)),
+                mul(mul(z, z), add(splat(K::C1), mul(z, add(splat(K::C2), mul(z, splat(K::C3)))))),
+            );
+            // The quadrant: the rounder's sum holds k in its low bits.
+            let k = _mm_castps_si128(t);
+            let swap = _mm_castsi128_ps(_mm_sub_epi32(_mm_setzero_si128(), _mm_and_si128(k, _mm_set1_epi32(1))));
+            let sign = |add: i32| _mm_castsi128_ps(_mm_slli_epi32::<30>(_mm_and_si128(_mm_add_epi32(k, _mm_set1_epi32(add)), _mm_set1_epi32(2))));
+            let select = |m, yes, no| _mm_or_ps(_mm_and_ps(m, yes), _mm_andnot_ps(m, no));
+            let sin = _mm_xor_ps(select(swap, c, s), sign(0));
+            let cos = _mm_xor_ps(select(swap, s, c), sign(1));
+            let get = |v: __m128| {
+                let mut out = [0.0f32; 4];
+                _mm_storeu_ps(out.as_mut_ptr(), v);
+                out
+            };
+            (get(sin), get(cos))
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every lane equals sin_cos_f32 bit for bit, in batches of every length 1..9 (so every
+    /// tail), over [-1000, 1000] rad, near quadrant boundaries, and beyond the range.
+    #[test]
+    fn every_lane_is_sin_cos_f32() {
+        let mut state = 0x853c_49e6_748f_ea9bu64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            ((state >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0) as f32
+        };
+        let mut xs: std::vec::Vec<f32> = (0..400_000).map(|_| next() * 1000.0).collect();
+        xs.extend((-40..=40).map(|k| (f64::from(k) * core::f64::consts::FRAC_PI_4) as f32));
+        xs.extend([1e6, -3e9, f32::MAX, f32::NAN, f32::INFINITY, 0.0, -0.0, 1e-30]);
+        let check = |batch: &[f32]| {
+            let mut x = [0.0f32; 9];
+            x[..batch.len()].copy_from_slice(batch);
+            let got = sin_cos_f32s(x);
+            for (&x, (s, c)) in x.iter().zip(got) {
+                let (ws, wc) = super::super::sin_cos_f32(x);
+                assert!(s.to_bits() == ws.to_bits() || (s.is_nan() && ws.is_nan()), "sin {x:e}: {s:e} vs {ws:e}");
+                assert!(c.to_bits() == wc.to_bits() || (c.is_nan() && wc.is_nan()), "cos {x:e}: {c:e} vs {wc:e}");
+            }
+        };
+        for width in 1..=9 {
+            xs.chunks(width).for_each(check);
+        }
+    }
+}
