@@ -30,6 +30,9 @@ const TOLERANCE: f64 = 1e-12;
 
 type Group<'a> = BenchmarkGroup<'a, criterion::measurement::WallTime>;
 
+/// Another generator's Jacobian of the same robot, by name (SymForce's).
+type Peer<const N: usize> = (&'static str, fn(&[f64; N]) -> jacobian::nalgebra::SMatrix<f64, 6, N>);
+
 /// Exactly the `sin_cos` calls the generated Jacobian makes (joints 1..M; the last joint
 /// only spins the tool about its own point), through the same nalgebra path.
 fn sin_cos_floor<const N: usize, const M: usize>(group: &mut Group, q: &[f64; N]) {
@@ -50,6 +53,7 @@ fn forward_and_jacobian<G, const N: usize, const M: usize>(
     name: &str,
     robot: &Robot<G, N>,
     q: &[f64; N],
+    peers: &[Peer<N>],
 ) where
     G: Generated<N>,
 {
@@ -65,6 +69,9 @@ fn forward_and_jacobian<G, const N: usize, const M: usize>(
     group.finish();
     let mut group = c.benchmark_group(format!("{name}/jacobian"));
     group.bench_function("generated", |b| b.iter(|| robot.generated.jacobian(black_box(q))));
+    for (peer, jacobian) in peers {
+        group.bench_function(*peer, |b| b.iter(|| jacobian(black_box(q))));
+    }
     group.bench_function("chain", |b| b.iter(|| robot.chain.jacobian(black_box(q))));
     group.bench_function("k", |b| {
         b.iter(|| {
@@ -77,11 +84,38 @@ fn forward_and_jacobian<G, const N: usize, const M: usize>(
         b.iter(|| robot.generated.jacobian_sin_cos(black_box(q), black_box(&trig)))
     });
     sin_cos_floor::<N, M>(&mut group, q);
+    group.bench_function("sin_cos_lanes", |b| {
+        b.iter(|| {
+            let q = black_box(q);
+            jacobian::trig::sin_cos_f64::<M>(std::array::from_fn(|i| q[i]))
+        })
+    });
     // Second order beside it: J_dot qd generated, and by the chain's recursion times qd.
     let qd: [f64; N] = std::array::from_fn(|i| 0.3 - 0.1 * i as f64);
     group.bench_function("jacobian_dot_qd", |b| b.iter(|| robot.generated.jacobian_dot_qd(black_box(q), black_box(&qd))));
     let qd_vector = SVector::<f64, N>::from_column_slice(&qd);
     group.bench_function("chain_jacobian_dot_qd", |b| b.iter(|| robot.chain.jacobian_dot(black_box(q), black_box(&qd)) * qd_vector));
+    group.finish();
+}
+
+/// The f32 Jacobian beside exactly the f32 `sin_cos` calls it makes (joints 1..M), each as
+/// the generated code makes them (`__private::sin_cos`: the platform's with std).
+fn f32_jacobian<const N: usize, const M: usize>(
+    c: &mut Criterion,
+    name: &str,
+    jacobian: impl Fn(&[f32; N]) -> jacobian::nalgebra::SMatrix<f32, 6, N>,
+    q: &[f64; N],
+) {
+    let q = q.map(|v| v as f32);
+    let mut group = c.benchmark_group(format!("{name}/jacobian_f32"));
+    group.bench_function("generated", |b| b.iter(|| jacobian(black_box(&q))));
+    group.bench_function("sin_cos_floor", |b| {
+        b.iter(|| {
+            let q = black_box(&q);
+            let trig: [(f32, f32); M] = std::array::from_fn(|i| jacobian::__private::sin_cos(q[i]));
+            black_box(trig)
+        })
+    });
     group.finish();
 }
 
@@ -99,6 +133,10 @@ impl PumaCase {
         let worst = robots::disagreement(&robot, 1000, 1);
         assert!(worst.worst() <= TOLERANCE, "PUMA 560: generated, chain and k disagree: {worst:?}");
         println!("PUMA 560: generated, chain and k agree to {:.1e} at 1000 configurations", worst.worst());
+        let peer = robots::peer_disagreement(|q| robot.generated.jacobian(q), robots::symforce::puma560, 1000, 3)
+            .max(robots::peer_disagreement(|q| robot.generated.jacobian(q), robots::symforce::puma560_sum_angles, 1000, 4));
+        assert!(peer <= TOLERANCE, "PUMA 560: SymForce's Jacobian disagrees by {peer:e}");
+        println!("PUMA 560: SymForce's generated Jacobians agree to {peer:.1e}");
         let case = PumaCase {
             robot,
             q: [0.3, -0.7, 0.4, 1.1, -0.9, 0.6],
@@ -123,7 +161,10 @@ impl PumaCase {
     fn bench(&self, c: &mut Criterion, prefix: &str) {
         let (robot, q, v) = (&self.robot, &self.q, &self.v);
         let puma = &robot.generated;
-        forward_and_jacobian::<_, 6, 5>(c, &format!("{prefix}puma560"), robot, q);
+        let peers: [Peer<6>; 2] = [("symforce", robots::symforce::puma560), ("symforce_sum_angles", robots::symforce::puma560_sum_angles)];
+        forward_and_jacobian::<_, 6, 5>(c, &format!("{prefix}puma560"), robot, q, &peers);
+        let puma32 = Puma560Numeric::<f32>::new();
+        f32_jacobian::<6, 5>(c, &format!("{prefix}puma560"), |q| puma32.jacobian(q), q);
 
         let mut group = c.benchmark_group(format!("{prefix}puma560/forward_jacobian_det"));
         group.bench_function("generated", |b| b.iter(|| puma.forward_jacobian_det(black_box(q))));
@@ -157,7 +198,10 @@ impl PumaCase {
 /// The Panda at a random configuration; it has no square task, so no det or joint rates.
 fn panda(c: &mut Criterion, prefix: &str, robot: &Robot<jacobian_suite::Panda, 7>) {
     let q = Rng::new(7).joints::<7>();
-    forward_and_jacobian::<_, 7, 6>(c, &format!("{prefix}panda"), robot, &q);
+    let peers: [Peer<7>; 1] = [("symforce", robots::symforce::panda)];
+    forward_and_jacobian::<_, 7, 6>(c, &format!("{prefix}panda"), robot, &q, &peers);
+    let panda32 = jacobian_suite::Panda::<f32>::new();
+    f32_jacobian::<7, 6>(c, &format!("{prefix}panda"), |q| panda32.jacobian(q), &q);
     let mut group = c.benchmark_group(format!("{prefix}panda/forward_and_jacobian"));
     group.bench_function("generated", |b| b.iter(|| robot.generated.forward_and_jacobian(black_box(&q))));
     group.finish();
@@ -190,6 +234,9 @@ fn checked_panda() -> Robot<jacobian_suite::Panda, 7> {
     let worst = robots::disagreement(&robot, 1000, 2);
     assert!(worst.worst() <= TOLERANCE, "Panda: generated, chain and k disagree: {worst:?}");
     println!("Panda: generated, chain and k agree to {:.1e} at 1000 configurations", worst.worst());
+    let peer = robots::peer_disagreement(|q| robot.generated.jacobian(q), robots::symforce::panda, 1000, 5);
+    assert!(peer <= TOLERANCE, "Panda: SymForce's Jacobian disagrees by {peer:e}");
+    println!("Panda: SymForce's generated Jacobian agrees to {peer:.1e}");
     robot
 }
 

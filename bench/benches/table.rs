@@ -127,7 +127,7 @@ const SPECS: [Spec; 2] = [
         sin_cos: 5,
         combined: "forward_jacobian_det",
         ops_target: 80,
-        symforce_ops: 88,
+        symforce_ops: 92,
     },
     Spec {
         group: "panda",
@@ -137,7 +137,7 @@ const SPECS: [Spec; 2] = [
         sin_cos: 6,
         combined: "forward_and_jacobian",
         ops_target: 160,
-        symforce_ops: 172,
+        symforce_ops: 169,
     },
 ];
 
@@ -180,11 +180,30 @@ fn robot_report(out: &mut String, run: &Run, spec: &Spec) -> std::fmt::Result {
         ns(&floor),
         x(&vs_floor)
     )?;
+    let symforce = t("jacobian", "symforce");
+    let symforce_vs_jac = ratios(&symforce, &jac);
+    writeln!(out, "| SymForce 0.12's generated `jacobian` ({} ops) | {} | SymForce / ours = {} |", spec.symforce_ops, ns(&symforce), x(&symforce_vs_jac))?;
+    if spec.group == "puma560" {
+        let helped = t("jacobian", "symforce_sum_angles");
+        writeln!(out, "| the same after sympy's sum-of-angles rewrite (76 ops) | {} | it / ours = {} |", ns(&helped), x(&ratios(&helped, &jac)))?;
+    }
+    let lanes = t("jacobian", "sin_cos_lanes");
+    let floor_vs_lanes = ratios(&floor, &lanes);
+    writeln!(
+        out,
+        "| the same sines and cosines in one `trig::sin_cos_f64` call (what `jacobian` calls) | {} | floor / this = {} |",
+        ns(&lanes),
+        x(&floor_vs_lanes)
+    )?;
     writeln!(out, "| `jacobian_sin_cos` (trig given) | {} | / jacobian = {} |", ns(&given), x(&given_vs_jac))?;
     writeln!(out, "| `{}` | {} | / jacobian = {} |", spec.combined, ns(&combined), x(&combined_vs_jac))?;
     let (dot, chain_dot) = (t("jacobian", "jacobian_dot_qd"), t("jacobian", "chain_jacobian_dot_qd"));
     writeln!(out, "| `jacobian_dot_qd` | {} | / jacobian = {} |", ns(&dot), x(&ratios(&dot, &jac)))?;
     writeln!(out, "| `DhChain::jacobian_dot` times qd | {} | / generated `jacobian_dot_qd` = {} |", ns(&chain_dot), x(&ratios(&chain_dot, &dot)))?;
+    let (jac32, floor32) = (t("jacobian_f32", "generated"), t("jacobian_f32", "sin_cos_floor"));
+    let jac32_vs_floor = ratios(&jac32, &floor32);
+    writeln!(out, "| f32 `jacobian` | {} | / jacobian = {} |", ns(&jac32), x(&ratios(&jac32, &jac)))?;
+    writeln!(out, "| f32 sin/cos floor (its {} `sin_cos`) | {} | f32 jacobian / this = {} |", spec.sin_cos, ns(&floor32), x(&jac32_vs_floor))?;
 
     let ops = |m: &str| spec.symbolic.cost(m).map_or("-".into(), |c| c.total().to_string());
     writeln!(
@@ -226,6 +245,9 @@ fn robot_report(out: &mut String, run: &Run, spec: &Spec) -> std::fmt::Result {
         x(&combined_vs_jac),
         verdict(&combined_vs_jac, 1.15, false)
     )?;
+    writeln!(out, "| `jacobian` >= 1.5x faster than SymForce's | {} | {} |", x(&symforce_vs_jac), verdict(&symforce_vs_jac, 1.5, true))?;
+    writeln!(out, "| batched sin/cos faster than the floor | {} | {} |", x(&floor_vs_lanes), verdict(&floor_vs_lanes, 1.0, true))?;
+    writeln!(out, "| f32 `jacobian` within 1.3x of its own sin/cos | {} | {} |", x(&jac32_vs_floor), verdict(&jac32_vs_floor, 1.3, false))?;
     writeln!(out)
 }
 

@@ -47,3 +47,17 @@ fn puma_560_det_and_joint_rates_agree() {
     }
     assert!(solved > 150, "only {solved} of 200 random configurations were regular");
 }
+
+/// SymForce's generated Jacobians (bench/symforce/) compute what ours do.
+#[test]
+fn symforce_peers_agree_with_the_generated_jacobians_to_1e_12() {
+    let (puma, panda) = (robots::puma560().generated, robots::panda().generated);
+    for (name, worst) in [
+        ("PUMA 560", robots::peer_disagreement(|q| puma.jacobian(q), robots::symforce::puma560, 1000, 14)),
+        ("PUMA 560 (sum of angles)", robots::peer_disagreement(|q| puma.jacobian(q), robots::symforce::puma560_sum_angles, 1000, 15)),
+        ("Panda", robots::peer_disagreement(|q| panda.jacobian(q), robots::symforce::panda, 1000, 16)),
+    ] {
+        println!("{name}: SymForce and generated agree to {worst:.1e}");
+        assert!(worst <= 1e-12, "{name}: {worst:e}");
+    }
+}

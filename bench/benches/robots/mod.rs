@@ -6,6 +6,8 @@
 //! and `tests/agreement.rs`.
 #![allow(dead_code)] // each includer uses a different part
 
+pub mod symforce;
+
 use std::f64::consts::{FRAC_PI_2, PI};
 use std::path::Path;
 
@@ -165,6 +167,18 @@ where
         worst.jacobian[1] = worst.jacobian[1].max((generated - k_jacobian::<N>(&robot.k)).amax());
     }
     worst
+}
+
+/// The largest entry difference between `ours` and `peer` over `configs` random
+/// configurations (SymForce's Jacobians against the generated ones).
+pub fn peer_disagreement<const N: usize>(
+    ours: impl Fn(&[f64; N]) -> SMatrix<f64, 6, N>,
+    peer: impl Fn(&[f64; N]) -> SMatrix<f64, 6, N>,
+    configs: usize,
+    seed: u64,
+) -> f64 {
+    let mut rng = Rng::new(seed);
+    (0..configs).map(|_| rng.joints::<N>()).map(|q| (ours(&q) - peer(&q)).amax()).fold(0.0, f64::max)
 }
 
 /// The PUMA's square task three ways at one configuration: det and the joint rates for `v`.
