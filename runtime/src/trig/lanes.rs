@@ -3,9 +3,10 @@
 //!
 //! Calling the platform's `sin` and `cos` once per joint pays two calls, two range reductions
 //! and a branchy path per angle. Here every angle goes through the same branch-free
-//! arithmetic, lane by lane, so the compiler turns the loop into SIMD: two angles per
-//! instruction with the SSE2 of every x86-64 (and NEON on aarch64), four with AVX when the
-//! build enables it (`-C target-cpu=...`).
+//! arithmetic in SIMD lanes: two angles per instruction with the SSE2 of every x86-64, four
+//! when the build enables AVX2 (`-C target-cpu=...`), with the same results either way. Other
+//! architectures run the same arithmetic two scalars at a time; the generated code uses it
+//! only on x86-64, where it is measured.
 //!
 //! The arithmetic is fdlibm's (Sun Microsystems, as in musl and the `libm` crate), made
 //! branch-free:
@@ -57,17 +58,19 @@ const C6: f64 = -1.13596475577881948265e-11;
 #[inline]
 pub fn sin_cos_f64<const M: usize>(x: [f64; M]) -> [(f64, f64); M] {
     let mut out = [(0.0, 0.0); M];
-    // Two lanes at a time (an odd one out shares its pair with a zero).
+    // WIDTH lanes at a time (the last group padded with zeros).
+    let width = <Native as Pair>::WIDTH;
     let mut i = 0;
     while i < M {
-        let pair = [x[i], if i + 1 < M { x[i + 1] } else { 0.0 }];
-        let (s, c) = reduced(Native::new(pair));
+        let lane = |j: usize| if j < width && i + j < M { x[i + j] } else { 0.0 };
+        let (s, c) = reduced(Native::new([lane(0), lane(1), lane(2), lane(3)]));
         let (s, c) = (s.get(), c.get());
-        out[i] = (s[0], c[0]);
-        if i + 1 < M {
-            out[i + 1] = (s[1], c[1]);
+        for j in 0..width {
+            if i + j < M {
+                out[i + j] = (s[j], c[j]);
+            }
         }
-        i += 2;
+        i += width;
     }
     // The rare lane outside the reduced range (never taken by joint angles).
     for (o, &x) in out.iter_mut().zip(&x) {
@@ -124,11 +127,14 @@ fn two_sum_error<P: Pair>(a: P, b: P, s: P) -> P {
     (a - (s - bb)) + (b - bb)
 }
 
-/// Two f64 lanes and the operations [`reduced`] needs.
+/// WIDTH f64 lanes and the operations [`reduced`] needs (two with SSE2, four with AVX2).
 trait Pair: Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Neg<Output = Self> {
-    fn new(v: [f64; 2]) -> Self;
+    const WIDTH: usize;
+    /// The first WIDTH values.
+    fn new(v: [f64; 4]) -> Self;
     fn splat(v: f64) -> Self;
-    fn get(self) -> [f64; 2];
+    /// The lanes, then zeros.
+    fn get(self) -> [f64; 4];
     /// All ones in the lanes whose bit pattern is odd (k odd, in the rounder's sum).
     fn odd_mask(self) -> Self;
     /// The sign bit where bit 1 of (pattern + `add`) is set (sin: k = 2, 3; cos with `add`
@@ -140,8 +146,11 @@ trait Pair: Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> 
 
 use core::ops::{Add, Mul, Neg, Sub};
 
-#[cfg(target_arch = "x86_64")]
+#[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
 type Native = sse2::Sse2;
+
+#[cfg(all(target_arch = "x86_64", target_feature = "avx2"))]
+type Native = avx2::Avx2;
 
 #[cfg(not(target_arch = "x86_64"))]
 type Native = portable::Scalars;
@@ -149,7 +158,7 @@ type Native = portable::Scalars;
 /// Two f64 lanes in one SSE2 register (every x86-64 has SSE2). Written with the intrinsics
 /// rather than left to the autovectoriser, which packed one version of this arithmetic and
 /// not the next.
-#[cfg(target_arch = "x86_64")]
+#[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
 #[allow(unused_unsafe)] // the intrinsics are safe to call from Rust 1.87, unsafe before
 mod sse2 {
     use core::arch::x86_64::*;
@@ -160,8 +169,9 @@ mod sse2 {
     // SAFETY (every block below): SSE2 is part of the x86-64 baseline, so these instructions
     // exist on every target this module is compiled for; none touches memory.
     impl super::Pair for Sse2 {
+        const WIDTH: usize = 2;
         #[inline(always)]
-        fn new(v: [f64; 2]) -> Sse2 {
+        fn new(v: [f64; 4]) -> Sse2 {
             Sse2(unsafe { _mm_set_pd(v[1], v[0]) })
         }
         #[inline(always)]
@@ -169,10 +179,10 @@ mod sse2 {
             Sse2(unsafe { _mm_set1_pd(v) })
         }
         #[inline(always)]
-        fn get(self) -> [f64; 2] {
+        fn get(self) -> [f64; 4] {
             let lo = unsafe { _mm_cvtsd_f64(self.0) };
             let hi = unsafe { _mm_cvtsd_f64(_mm_unpackhi_pd(self.0, self.0)) };
-            [lo, hi]
+            [lo, hi, 0.0, 0.0]
         }
         #[inline(always)]
         fn odd_mask(self) -> Sse2 {
@@ -223,6 +233,84 @@ mod sse2 {
     }
 }
 
+/// Four f64 lanes in one AVX register, when the build enables AVX2 (`-C target-cpu=...`
+/// on any x86-64 from 2013 on): the same operations as [`sse2`], so the same results.
+#[cfg(all(target_arch = "x86_64", target_feature = "avx2"))]
+#[allow(unused_unsafe)] // the intrinsics are safe to call from Rust 1.87, unsafe before
+mod avx2 {
+    use core::arch::x86_64::*;
+
+    #[derive(Clone, Copy)]
+    pub struct Avx2(__m256d);
+
+    // SAFETY (every block below): this module is compiled only when the target enables AVX2;
+    // none of these instructions touches memory.
+    impl super::Pair for Avx2 {
+        const WIDTH: usize = 4;
+        #[inline(always)]
+        fn new(v: [f64; 4]) -> Avx2 {
+            Avx2(unsafe { _mm256_set_pd(v[3], v[2], v[1], v[0]) })
+        }
+        #[inline(always)]
+        fn splat(v: f64) -> Avx2 {
+            Avx2(unsafe { _mm256_set1_pd(v) })
+        }
+        #[inline(always)]
+        fn get(self) -> [f64; 4] {
+            unsafe {
+                let (lo, hi) = (_mm256_castpd256_pd128(self.0), _mm256_extractf128_pd::<1>(self.0));
+                [_mm_cvtsd_f64(lo), _mm_cvtsd_f64(_mm_unpackhi_pd(lo, lo)), _mm_cvtsd_f64(hi), _mm_cvtsd_f64(_mm_unpackhi_pd(hi, hi))]
+            }
+        }
+        #[inline(always)]
+        fn odd_mask(self) -> Avx2 {
+            unsafe {
+                let one = _mm256_and_si256(_mm256_castpd_si256(self.0), _mm256_set1_epi64x(1));
+                Avx2(_mm256_castsi256_pd(_mm256_sub_epi64(_mm256_setzero_si256(), one)))
+            }
+        }
+        #[inline(always)]
+        fn bit_to_sign(self, add: i64) -> Avx2 {
+            unsafe {
+                let k = _mm256_add_epi64(_mm256_castpd_si256(self.0), _mm256_set1_epi64x(add));
+                let bit = _mm256_and_si256(k, _mm256_set1_epi64x(2));
+                Avx2(_mm256_castsi256_pd(_mm256_slli_epi64::<62>(bit)))
+            }
+        }
+        #[inline(always)]
+        fn select(mask: Avx2, yes: Avx2, no: Avx2) -> Avx2 {
+            Avx2(unsafe { _mm256_or_pd(_mm256_and_pd(mask.0, yes.0), _mm256_andnot_pd(mask.0, no.0)) })
+        }
+        #[inline(always)]
+        fn flip_sign(self, sign: Avx2) -> Avx2 {
+            Avx2(unsafe { _mm256_xor_pd(self.0, sign.0) })
+        }
+    }
+
+    macro_rules! op {
+        ($trait:ident, $method:ident, $intrinsic:ident) => {
+            impl core::ops::$trait for Avx2 {
+                type Output = Avx2;
+                #[inline(always)]
+                fn $method(self, other: Avx2) -> Avx2 {
+                    Avx2(unsafe { $intrinsic(self.0, other.0) })
+                }
+            }
+        };
+    }
+    op!(Add, add, _mm256_add_pd);
+    op!(Sub, sub, _mm256_sub_pd);
+    op!(Mul, mul, _mm256_mul_pd);
+
+    impl core::ops::Neg for Avx2 {
+        type Output = Avx2;
+        #[inline(always)]
+        fn neg(self) -> Avx2 {
+            Avx2(unsafe { _mm256_xor_pd(self.0, _mm256_set1_pd(-0.0)) })
+        }
+    }
+}
+
 /// The same two lanes as plain scalars elsewhere (aarch64's NEON gets them from the
 /// vectoriser or not): the same arithmetic, so the same results, which the tests check
 /// bit for bit against SSE2 on x86-64.
@@ -232,17 +320,18 @@ mod portable {
     pub struct Scalars([f64; 2]);
 
     impl super::Pair for Scalars {
+        const WIDTH: usize = 2;
         #[inline(always)]
-        fn new(v: [f64; 2]) -> Scalars {
-            Scalars(v)
+        fn new(v: [f64; 4]) -> Scalars {
+            Scalars([v[0], v[1]])
         }
         #[inline(always)]
         fn splat(v: f64) -> Scalars {
             Scalars([v; 2])
         }
         #[inline(always)]
-        fn get(self) -> [f64; 2] {
-            self.0
+        fn get(self) -> [f64; 4] {
+            [self.0[0], self.0[1], 0.0, 0.0]
         }
         #[inline(always)]
         fn odd_mask(self) -> Scalars {
@@ -348,16 +437,17 @@ mod tests {
         assert!(worst <= 2.0);
     }
 
-    /// The portable lanes (other architectures) compute what SSE2 computes, bit for bit.
+    /// The portable lanes (other architectures) compute what SSE2 (or AVX2) computes, bit
+    /// for bit.
     #[cfg(target_arch = "x86_64")]
     #[test]
-    fn portable_lanes_equal_sse2() {
+    fn portable_lanes_equal_the_native_ones() {
         let xs: std::vec::Vec<f64> = uniform(200_000, 100.0, 3).collect();
         for x in xs.chunks_exact(2) {
-            let x = [x[0], x[1]];
-            let (s, c) = reduced(sse2::Sse2::new(x));
+            let x = [x[0], x[1], 0.0, 0.0];
+            let (s, c) = reduced(Native::new(x));
             let (ps, pc) = reduced(portable::Scalars::new(x));
-            let bits = |v: [f64; 2]| v.map(f64::to_bits);
+            let bits = |v: [f64; 4]| [v[0], v[1]].map(f64::to_bits);
             assert_eq!((bits(s.get()), bits(c.get())), (bits(ps.get()), bits(pc.get())), "x = {x:?}");
         }
     }
