@@ -29,6 +29,7 @@ use dag::{Dag, Id, Node, Signed};
 pub use task::{Solve, SquareFormulas};
 
 /// One method's arithmetic: an arena and the nodes the method returns.
+#[derive(Clone)]
 pub struct Formula {
     pub dag: Dag,
     /// (value, scale) pairs the method checks first: it returns `None` where
@@ -104,23 +105,26 @@ pub fn formulas(model: &Model) -> Formulas {
     // Without closed-form minors the gradient is computed from `hessian` at run time.
     let gradient_needs_hessian = wanted.manipulability_gradient && closed_gradient.is_none();
     let analysis = model.task.as_ref();
+    // Built once: the second-order methods start from copies of these.
+    let base = jacobian(model, derived.map(|d| &d.jacobian), TaskFrame::Base, &all_rows);
+    let base_sin_cos = jacobian_sin_cos(model);
     Formulas {
         forward: forward(model),
-        jacobian: jacobian(model, derived.map(|d| &d.jacobian), TaskFrame::Base, &all_rows),
         jacobian_tool: jacobian(model, derived.map(|d| &d.jacobian_tool), TaskFrame::Tool, &all_rows),
         combined: combined(model),
-        jacobian_sin_cos: jacobian_sin_cos(model),
         joint_torques: torques(model, derived.map(|d| &d.jacobian), TaskFrame::Base),
         joint_torques_tool: torques(model, derived.map(|d| &d.jacobian_tool), TaskFrame::Tool),
         task_jacobian,
         manipulability: analysis.and_then(|t| t.minors.as_deref()).map(task::manipulability),
         square: analysis.and_then(|t| t.square.as_ref().map(|sq| task::square(model, t, sq))),
-        jacobian_dot: wanted.jacobian_dot.then(|| second_order::jacobian_dot(model)),
-        jacobian_dot_qd: wanted.jacobian_dot_qd.then(|| (second_order::jacobian_dot_qd(model, false), second_order::jacobian_dot_qd(model, true))),
-        hessian: (wanted.hessian || gradient_needs_hessian).then(|| second_order::hessian(model)),
+        jacobian_dot: wanted.jacobian_dot.then(|| second_order::jacobian_dot(model, &base)),
+        jacobian_dot_qd: wanted.jacobian_dot_qd.then(|| (second_order::jacobian_dot_qd(model, &base), second_order::jacobian_dot_qd(model, &base_sin_cos))),
+        hessian: (wanted.hessian || gradient_needs_hessian).then(|| second_order::hessian(model, &base)),
         link_poses: wanted.link_poses.then(|| second_order::link_poses(model)),
         link_jacobians: wanted.link_jacobians.then(|| second_order::link_jacobians(model)),
         manipulability_gradient: closed_gradient,
+        jacobian: base,
+        jacobian_sin_cos: base_sin_cos,
     }
 }
 

@@ -18,7 +18,6 @@ use super::staged::{self, add, constant, mul, neg, resolve, S};
 use super::Formula;
 use crate::derive::Model;
 use crate::kinematics::Derived;
-use crate::model::TaskFrame;
 use crate::symbolic::number::Number;
 
 type V3 = [S; 3];
@@ -48,14 +47,14 @@ fn input(dag: &mut Dag, i: usize) -> S {
     Some(Signed { id: dag.add_node(Node::Input(0, i as u16)), negated: false })
 }
 
-/// Each joint's column of the base Jacobian, in an arena that already holds the cheaper form
-/// (closed forms or the staged chain: the same choice as `jacobian`'s, or `jacobian_sin_cos`'s
-/// when `given_trig`) for a robot whose joints are its variables; the staged joint columns
-/// for a robot with mimic joints.
-fn columns(model: &Model, given_trig: bool) -> (Dag, Vec<Column>) {
+/// Each joint's column of the base Jacobian, in an arena that already holds it: a copy of
+/// `base`, the formula of `jacobian` (or of `jacobian_sin_cos`), built once for all the
+/// methods, for a robot whose joints are its variables; the staged joint columns for a robot
+/// with mimic joints.
+fn columns(model: &Model, base: &Formula) -> (Dag, Vec<Column>) {
     let robot = model.robot;
     if robot.direct() {
-        let f = if given_trig { super::jacobian_sin_cos(model) } else { super::jacobian(model, model.derived.as_ref().map(|d| &d.jacobian), TaskFrame::Base, &[0, 1, 2, 3, 4, 5]) };
+        let f = base.clone();
         let n = robot.dof();
         let entry = |dag: &Dag, id: Id| match dag.nodes[id] {
             Node::Lit(x) if x.is_zero() => None,
@@ -137,9 +136,10 @@ fn jacobian_dot_joints(dag: &mut Dag, model: &Model, cols: &[Column]) -> Vec<[S;
         .collect()
 }
 
-/// `jacobian_dot`: dJ/dt for the rates `qd` (input 0), 6 x N row-major.
-pub fn jacobian_dot(model: &Model) -> Formula {
-    let (mut dag, cols) = columns(model, false);
+/// `jacobian_dot`: dJ/dt for the rates `qd` (input 0), 6 x N row-major; `base` is
+/// `jacobian`'s formula.
+pub fn jacobian_dot(model: &Model, base: &Formula) -> Formula {
+    let (mut dag, cols) = columns(model, base);
     let per_joint = jacobian_dot_joints(&mut dag, model, &cols);
     let gathered = gather(&mut dag, model, &per_joint);
     let outputs = matrix_outputs(&mut dag, &gathered);
@@ -151,8 +151,10 @@ pub fn jacobian_dot(model: &Model) -> Formula {
 /// b_k = qd_k w_k (joint k's share of the tool's velocity) and W_k = b_1 + .. + b_k, the
 /// double sums of sum_k qd_k J_dot_k fold (b_c x a_k for c < k appears twice, c = k once) to
 /// J_dot qd = sum_k [(W_(k-1) + W_k) x a_k; W_(k-1) x b_k].
-pub fn jacobian_dot_qd(model: &Model, given_trig: bool) -> Formula {
-    let (mut dag, cols) = columns(model, given_trig);
+///
+/// `base` is `jacobian`'s formula, or `jacobian_sin_cos`'s for the variant.
+pub fn jacobian_dot_qd(model: &Model, base: &Formula) -> Formula {
+    let (mut dag, cols) = columns(model, base);
     let dag = &mut dag;
     let mut acc: [S; 6] = [None; 6];
     let mut w: V3 = [None; 3];
@@ -172,9 +174,10 @@ pub fn jacobian_dot_qd(model: &Model, given_trig: bool) -> Formula {
     Formula { dag: std::mem::take(dag), guards: Vec::new(), outputs }
 }
 
-/// `hessian`: N matrices 6 x N, entry a the derivative by variable a, row-major each.
-pub fn hessian(model: &Model) -> Formula {
-    let (mut dag, cols) = columns(model, false);
+/// `hessian`: N matrices 6 x N, entry a the derivative by variable a, row-major each;
+/// `base` is `jacobian`'s formula.
+pub fn hessian(model: &Model, base: &Formula) -> Formula {
+    let (mut dag, cols) = columns(model, base);
     let n = cols.len();
     // Per joint pair: h[a][k] = dJ_k / dq_a.
     let mut h: Vec<Vec<[S; 6]>> = vec![vec![[None; 6]; n]; n];
