@@ -32,17 +32,19 @@ pub fn sin_cos<T: Real>(x: T) -> (T, T) {
 }
 
 /// (sin, cos) of every angle a method uses, in one call: on x86-64, f64 angles go through
-/// [`crate::trig::sin_cos_f64`], two SIMD lanes at a time, and f32 angles through
-/// [`crate::trig::sin_cos_f32s`], four at a time (faster there than the platform's f32
-/// calls, and the same results as the firmware's `sin_cos_f32`); everything else through
-/// [`sin_cos`] per angle. The type tests fold away at monomorphisation.
+/// [`crate::trig::sin_cos_f64`] in SIMD lanes when there are at least [`F64_LANES_FROM`]
+/// of them, and f32 angles through [`crate::trig::sin_cos_f32s`], four at a time (faster
+/// there than the platform's f32 calls, and the same results as the firmware's
+/// `sin_cos_f32`); everything else through [`sin_cos`] per angle. The type tests fold away
+/// at monomorphisation.
 #[inline(always)]
 pub fn sin_cos_all<T: Real, const M: usize>(x: [T; M]) -> [(T, T); M] {
     #[cfg(target_arch = "x86_64")]
     {
         use core::any::Any;
         let mut out = x.map(|x| (x, x));
-        if let (Some(&v), Some(o)) = ((&x as &dyn Any).downcast_ref::<[f64; M]>(), (&mut out as &mut dyn Any).downcast_mut::<[(f64, f64); M]>()) {
+        let f64_lanes = M >= F64_LANES_FROM;
+        if let (true, Some(&v), Some(o)) = (f64_lanes, (&x as &dyn Any).downcast_ref::<[f64; M]>(), (&mut out as &mut dyn Any).downcast_mut::<[(f64, f64); M]>()) {
             *o = crate::trig::sin_cos_f64(v);
             return out;
         }
@@ -80,6 +82,15 @@ pub fn sum_corrected<T: Real, const K: usize>(sin_cos: (T, T), terms: [T; K]) ->
     }
     out
 }
+
+/// The fewest f64 angles for which the SIMD lanes beat the platform's calls, measured on
+/// x86-64 against glibc (a loop over the same angles, the generated PUMA's `jacobian`):
+/// with SSE2 alone, 3 angles take 30 ns in lanes against 26 ns in calls, 4 take 31 against
+/// 34, 6 take 46 against 53; with AVX2 (4 lanes), 3 take 17 against 26.
+#[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+pub const F64_LANES_FROM: usize = 4;
+#[cfg(all(target_arch = "x86_64", target_feature = "avx2"))]
+pub const F64_LANES_FROM: usize = 3;
 
 #[inline(always)]
 pub fn abs<T: Real>(x: T) -> T {

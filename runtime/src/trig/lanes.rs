@@ -55,7 +55,11 @@ const C5: f64 = 2.08757232129817482790e-09;
 const C6: f64 = -1.13596475577881948265e-11;
 
 /// (sin x, cos x) of every `x[i]` [rad].
-#[inline]
+///
+/// Always inlined: called through a function boundary, its caller reads each (sin, cos)
+/// pair with one 16-byte load of what were two 8-byte stores, which the processor cannot
+/// forward, and the PUMA's `jacobian` took 106 ns instead of 82.
+#[inline(always)]
 pub fn sin_cos_f64<const M: usize>(x: [f64; M]) -> [(f64, f64); M] {
     let mut out = [(0.0, 0.0); M];
     // WIDTH lanes at a time (the last group padded with zeros).

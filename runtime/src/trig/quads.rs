@@ -6,7 +6,10 @@
 use super::single::{self as K, REDUCED};
 
 /// (sin x, cos x) of every `x[i]` [rad], as [`super::sin_cos_f32`] computes them.
-#[inline]
+///
+/// Always inlined, like [`super::sin_cos_f64`] and for the same reason (not measured
+/// separately for f32).
+#[inline(always)]
 pub fn sin_cos_f32s<const M: usize>(x: [f32; M]) -> [(f32, f32); M] {
     #[cfg(target_arch = "x86_64")]
     {
