@@ -129,85 +129,57 @@ pub fn finite<T: Real, const R: usize, const C: usize>(m: SMatrix<T, R, C>) -> O
 /// pivot vanishes or the result is not finite.
 ///
 /// Written by hand because nalgebra's LU needs `DimMin` bounds that a `const N` cannot
-/// satisfy generically. The elimination works on row-major copies, so that the pivot row,
-/// chosen by one scan of the column, is swapped in one move, and it divides once per pivot
-/// (the rows below and the back substitution multiply by its reciprocal): on the UR5 this is
-/// faster than nalgebra's LU. Indexing is unchecked because every index is a loop counter
-/// below N or K (or the pivot's, found among them): at `opt-level = "s"` or `"z"` LLVM keeps
-/// the bounds checks of checked indexing, and each is a panicking path the firmware's
-/// link-time check would refuse.
+/// satisfy generically, and with unchecked indexing because every index is a loop counter
+/// below N or K: at `opt-level = "s"` or `"z"` LLVM keeps the bounds checks of checked
+/// indexing (it inlines less), and each check is a panicking path the firmware's link-time
+/// check would refuse. Pivoting swaps rows as it scans them, so no index is ever computed.
 #[inline]
 pub fn lu_solve_many<T: Real, const N: usize, const K: usize>(j: SMatrix<T, N, N>, b: SMatrix<T, N, K>) -> Option<SMatrix<T, N, K>> {
-    let scale = j.amax();
-    // SAFETY (every unchecked access below): rows r, k, m, p < N, columns c < N for `a` and
-    // j, c < K for `x` and b: the arrays' and matrices' sizes.
-    let mut a: [[T; N]; N] = core::array::from_fn(|r| core::array::from_fn(|c| unsafe { *j.get_unchecked((r, c)) }));
-    let mut x: [[T; K]; N] = core::array::from_fn(|r| core::array::from_fn(|c| unsafe { *b.get_unchecked((r, c)) }));
-    let mut reciprocal = [T::zero(); N];
+    let mut a = j;
+    let mut x = b;
+    let scale = a.amax();
+    // SAFETY (every `unchecked` below): r, k and m range over 0..N, c over 0..N or 0..K,
+    // which are the matrices' row and column counts.
+    let at = |m: &SMatrix<T, N, N>, r: usize, c: usize| unsafe { *m.get_unchecked((r, c)) };
+    let xt = |m: &SMatrix<T, N, K>, r: usize, c: usize| unsafe { *m.get_unchecked((r, c)) };
     for k in 0..N {
-        let (mut p, mut best) = (k, at(&a, k, k).abs());
         for r in k + 1..N {
-            let m = at(&a, r, k).abs();
-            if m > best {
-                (p, best) = (r, m);
+            if at(&a, r, k).abs() > at(&a, k, k).abs() {
+                for c in 0..N {
+                    unsafe { a.swap_unchecked((k, c), (r, c)) };
+                }
+                for c in 0..K {
+                    unsafe { x.swap_unchecked((k, c), (r, c)) };
+                }
             }
         }
+        let pivot = at(&a, k, k);
         #[allow(clippy::neg_cmp_op_on_partial_ord)] // NaN is a vanishing pivot too
-        if !(best > T::default_epsilon() * scale) {
+        if !(pivot.abs() > T::default_epsilon() * scale) {
             return None;
         }
-        // ptr::swap allows p == k.
-        unsafe {
-            core::ptr::swap(a.as_mut_ptr().add(k), a.as_mut_ptr().add(p));
-            core::ptr::swap(x.as_mut_ptr().add(k), x.as_mut_ptr().add(p));
-        }
-        let inverse = T::one() / at(&a, k, k);
-        set(&mut reciprocal, k, inverse);
         for r in k + 1..N {
-            let f = at(&a, r, k) * inverse;
-            for c in k + 1..N {
+            let f = at(&a, r, k) / pivot;
+            for c in k..N {
                 let v = at(&a, r, c) - f * at(&a, k, c);
-                set_at(&mut a, r, c, v);
+                unsafe { *a.get_unchecked_mut((r, c)) = v };
             }
             for c in 0..K {
-                let v = at(&x, r, c) - f * at(&x, k, c);
-                set_at(&mut x, r, c, v);
+                let v = xt(&x, r, c) - f * xt(&x, k, c);
+                unsafe { *x.get_unchecked_mut((r, c)) = v };
             }
         }
     }
     for k in (0..N).rev() {
         for c in 0..K {
-            let mut sum = at(&x, k, c);
+            let mut sum = xt(&x, k, c);
             for m in k + 1..N {
-                sum -= at(&a, k, m) * at(&x, m, c);
+                sum -= at(&a, k, m) * xt(&x, m, c);
             }
-            set_at(&mut x, k, c, sum * unsafe { *reciprocal.get_unchecked(k) });
+            unsafe { *x.get_unchecked_mut((k, c)) = sum / at(&a, k, k) };
         }
     }
-    let out = SMatrix::<T, N, K>::from_fn(|r, c| at(&x, r, c));
-    out.iter().all(|e| e.is_finite()).then_some(out)
-}
-
-/// `m[r][c]`, for indices the caller has proved in range (see [`lu_solve_many`]).
-#[inline(always)]
-fn at<T: Copy, const R: usize, const C: usize>(m: &[[T; C]; R], r: usize, c: usize) -> T {
-    debug_assert!(r < R && c < C);
-    // SAFETY: r < R and c < C at every call (loop counters of lu_solve_many).
-    unsafe { *m.get_unchecked(r).get_unchecked(c) }
-}
-
-#[inline(always)]
-fn set_at<T, const R: usize, const C: usize>(m: &mut [[T; C]; R], r: usize, c: usize, v: T) {
-    debug_assert!(r < R && c < C);
-    // SAFETY: as for `at`.
-    unsafe { *m.get_unchecked_mut(r).get_unchecked_mut(c) = v }
-}
-
-#[inline(always)]
-fn set<T, const N: usize>(m: &mut [T; N], i: usize, v: T) {
-    debug_assert!(i < N);
-    // SAFETY: i < N (a pivot's row).
-    unsafe { *m.get_unchecked_mut(i) = v }
+    x.iter().all(|e| e.is_finite()).then_some(x)
 }
 
 /// J x = v (see [`lu_solve_many`]).
