@@ -30,8 +30,6 @@ const TOLERANCE: f64 = 1e-12;
 
 type Group<'a> = BenchmarkGroup<'a, criterion::measurement::WallTime>;
 
-/// Another generator's Jacobian of the same robot, by name (SymForce's).
-type Peer<const N: usize> = (&'static str, fn(&[f64; N]) -> jacobian::nalgebra::SMatrix<f64, 6, N>);
 
 /// Exactly the `sin_cos` calls the generated Jacobian makes (joints 1..M; the last joint
 /// only spins the tool about its own point), through the same nalgebra path.
@@ -53,7 +51,7 @@ fn forward_and_jacobian<G, const N: usize, const M: usize>(
     name: &str,
     robot: &Robot<G, N>,
     q: &[f64; N],
-    peers: &[Peer<N>],
+    peers: impl Fn(&mut Group, &[f64; N]),
 ) where
     G: Generated<N>,
 {
@@ -69,9 +67,7 @@ fn forward_and_jacobian<G, const N: usize, const M: usize>(
     group.finish();
     let mut group = c.benchmark_group(format!("{name}/jacobian"));
     group.bench_function("generated", |b| b.iter(|| robot.generated.jacobian(black_box(q))));
-    for (peer, jacobian) in peers {
-        group.bench_function(*peer, |b| b.iter(|| jacobian(black_box(q))));
-    }
+    peers(&mut group, q);
     group.bench_function("chain", |b| b.iter(|| robot.chain.jacobian(black_box(q))));
     group.bench_function("k", |b| {
         b.iter(|| {
@@ -161,8 +157,13 @@ impl PumaCase {
     fn bench(&self, c: &mut Criterion, prefix: &str) {
         let (robot, q, v) = (&self.robot, &self.q, &self.v);
         let puma = &robot.generated;
-        let peers: [Peer<6>; 2] = [("symforce", robots::symforce::puma560), ("symforce_sum_angles", robots::symforce::puma560_sum_angles)];
-        forward_and_jacobian::<_, 6, 5>(c, &format!("{prefix}puma560"), robot, q, &peers);
+        // SymForce's Jacobians called directly, as ours is: through a function pointer they
+        // could not be inlined, which is not a property of their code.
+        let peers = |group: &mut Group, q: &[f64; 6]| {
+            group.bench_function("symforce", |b| b.iter(|| robots::symforce::puma560(black_box(q))));
+            group.bench_function("symforce_sum_angles", |b| b.iter(|| robots::symforce::puma560_sum_angles(black_box(q))));
+        };
+        forward_and_jacobian::<_, 6, 5>(c, &format!("{prefix}puma560"), robot, q, peers);
         let puma32 = Puma560Numeric::<f32>::new();
         f32_jacobian::<6, 5>(c, &format!("{prefix}puma560"), |q| puma32.jacobian(q), q);
 
@@ -198,8 +199,10 @@ impl PumaCase {
 /// The Panda at a random configuration; it has no square task, so no det or joint rates.
 fn panda(c: &mut Criterion, prefix: &str, robot: &Robot<jacobian_suite::Panda, 7>) {
     let q = Rng::new(7).joints::<7>();
-    let peers: [Peer<7>; 1] = [("symforce", robots::symforce::panda)];
-    forward_and_jacobian::<_, 7, 6>(c, &format!("{prefix}panda"), robot, &q, &peers);
+    let peers = |group: &mut Group, q: &[f64; 7]| {
+        group.bench_function("symforce", |b| b.iter(|| robots::symforce::panda(black_box(q))));
+    };
+    forward_and_jacobian::<_, 7, 6>(c, &format!("{prefix}panda"), robot, &q, peers);
     let panda32 = jacobian_suite::Panda::<f32>::new();
     f32_jacobian::<7, 6>(c, &format!("{prefix}panda"), |q| panda32.jacobian(q), &q);
     let mut group = c.benchmark_group(format!("{prefix}panda/forward_and_jacobian"));
