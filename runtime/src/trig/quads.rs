@@ -55,13 +55,23 @@ mod sse {
             // As sin_cos_f32: k by the rounder, r in three parts, the polynomials.
             let t = add(mul(x, splat(K::TWO_OVER_PI)), splat(K::ROUNDER));
             let kf = sub(t, splat(K::ROUNDER));
-            let r = sub(sub(sub(x, mul(kf, splat(K::P1))), mul(kf, splat(K::P2))), mul(kf, splat(K::P3)));
+            let a = sub(x, mul(kf, splat(K::P1)));
+            let (w2, w3) = (mul(kf, splat(K::P2)), mul(kf, splat(K::P3)));
+            let b = sub(a, w2);
+            let r = sub(b, w3);
+            let neg = |v| _mm_xor_ps(v, splat(-0.0));
+            let two_sum_error = |a, b, s| {
+                let bb = sub(s, a);
+                add(sub(a, sub(s, bb)), sub(b, bb))
+            };
+            let tail = add(two_sum_error(a, neg(w2), b), two_sum_error(b, neg(w3), r));
             let z = mul(r, r);
-            let s = add(r, mul(mul(r, z), add(splat(K::S1), mul(z, add(splat(K::S2), mul(z, splat(K::S3)))))));
-            let c = add(
-                sub(splat(1.0), mul(splat(0.5), z)),
-                mul(mul(z, z), add(splat(K::C1), mul(z, add(splat(K::C2), mul(z, splat(K::C3)))))),
-            );
+            let hz = mul(splat(0.5), z);
+            let w = sub(splat(1.0), hz);
+            let ps = add(splat(K::S1), mul(z, add(splat(K::S2), mul(z, splat(K::S3)))));
+            let s = add(r, add(mul(mul(r, z), ps), mul(tail, w)));
+            let pc = add(splat(K::C1), mul(z, add(splat(K::C2), mul(z, splat(K::C3)))));
+            let c = add(w, add(sub(sub(splat(1.0), w), hz), sub(mul(mul(z, z), pc), mul(r, tail))));
             // The quadrant: the rounder's sum holds k in its low bits.
             let k = _mm_castps_si128(t);
             let swap = _mm_castsi128_ps(_mm_sub_epi32(_mm_setzero_si128(), _mm_and_si128(k, _mm_set1_epi32(1))));

@@ -2,9 +2,10 @@
 //!
 //! One range reduction shared by both results (Cody and Waite: x - k pi/2 in three parts whose
 //! products with k are exact for |k| < 2^13), then a minimax polynomial each on
-//! [-pi/4, pi/4] (Moshier's Cephes `sinf`/`cosf` coefficients), then the quadrant. Within
-//! [`REDUCED`] the error is at most about 1 ulp (`tests` checks 1.5 ulp or 1.2e-7 absolute
-//! against `f64` over 10^7 points up to 1000 rad); beyond it the reduction is Payne and
+//! [-pi/4, pi/4] (Moshier's Cephes `sinf`/`cosf` coefficients) with the reduction's
+//! rounding error added to first order, then the quadrant. Within [`REDUCED`] the error is
+//! at most 0.6 ulp (`tests` checks 1 ulp or 6e-8 absolute against `f64` over 10^7 points up
+//! to 1000 rad); beyond it the reduction is Payne and
 //! Hanek's in integer arithmetic, correct if slower, so that no f64 code is linked.
 
 // The constants are written with the digits they are published with (Cephes); the f32 each
@@ -49,16 +50,34 @@ pub fn sin_cos_f32(x: f32) -> (f32, f32) {
     // The nearest quadrant k and r = x - k pi/2, |r| <= pi/4 (a hair more at rounding).
     // Round to nearest without a branch (see ROUNDER).
     let kf = (x * TWO_OVER_PI + ROUNDER) - ROUNDER;
-    let r = ((x - kf * P1) - kf * P2) - kf * P3;
-    kernels(r, kf as i32)
+    // x - k pi/2 = r + tail: the first difference is exact, the next two products are exact
+    // and their differences' rounding errors (TwoSum) make the tail, which the kernels add
+    // to first order. Without it the reduction alone costs up to an ulp.
+    let a = x - kf * P1;
+    let (w2, w3) = (kf * P2, kf * P3);
+    let b = a - w2;
+    let r = b - w3;
+    let tail = two_sum_error(a, -w2, b) + two_sum_error(b, -w3, r);
+    kernels(r, tail, kf as i32)
 }
 
-/// (sin, cos) of k pi/2 + r from the polynomials on [-pi/4, pi/4] and the quadrant.
+/// The rounding error of `s = a + b` (Knuth's TwoSum, exact whatever the magnitudes).
 #[inline(always)]
-fn kernels(r: f32, k: i32) -> (f32, f32) {
+pub(super) fn two_sum_error(a: f32, b: f32, s: f32) -> f32 {
+    let bb = s - a;
+    (a - (s - bb)) + (b - bb)
+}
+
+/// (sin, cos) of k pi/2 + r + tail from the polynomials on [-pi/4, pi/4] and the quadrant.
+/// The sums are grouped as fdlibm's kernels group them, small terms first: in particular
+/// 1 - z/2 is rounded, and its rounding error added back.
+#[inline(always)]
+fn kernels(r: f32, tail: f32, k: i32) -> (f32, f32) {
     let z = r * r;
-    let s = r + r * z * (S1 + z * (S2 + z * S3));
-    let c = 1.0 - 0.5 * z + z * z * (C1 + z * (C2 + z * C3));
+    let hz = 0.5 * z;
+    let w = 1.0 - hz;
+    let s = r + ((r * z) * (S1 + z * (S2 + z * S3)) + tail * w);
+    let c = w + (((1.0 - w) - hz) + ((z * z) * (C1 + z * (C2 + z * C3)) - r * tail));
     // The quadrant without branches (its pattern is as random as the angles): odd k swaps
     // sine and cosine, and sin changes sign for k = 2, 3, cos for k = 1, 2 (mod 4).
     let odd = k & 1 != 0;
@@ -99,7 +118,7 @@ fn large(x: f32) -> (f32, f32) {
     // r = f 2^-frac pi/2, with f's top 48 bits as two exact f32s and pi/2 as two parts.
     let magnitude = f.unsigned_abs();
     if magnitude == 0 {
-        return kernels(0.0, k);
+        return kernels(0.0, 0.0, k);
     }
     let top = 127 - magnitude.leading_zeros() as i32; // f's highest set bit
     let bits48 = if top >= 47 { (magnitude >> (top - 47)) as u64 } else { (magnitude << (47 - top)) as u64 };
@@ -109,7 +128,7 @@ fn large(x: f32) -> (f32, f32) {
     const PIO2_HI: f32 = 1.570_796_4;
     const PIO2_LO: f32 = -4.371_139e-8;
     let r = hi * PIO2_HI + (hi * PIO2_LO + lo * PIO2_HI);
-    kernels(if f < 0 { -r } else { r }, k)
+    kernels(if f < 0 { -r } else { r }, 0.0, k)
 }
 
 #[cfg(test)]
@@ -127,9 +146,9 @@ mod tests {
 
     /// 10^7 points over [-1000, 1000] rad (a deterministic sequence, plus the neighbours of
     /// every multiple of pi/4 there, where the reduction and the quadrant switch meet): every
-    /// result within 1.5 ulp or 1.2e-7 of f64's.
+    /// result within 1 ulp or 6e-8 of f64's (issue #14 asks 1.5 ulp or 1.2e-7).
     #[test]
-    fn within_one_and_a_half_ulp_of_f64_up_to_1000_rad() {
+    fn within_one_ulp_of_f64_up_to_1000_rad() {
         let mut state = 0x9e37_79b9_7f4a_7c15u64;
         let mut next = || {
             state ^= state << 13;
@@ -149,8 +168,8 @@ mod tests {
             let (s, c) = sin_cos_f32(x);
             for (got, want) in [(s, f64::from(x).sin()), (c, f64::from(x).cos())] {
                 let (ulp, abs) = errors(got, want);
-                assert!(ulp <= 1.5 || abs <= 1.2e-7, "x = {x:e}: {got:e} vs {want:e} ({ulp:.2} ulp, {abs:e} absolute)");
-                worst_ulp = worst_ulp.max(ulp.min(abs / 1.2e-7 * 1.5));
+                assert!(ulp <= 1.0 || abs <= 6e-8, "x = {x:e}: {got:e} vs {want:e} ({ulp:.2} ulp, {abs:e} absolute)");
+                worst_ulp = worst_ulp.max(ulp.min(abs / 6e-8));
                 worst_abs = worst_abs.max(abs);
             }
         }
