@@ -24,8 +24,8 @@
 //! Why not a crate: `wide`'s `f64x2::sin_cos` (Agner Fog's vector class library) reduces
 //! with pi/2 in three parts whose products with k are not exact for large k, drops the
 //! reduced argument's tail before the polynomials, and answers (0, 1) beyond its range
-//! instead of falling back; SLEEF's bindings need its C library. This is 60 lines of
-//! published arithmetic.
+//! instead of falling back. The arithmetic here is 60 lines of published fdlibm; the rest
+//! of the file is the lane types.
 
 // The constants are fdlibm's, written with the digits it publishes them with.
 #![allow(clippy::excessive_precision, clippy::unreadable_literal)]
