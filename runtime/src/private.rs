@@ -72,8 +72,7 @@ pub fn sum_corrected<T: Real, const K: usize>(sin_cos: (T, T), terms: [T; K]) ->
     let (mut sum, mut error) = (first, 0.0f32);
     for &b in rest {
         let next = sum + b;
-        let bb = next - sum;
-        error += (sum - (next - bb)) + (b - bb);
+        error += crate::trig::single::two_sum_error(sum, b, next);
         sum = next;
     }
     let mut out = sin_cos;

@@ -16,7 +16,7 @@
 
 mod lanes;
 mod quads;
-mod single;
+pub(crate) mod single;
 
 pub use lanes::{sin_cos_f64, REDUCED as REDUCED_F64};
 pub use quads::sin_cos_f32s;

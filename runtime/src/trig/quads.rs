@@ -3,6 +3,7 @@
 //! that function's, bit for bit (the tests check it). Elsewhere, and for lanes beyond its
 //! reduced range, it is that function per angle.
 
+#[cfg(target_arch = "x86_64")]
 use super::single::{self as K, REDUCED};
 
 /// (sin x, cos x) of every `x[i]` [rad], as [`super::sin_cos_f32`] computes them.

@@ -63,7 +63,7 @@ pub fn sin_cos_f32(x: f32) -> (f32, f32) {
 
 /// The rounding error of `s = a + b` (Knuth's TwoSum, exact whatever the magnitudes).
 #[inline(always)]
-pub(super) fn two_sum_error(a: f32, b: f32, s: f32) -> f32 {
+pub(crate) fn two_sum_error(a: f32, b: f32, s: f32) -> f32 {
     let bb = s - a;
     (a - (s - bb)) + (b - bb)
 }
