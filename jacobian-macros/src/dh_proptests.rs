@@ -588,3 +588,78 @@ fn closed_forms_and_the_staged_chain_agree_on_the_gallery() {
     }
     assert!(blocks >= 8, "found {blocks} robots in the gallery");
 }
+
+/// A six-joint arm as vendors build them: revolute joints, twists of 0 or +-90 degrees,
+/// lengths that are often zero, any tool and base, the full task in {B} or {T}.
+fn six_joint_arm() -> impl Strategy<Value = TableSpec> {
+    let quarter = prop::sample::select(vec![0i32, 1, -1, 1, -1, 2]).prop_map(|k| Cell::new(format!("{}deg", 90 * k), f64::from(k) * PI / 2.0));
+    let arm_row = (quarter, length_cell(), length_cell(), prop::sample::select(vec![1.0f64, -1.0]))
+        .prop_map(|(alpha, a, fixed, sign)| RowSpec { alpha, a, fixed, revolute: true, sign, offset: Cell::new("0", 0.0) });
+    (
+        any::<bool>(),
+        prop::collection::vec(arm_row, 6),
+        frame_row(),
+        frame_row(),
+        any::<bool>(),
+        prop::array::uniform3(0.2..1.5f64),
+        prop::collection::vec(-3.1..3.1f64, 6),
+    )
+        .prop_map(|(standard, rows, tool, base, in_tool, params, q)| {
+            let mut t = TableSpec { standard, order: vec![0, 1, 2, 3], rows, tool, base, task: Some((vec![0, 1, 2, 3, 4, 5], in_tool)), params, q };
+            t.limit_constant_angles();
+            t
+        })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(48))]
+
+    /// The closed-form inverse and joint rates of a six-joint arm (the block solve of a
+    /// spherical wrist, or the triangular solve in the sparsest frame), evaluated as emitted:
+    /// wherever their guards pass, inverse times the reference Jacobian (central differences
+    /// of the numeric chain) is the identity, and J qd reproduces the task velocity.
+    #[test]
+    fn six_joint_arms_invert_the_numeric_chains_jacobian(t in six_joint_arm()) {
+        use crate::formulas::{dag::Node, Solve};
+        let robot = robot_of(&t).map_err(|e| TestCaseError::fail(format!("{e}\n{}", t.source())))?;
+        let budget = Budget::new(crate::derive::ALGEBRA_WORK, crate::derive::ALGEBRA_TIME);
+        let model = crate::derive::derive(&robot, &budget).map_err(|e| TestCaseError::fail(format!("{e}\n{}", t.source())))?;
+        let Some(square) = crate::formulas::formulas(&model).square else { return Ok(()) };
+        if std::env::var("DH_TRACE").is_ok() {
+            let how = match &square.solve { Solve::Block { .. } => "block", Solve::Sparse { .. } => "sparse", Solve::Adjugate { .. } => "adjugate", Solve::Lu { .. } => "lu" };
+            eprintln!("{how}: {}", t.source());
+        }
+        let (inverse, rates) = match &square.solve {
+            Solve::Block { inverse, joint_rates } | Solve::Sparse { inverse, joint_rates } => (inverse, joint_rates),
+            Solve::Adjugate { .. } | Solve::Lu { .. } => return Ok(()),
+        };
+        let reference = t.forward(&t.q[..6]);
+        let fd = t.jacobian_fd();
+        let task = if t.task.as_ref().is_some_and(|(_, tool)| *tool) { tool_frame(&fd, &reference) } else { fd };
+        let v = [0.3, -0.2, 0.5, -0.7, 0.1, 0.4];
+        let leaf = |node: &Node| match *node {
+            Node::Param(i) => t.params.get(i as usize).copied().unwrap_or(0.55),
+            Node::Joint(j) => t.q[j as usize],
+            Node::Trig(b, TrigFn::Sin) => base_value(&robot, &t, b as usize).sin(),
+            Node::Trig(b, _) => base_value(&robot, &t, b as usize).cos(),
+            Node::Input(0, j) => v[j as usize],
+            _ => f64::NAN,
+        };
+        let tol = f64::EPSILON.sqrt();
+        // As the emitted code: NaN counts as negligible.
+        let singular = inverse.guards.iter().any(|&(value, scale)| {
+            let (value, scale) = (inverse.dag.eval(value, &leaf), inverse.dag.eval(scale, &leaf));
+            value.is_nan() || value.abs() <= tol * scale
+        });
+        if singular {
+            return Ok(());
+        }
+        let inv = DMatrix::from_fn(6, 6, |r, c| inverse.dag.eval(inverse.outputs[r * 6 + c], &leaf));
+        let size = inv.amax() * task.amax().max(1.0);
+        let identity_error = (&inv * &task - DMatrix::<f64>::identity(6, 6)).amax();
+        prop_assert!(identity_error <= 1e-6 * size.max(1.0), "inverse * J - I = {identity_error:e} (|inv| |J| = {size:e})\n{}", t.source());
+        let qd = nalgebra::DVector::from_fn(6, |r, _| rates.dag.eval(rates.outputs[r], &leaf));
+        let residual = (&task * &qd - nalgebra::DVector::from_column_slice(&v)).amax();
+        prop_assert!(residual <= 1e-6 * size.max(1.0), "J qd - v = {residual:e}\n{}", t.source());
+    }
+}

@@ -6,7 +6,7 @@ use crate::euler::{euler_set, Denom, EulerSet};
 use crate::kinematics::Derived;
 use crate::model::{AngleSource, Robot};
 use crate::symbolic::display::Names;
-use crate::symbolic::matrix::{adjugate, det_factored, Factored, Matrix};
+use crate::symbolic::matrix::{adjugate, det_factored, select, triangular_blocks, Factored, Matrix};
 use crate::symbolic::poly::{Atom, Poly, TrigFn};
 use crate::symbolic::number::Number;
 use crate::symbolic::trig::recombine;
@@ -60,6 +60,8 @@ pub struct SquareTask {
     pub det: Factored,
     /// The closed-form block inverse, for 6 x 6 tasks with a spherical wrist.
     pub block: Option<BlockInverse>,
+    /// The sparse-frame adjugate, for other 6 x 6 geometric tasks (when within budget).
+    pub sparse: Option<SparseInverse>,
     /// Where det was computed, for the docs.
     pub det_where: String,
     /// adj(J) in presentation form, when M <= MAX_ADJUGATE.
@@ -86,6 +88,105 @@ pub struct BlockInverse {
     pub offset: [Poly; 3],
 }
 
+/// The closed-form inverse of a 6 x 6 task without a spherical wrist, in the frame and about
+/// the point where its Jacobian M splits finest by its zero pattern: J_task = [[I, -skew(d)],
+/// [0, I]] blockdiag(R, R) M, so qd = M^-1 [R^T (v + d x w); R^T w], and M^-1 is applied as a
+/// triangular solve over M's diagonal blocks (`matrix::triangular_blocks`), each block by its
+/// own adjugate over its factored determinant. The UR5 in {4} about the origin of {4} splits
+/// into blocks of 2, 1, 2 and 1 unknowns; an arm whose M does not split gets one 6 x 6
+/// adjugate, if that is within the budget. Either is a fraction of a run-time LU, whose
+/// pivoting branches and divisions dominate at this size.
+pub struct SparseInverse {
+    pub k: usize,
+    pub point: usize,
+    /// M, presentation form.
+    pub m: Matrix,
+    /// In solve order.
+    pub blocks: Vec<SolveBlock>,
+    pub rot: [[Poly; 3]; 3],
+    pub offset: [Poly; 3],
+}
+
+/// One step of the triangular solve: M[rows, cols] x[cols] = b[rows] - M[rows, earlier] x[earlier].
+pub struct SolveBlock {
+    pub rows: Vec<usize>,
+    pub cols: Vec<usize>,
+    /// adj(M[rows, cols]), presentation form.
+    pub adj: Matrix,
+    pub det: Factored,
+}
+
+/// What the sparse inverse may spend: the UR5's takes about 20,000 units.
+const SPARSE_WORK: u64 = 400_000;
+
+/// How many of the sparsest frames and points the sparse inverse is tried in.
+const SPARSE_CANDIDATES: usize = 6;
+
+fn sparse_inverse(robot: &Robot, derived: &Derived, everywhere: &[(usize, usize, Matrix)], budget: &Budget) -> Result<Option<SparseInverse>, Spent> {
+    let Some(task) = robot.task.as_ref().filter(|t| t.rows == [0, 1, 2, 3, 4, 5] && robot.dof() == 6) else { return Ok(None) };
+    let size = |m: &Matrix| m.iter().flatten().map(Poly::len).sum::<usize>();
+    let split = |m: &Matrix| triangular_blocks(m).iter().map(|(r, _)| r.len() * r.len()).sum::<usize>();
+    let mut candidates: Vec<&(usize, usize, Matrix)> = everywhere.iter().collect();
+    // The finest split first (the sum of the blocks' squared sizes), then the sparsest, then
+    // the smallest entries.
+    candidates.sort_by_cached_key(|(k, point, m)| (split(m), m.iter().flatten().filter(|e| !e.is_zero()).count(), size(m), *k, *point));
+    let present = |x: &Matrix| -> Matrix { x.iter().map(|r| r.iter().map(recombine).collect()).collect() };
+    let mut best: Option<(usize, SparseInverse)> = None;
+    for (k, point, m) in candidates.into_iter().take(SPARSE_CANDIDATES) {
+        let mut blocks = Vec::new();
+        for (rows, cols) in triangular_blocks(m) {
+            let block = select(m, &rows, &cols);
+            blocks.push(SolveBlock { adj: present(&adjugate(&block, budget)?), det: det_factored(&block, budget)?, rows, cols });
+        }
+        if blocks.iter().any(|b| b.det.is_zero()) {
+            // Structurally singular everywhere: nothing to solve (LU then says so).
+            continue;
+        }
+        let (rot, offset) = frame_change(derived, task.frame, *k, *point);
+        // What the solve evaluates: M, the blocks' cofactors and determinants, R and d.
+        let cost = size(m)
+            + blocks.iter().map(|b| size(&b.adj) + b.det.factors.iter().map(|(f, _)| f.len()).sum::<usize>()).sum::<usize>()
+            + rot.iter().flatten().chain(&offset).map(Poly::len).sum::<usize>();
+        if best.as_ref().is_some_and(|(c, _)| *c <= cost) {
+            continue;
+        }
+        let inverse = SparseInverse {
+            k: *k,
+            point: *point,
+            m: present(m),
+            blocks,
+            rot: rot.map(|r| r.map(|e| recombine(&e))),
+            offset: offset.map(|e| recombine(&e)),
+        };
+        best = Some((cost, inverse));
+    }
+    Ok(best.map(|(_, inverse)| inverse))
+}
+
+/// R, frame {k}'s orientation in the task's frame, and d, the offset from `point` (a frame
+/// origin, or N+1 for the tool origin) to the tool origin in the task's frame.
+fn frame_change(derived: &Derived, frame: crate::model::TaskFrame, k: usize, point: usize) -> ([[Poly; 3]; 3], [Poly; 3]) {
+    let in_base = &derived.frames_in_base[k];
+    let d_base: [Poly; 3] = {
+        let o = derived.point_in_base(point);
+        std::array::from_fn(|i| &derived.pose.p[i] - &o[i])
+    };
+    match frame {
+        crate::model::TaskFrame::Base => (in_base.r.clone(), d_base),
+        crate::model::TaskFrame::Tool => {
+            // R_Tk = R_BT^T R_Bk, d_T = R_BT^T d
+            let rt = &derived.pose;
+            let rot = std::array::from_fn(|i| {
+                std::array::from_fn(|j| {
+                    let col: crate::kinematics::Vec3 = std::array::from_fn(|r| in_base.r[r][j].clone());
+                    crate::kinematics::dot3(&crate::kinematics::column(&rt.r, i), &col)
+                })
+            });
+            (rot, rt.rotate_inverse(&d_base))
+        }
+    }
+}
+
 fn block(m: &Matrix, rows: std::ops::Range<usize>, cols: std::ops::Range<usize>) -> Matrix {
     m[rows].iter().map(|r| r[cols.clone()].to_vec()).collect()
 }
@@ -95,23 +196,7 @@ fn block_inverse(robot: &Robot, derived: &Derived, everywhere: &[(usize, usize, 
     let Some((k, point, m)) = Derived::wrist_partition(robot, everywhere) else { return Ok(None) };
     let (a, b, c) = (block(&m, 0..3, 0..3), block(&m, 3..6, 0..3), block(&m, 3..6, 3..6));
     let present = |x: &Matrix| -> Matrix { x.iter().map(|r| r.iter().map(recombine).collect()).collect() };
-    let frame = &derived.frames_in_base[k];
-    let d_base: [Poly; 3] = {
-        let o = derived.point_in_base(point);
-        std::array::from_fn(|i| &derived.pose.p[i] - &o[i])
-    };
-    let (rot, offset) = match task.frame {
-        crate::model::TaskFrame::Base => (frame.r.clone(), d_base),
-        crate::model::TaskFrame::Tool => {
-            // R_Tk = R_BT^T R_Bk, d_T = R_BT^T d
-            let rt = &derived.pose;
-            let rot = std::array::from_fn(|i| std::array::from_fn(|j| {
-                let col: crate::kinematics::Vec3 = std::array::from_fn(|r| frame.r[r][j].clone());
-                crate::kinematics::dot3(&crate::kinematics::column(&rt.r, i), &col)
-            }));
-            (rot, rt.rotate_inverse(&d_base))
-        }
-    };
+    let (rot, offset) = frame_change(derived, task.frame, k, point);
     Ok(Some(BlockInverse {
         k,
         point,
@@ -216,11 +301,16 @@ fn square_task(robot: &Robot, derived: &Derived, jacobian: &Matrix, geometric: b
         singular.push(SingularFactor { condition: format!("D = {text} = 0: the {} angles' own singularity, {}", set.name, set.singular_when), text, factor: d });
     }
     let block = if geometric && adjugate.is_none() { block_inverse(robot, derived, &everywhere, budget)? } else { None };
+    // Without a wrist partition, the adjugate where J is sparsest; beyond its budget, LU.
+    let sparse = match geometric && adjugate.is_none() && block.is_none() {
+        true => budget.attempt(SPARSE_WORK, |b| sparse_inverse(robot, derived, &everywhere, b)).ok().flatten(),
+        false => None,
+    };
     // A determinant whose coefficients left f64's range (lengths of 1e200) is left to LU.
     if !det.constant.is_finite() || det.factors.iter().any(|(p, _)| p.terms().any(|(_, c)| !c.is_finite())) {
         return Err(Spent);
     }
-    Ok(SquareTask { det, block, det_where, adjugate, singular })
+    Ok(SquareTask { det, block, sparse, det_where, adjugate, singular })
 }
 
 fn singular_factor(robot: &Robot, names: &Names, f: &Poly) -> SingularFactor {

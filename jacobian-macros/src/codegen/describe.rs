@@ -150,7 +150,8 @@ fn task_rows(model: &Model) -> Vec<&'static str> {
 }
 
 /// The `Symbolic` value.
-pub fn symbolic(model: &Model, costs: &[(String, Ops)]) -> TokenStream {
+/// `lu`: the square task's inverse is the run-time LU (see `formulas::Solve`).
+pub fn symbolic(model: &Model, costs: &[(String, Ops)], lu: bool) -> TokenStream {
     let costs = costs.iter().map(|(name, o)| {
         let (add, mul, div, neg, sc) = (o.add, o.mul, o.div, o.neg, o.sin_cos);
         quote!(::jacobian::__private::Cost { method: #name, add: #add, mul: #mul, div: #div, neg: #neg, sin_cos: #sc })
@@ -201,7 +202,7 @@ pub fn symbolic(model: &Model, costs: &[(String, Ops)]) -> TokenStream {
                         }
                         None => quote!(None),
                     };
-                    let method = inverse_method_text(sq);
+                    let method = inverse_method_text(sq, lu);
                     let sing = sq.singular.iter().map(|s| {
                         let (f, c) = (&s.text, &s.condition);
                         quote!(::jacobian::__private::SymbolicSingularity { factor: #f, condition: #c })
@@ -328,16 +329,25 @@ fn chain_symbolic(model: &Model, name: &str, convention: &str, joints: &[String]
     })
 }
 
-fn inverse_method_text(sq: &SquareTask) -> String {
+/// `lu`: the formulas chose the run-time LU (over a closed form that costs more).
+fn inverse_method_text(sq: &SquareTask, lu: bool) -> String {
+    if lu {
+        return LU_TEXT.to_string();
+    }
     if let Some(b) = &sq.block {
         let at = if b.point <= 6 { format!("the origin of {{{}}}", b.point) } else { "the tool origin".to_string() };
         return format!("closed form: the Jacobian about {at} in frame {{{}}} is block-triangular [[A, 0], [B, C]]; inverse from adj(A)/det(A) and adj(C)/det(C)", b.k);
     }
+    if let Some(sp) = &sq.sparse {
+        return inverse_method_text_sparse(sp);
+    }
     match sq.adjugate {
         Some(_) => "closed form: adjugate / det".to_string(),
-        None => "LU decomposition with partial pivoting (fixed size, no allocation), after the closed-form det check".to_string(),
+        None => LU_TEXT.to_string(),
     }
 }
+
+const LU_TEXT: &str = "LU decomposition with partial pivoting (fixed size, no allocation), after the closed-form det check";
 
 pub(super) fn ops_text(ops: Ops) -> String {
     format!(
@@ -483,7 +493,7 @@ pub fn inverse_doc(model: &Model, sq: &SquareTask, ops: Option<Ops>, method: &st
             let lines: Vec<String> = adj.iter().map(|row| format!("[{}]", row.iter().map(|p| names.poly(p)).collect::<Vec<_>>().join(", "))).collect();
             format!("Closed form: the adjugate over the factored determinant, inverse = adj / ({}):\n\n{}", factored_text(&names, &sq.det), code_block(&lines))
         }
-        None => format!("Computed by {method}: {} (the task is too large for a closed-form adjugate; the determinant check is closed-form).", inverse_method_text(sq)),
+        None => format!("Computed by {method}: {} (the task is too large for a closed-form adjugate; the determinant check is closed-form).", inverse_method_text(sq, method == "LU")),
     };
     let cost = ops.map(ops_text).unwrap_or_default();
     format!("The inverse of the task Jacobian.\n\n{how}\n\n{}\n\n{cost}", tolerance_text())
@@ -492,7 +502,7 @@ pub fn inverse_doc(model: &Model, sq: &SquareTask, ops: Option<Ops>, method: &st
 pub fn joint_rates_doc(sq: &SquareTask, ops: Option<Ops>, method: &str) -> String {
     let how = match &sq.adjugate {
         Some(_) => "Closed form: adj(J) v / det, straight-line.".to_string(),
-        None => format!("Solved by {method} ({}).", inverse_method_text(sq)),
+        None => format!("Solved by {method} ({}).", inverse_method_text(sq, method == "LU")),
     };
     let cost = ops.map(ops_text).unwrap_or_default();
     format!("The joint rates that produce the task velocity `v` (in the task's rows and frame): J(q)^-1 v.\n\n{how}\n\n{}\n\n{cost}", tolerance_text())
@@ -511,11 +521,36 @@ pub fn block_inverse_doc(model: &Model, sq: &SquareTask, blk: &crate::task::Bloc
     lines.push(format!("det C = {}", factored_text(&names, &blk.det_c)));
     format!(
         "The inverse of the task Jacobian (or, for `joint_rates`, its product with `v`), in closed form: {}. J_task = [[I, -skew(d)], [0, I]] blockdiag(R, R) [[A, 0], [B, C]] with R the frame's orientation and d the offset from the point to the tool origin, so qd = [A^-1 u; C^-1 (w - B A^-1 u)] with [u; w] = blockdiag(R^T, R^T) [v + d x w_task; w_task].\n\n{}\n\n{}\n\n{}",
-        inverse_method_text(sq),
+        inverse_method_text(sq, false),
         code_block(&lines),
         tolerance_text().replace("|det| <= tol * scale", "|det A| <= tol * scale(A) or |det C| <= tol * scale(C)"),
         ops_text(ops)
     )
+}
+
+pub fn sparse_inverse_doc(model: &Model, sp: &crate::task::SparseInverse, ops: Ops) -> String {
+    let names = model.robot.names();
+    let mut lines = vec!["M =".to_string()];
+    lines.extend(sp.m.iter().map(|r| format!("[{}]", r.iter().map(|p| names.poly(p)).collect::<Vec<_>>().join(", "))));
+    lines.push("solved for, in order:".into());
+    for b in &sp.blocks {
+        let unknowns: Vec<String> = b.cols.iter().map(|c| format!("qd{}", c + 1)).collect();
+        let rows: Vec<String> = b.rows.iter().map(|r| ["vx", "vy", "vz", "wx", "wy", "wz"][*r].to_string()).collect();
+        lines.push(format!("  {} from rows {} (det {})", unknowns.join(", "), rows.join(", "), factored_text(&names, &b.det)));
+    }
+    let guard = if sp.blocks.iter().all(|b| b.det.factors.is_empty()) { tolerance_text().to_string() } else { tolerance_text().replace("|det| <= tol * scale", "|det B| <= tol * scale(B) for a block B") };
+    format!(
+        "The inverse of the task Jacobian (or, for `joint_rates`, its product with `v`), in closed form: {}. J_task = [[I, -skew(d)], [0, I]] blockdiag(R, R) M with R the frame's orientation and d the offset from the point to the tool origin, so qd = M^-1 [u; w] with [u; w] = blockdiag(R^T, R^T) [v + d x w_task; w_task], and M^-1 is applied block by block along M's zero pattern, each block by its adjugate over its determinant (det J is their product, up to sign).\n\n{}\n\n{}\n\n{}",
+        inverse_method_text_sparse(sp),
+        code_block(&lines),
+        guard,
+        ops_text(ops)
+    )
+}
+
+fn inverse_method_text_sparse(sp: &crate::task::SparseInverse) -> String {
+    let at = if sp.point <= 6 { format!("the origin of {{{}}}", sp.point) } else { "the tool origin".to_string() };
+    format!("closed form: a triangular solve over the blocks of M, the Jacobian about {at} in frame {{{}}}, where it splits finest", sp.k)
 }
 
 pub fn singularity_doc(sq: &SquareTask) -> String {

@@ -52,7 +52,8 @@ pub fn generate(model: &Model, formulas: &Formulas) -> TokenStream {
         quote!(#[doc = #doc] #[inline] #t)
     });
     let costs: Vec<(String, Ops)> = methods.iter().filter_map(|m| m.ops.map(|o| (m.name.clone(), o))).collect();
-    let symbolic = hygiene::absolute_paths(describe::symbolic(model, &costs));
+    let lu = formulas.square.as_ref().is_some_and(|sq| matches!(sq.solve, crate::formulas::Solve::Lu { .. }));
+    let symbolic = hygiene::absolute_paths(describe::symbolic(model, &costs, lu));
     let (attrs, cfgs, derives) = split_attributes(attrs);
     let default_impl = params.is_empty().then(|| {
         quote! {

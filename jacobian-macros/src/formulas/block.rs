@@ -1,14 +1,16 @@
-//! inverse and joint_rates of a 6 x 6 task with a spherical wrist, in closed form from its
-//! block-triangular form (see `task::BlockInverse`): two 3 x 3 adjugates over the factored
-//! determinants of the blocks, instead of a 6 x 6 LU.
+//! inverse and joint_rates of a 6 x 6 task in closed form, in the frame and about the point
+//! where its Jacobian is simplest: with a spherical wrist from the block-triangular form (see
+//! `task::BlockInverse`), two 3 x 3 adjugates over the factored determinants of the blocks;
+//! otherwise from the 6 x 6 adjugate there (`task::SparseInverse`). Either instead of an LU.
 
 use super::dag::{Dag, Id, Node, Signed};
 use super::staged::{add, mul, neg, resolve, small, S};
 use crate::symbolic::number::Number;
-use crate::task::BlockInverse;
+use crate::symbolic::poly::Poly;
+use crate::task::{BlockInverse, SparseInverse};
 
 /// sum_j m[i][j] * x[j] for a matrix of polynomials and staged x.
-fn apply(dag: &mut Dag, m: &[Vec<crate::symbolic::poly::Poly>], x: &[S; 3]) -> [S; 3] {
+fn apply(dag: &mut Dag, m: &[Vec<Poly>], x: &[S; 3]) -> [S; 3] {
     std::array::from_fn(|i| {
         (0..3).fold(None, |acc, j| {
             let e = small(dag, &m[i][j]);
@@ -19,21 +21,22 @@ fn apply(dag: &mut Dag, m: &[Vec<crate::symbolic::poly::Poly>], x: &[S; 3]) -> [
 }
 
 /// R^T x.
-fn rotate_back(dag: &mut Dag, blk: &BlockInverse, x: &[S; 3]) -> [S; 3] {
+fn rotate_back(dag: &mut Dag, rot: &[[Poly; 3]; 3], x: &[S; 3]) -> [S; 3] {
     std::array::from_fn(|i| {
         (0..3).fold(None, |acc, r| {
-            let e = small(dag, &blk.rot[r][i]);
+            let e = small(dag, &rot[r][i]);
             let t = mul(dag, e, x[r]);
             add(dag, acc, t)
         })
     })
 }
 
-/// The joint rates for the task velocity `v`: `inv_a`, `inv_c` are 1/det A and 1/det C.
-pub fn solve(dag: &mut Dag, blk: &BlockInverse, v: &[S; 6], inv_a: Id, inv_c: Id) -> [Id; 6] {
-    let d: [S; 3] = std::array::from_fn(|i| small(dag, &blk.offset[i]));
+/// The task velocity [v; w] as the velocity of the point and the angular velocity in frame
+/// {k}: [R^T (v + d x w); R^T w], with R frame {k} in the task's frame and d the offset from
+/// the point to the tool origin.
+fn in_frame(dag: &mut Dag, rot: &[[Poly; 3]; 3], offset: &[Poly; 3], v: &[S; 6]) -> ([S; 3], [S; 3]) {
+    let d: [S; 3] = std::array::from_fn(|i| small(dag, &offset[i]));
     let w = [v[3], v[4], v[5]];
-    // The velocity of the point: v + d x w.
     let moved: [S; 3] = std::array::from_fn(|i| {
         let (j, k) = ((i + 1) % 3, (i + 2) % 3);
         let x = mul(dag, d[j], w[k]);
@@ -41,8 +44,12 @@ pub fn solve(dag: &mut Dag, blk: &BlockInverse, v: &[S; 6], inv_a: Id, inv_c: Id
         let cross = add(dag, x, neg(y));
         add(dag, v[i], cross)
     });
-    let u = rotate_back(dag, blk, &moved);
-    let wk = rotate_back(dag, blk, &w);
+    (rotate_back(dag, rot, &moved), rotate_back(dag, rot, &w))
+}
+
+/// The joint rates for the task velocity `v`: `inv_a`, `inv_c` are 1/det A and 1/det C.
+pub fn solve(dag: &mut Dag, blk: &BlockInverse, v: &[S; 6], inv_a: Id, inv_c: Id) -> [Id; 6] {
+    let (u, wk) = in_frame(dag, &blk.rot, &blk.offset, v);
     let inv_a = Some(Signed { id: inv_a, negated: false });
     let inv_c = Some(Signed { id: inv_c, negated: false });
     let xa = apply(dag, &blk.adj_a, &u);
@@ -53,6 +60,39 @@ pub fn solve(dag: &mut Dag, blk: &BlockInverse, v: &[S; 6], inv_a: Id, inv_c: Id
     let y: [S; 3] = std::array::from_fn(|i| mul(dag, yc[i], inv_c));
     let all = [x[0], x[1], x[2], y[0], y[1], y[2]];
     all.map(|s| resolve(dag, s))
+}
+
+/// The joint rates for the task velocity `v` by the triangular solve over the sparse frame's
+/// blocks: each block's right-hand side less what the earlier blocks' unknowns contribute,
+/// times its adjugate, times `inv_dets[i]`, its determinant's reciprocal.
+pub fn sparse_solve(dag: &mut Dag, sp: &SparseInverse, v: &[S; 6], inv_dets: &[S]) -> [Id; 6] {
+    let (u, wk) = in_frame(dag, &sp.rot, &sp.offset, v);
+    let b = [u[0], u[1], u[2], wk[0], wk[1], wk[2]];
+    let mut x: [S; 6] = [None; 6];
+    for (blk, &inv) in sp.blocks.iter().zip(inv_dets) {
+        let rhs: Vec<S> = blk
+            .rows
+            .iter()
+            .map(|&r| {
+                // Columns of later blocks are zero in these rows, and unsolved x are None.
+                let known = (0..6).filter(|c| !blk.cols.contains(c)).fold(None, |acc, c| {
+                    let e = small(dag, &sp.m[r][c]);
+                    let t = mul(dag, e, x[c]);
+                    add(dag, acc, t)
+                });
+                add(dag, b[r], neg(known))
+            })
+            .collect();
+        for (i, &c) in blk.cols.iter().enumerate() {
+            let sum = rhs.iter().enumerate().fold(None, |acc, (j, &r)| {
+                let e = small(dag, &blk.adj[i][j]);
+                let t = mul(dag, e, r);
+                add(dag, acc, t)
+            });
+            x[c] = mul(dag, sum, inv);
+        }
+    }
+    x.map(|s| resolve(dag, s))
 }
 
 /// 1 / x.

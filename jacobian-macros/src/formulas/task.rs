@@ -184,29 +184,45 @@ pub enum Solve {
     Adjugate { inverse: Formula, joint_rates: Formula },
     /// The block-triangular solve of a 6 x 6 task with a spherical wrist.
     Block { inverse: Formula, joint_rates: Formula },
+    /// adj(M) / det in the frame where the 6 x 6 Jacobian M is sparsest.
+    Sparse { inverse: Formula, joint_rates: Formula },
     /// The closed-form det's guards and the task Jacobian in one arena (one set of sines and
     /// cosines for both), N x N row-major; the method then runs LU on it.
     Lu { guarded_jacobian: Formula },
 }
 
 pub fn square(model: &Model, analysis: &TaskAnalysis, sq: &SquareTask) -> SquareFormulas {
-    let solve = match (&sq.block, &sq.adjugate) {
-        (Some(blk), _) => block_solve(model, blk),
-        (None, Some(adj)) => adjugate_solve(model, analysis, sq, adj),
-        (None, None) => {
-            let mut f = super::task_jacobian(model).unwrap_or_else(|| Formula { dag: Dag::default(), guards: Vec::new(), outputs: Vec::new() });
-            let mut guards = det_guards(model, analysis, sq, &mut f.dag);
-            // An Euler task's D guard is in both: once is enough.
-            for g in std::mem::take(&mut f.guards) {
-                if !guards.contains(&g) {
-                    guards.push(g);
-                }
+    let solve = match (&sq.block, &sq.sparse, &sq.adjugate) {
+        (Some(blk), _, _) => block_solve(model, blk),
+        (None, Some(sp), _) => {
+            // The triangular solve where it is cheaper than the Jacobian and an LU (an arm
+            // whose M hardly splits has long cofactors); both are straight-line arithmetic
+            // but the LU also pivots, so equal counts go to the closed form.
+            let (sparse, lu) = (sparse_solve(model, sp), lu_solve(model, analysis, sq));
+            let cost = |f: &Formula| f.dag.count_ops(&f.dag.reachable(&f.roots())).total();
+            match (&sparse, &lu) {
+                (Solve::Sparse { joint_rates, .. }, Solve::Lu { guarded_jacobian }) if cost(joint_rates) > cost(guarded_jacobian) + super::lu_ops(6, 1).total() => lu,
+                _ => sparse,
             }
-            f.guards = guards;
-            Solve::Lu { guarded_jacobian: f }
         }
+        (None, None, Some(adj)) => adjugate_solve(model, analysis, sq, adj),
+        (None, None, None) => lu_solve(model, analysis, sq),
     };
     SquareFormulas { det: det(analysis, sq), solve, singular: singular(model, sq) }
+}
+
+/// The closed-form det's guards and the task Jacobian, which the method then solves by LU.
+fn lu_solve(model: &Model, analysis: &TaskAnalysis, sq: &SquareTask) -> Solve {
+    let mut f = super::task_jacobian(model).unwrap_or_else(|| Formula { dag: Dag::default(), guards: Vec::new(), outputs: Vec::new() });
+    let mut guards = det_guards(model, analysis, sq, &mut f.dag);
+    // An Euler task's D guard is in both: once is enough.
+    for g in std::mem::take(&mut f.guards) {
+        if !guards.contains(&g) {
+            guards.push(g);
+        }
+    }
+    f.guards = guards;
+    Solve::Lu { guarded_jacobian: f }
 }
 
 fn det(analysis: &TaskAnalysis, sq: &SquareTask) -> Formula {
@@ -273,27 +289,61 @@ fn adjugate_solve(model: &Model, analysis: &TaskAnalysis, sq: &SquareTask, adj: 
     Solve::Adjugate { inverse, joint_rates }
 }
 
-/// inverse and joint_rates from the block-triangular form (spherical wrists): the inverse
-/// column by column, as the joint rates for each unit task velocity (row-major out).
+/// inverse and joint_rates from the block-triangular form (spherical wrists).
 fn block_solve(model: &Model, blk: &crate::task::BlockInverse) -> Solve {
-    let build = |inputs: &dyn Fn(&mut Dag) -> Vec<[staged::S; 6]>| {
+    let (inverse, joint_rates) = inverse_and_rates(&|dag, velocities| {
+        let reach = reach(model, dag);
+        let (da, sa) = (factored_node(dag, &blk.det_a), factored_scale(dag, &blk.det_a, reach));
+        let (dc, sc) = (factored_node(dag, &blk.det_c), factored_scale(dag, &blk.det_c, reach));
+        let (ia, ic) = (block::reciprocal(dag, da), block::reciprocal(dag, dc));
+        let rates = velocities.iter().flat_map(|v| block::solve(dag, blk, v, ia, ic)).collect();
+        (vec![(da, sa), (dc, sc)], rates)
+    });
+    Solve::Block { inverse, joint_rates }
+}
+
+/// inverse and joint_rates by the triangular solve in the sparsest frame, guarded by each
+/// block's determinant that depends on the configuration (det J is their product).
+fn sparse_solve(model: &Model, sp: &crate::task::SparseInverse) -> Solve {
+    let (inverse, joint_rates) = inverse_and_rates(&|dag, velocities| {
+        let reach = reach(model, dag);
+        let mut guards = Vec::new();
+        let inv_dets: Vec<staged::S> = sp
+            .blocks
+            .iter()
+            .map(|b| match b.det.factors.is_empty() {
+                true => staged::constant(dag, Number::ONE / b.det.constant),
+                false => {
+                    let det = factored_node(dag, &b.det);
+                    guards.push((det, factored_scale(dag, &b.det, reach)));
+                    Some(Signed { id: block::reciprocal(dag, det), negated: false })
+                }
+            })
+            .collect();
+        let rates = velocities.iter().flat_map(|v| block::sparse_solve(dag, sp, v, &inv_dets)).collect();
+        (guards, rates)
+    });
+    Solve::Sparse { inverse, joint_rates }
+}
+
+/// The velocities a solve is applied to, and what it returns: its guards and the rates.
+type SolveWith<'a> = dyn Fn(&mut Dag, &[[staged::S; 6]]) -> (Vec<(Id, Id)>, Vec<Id>) + 'a;
+
+/// joint_rates as the solve applied to the input `v`; the inverse column by column, as the
+/// solve applied to each unit task velocity (row-major out).
+fn inverse_and_rates(solve: &SolveWith) -> (Formula, Formula) {
+    let build = |velocities: &dyn Fn(&mut Dag) -> Vec<[staged::S; 6]>| {
         let mut dag = Dag::default();
-        let reach = reach(model, &mut dag);
-        let (da, sa) = (factored_node(&mut dag, &blk.det_a), factored_scale(&mut dag, &blk.det_a, reach));
-        let (dc, sc) = (factored_node(&mut dag, &blk.det_c), factored_scale(&mut dag, &blk.det_c, reach));
-        let (ia, ic) = (block::reciprocal(&mut dag, da), block::reciprocal(&mut dag, dc));
-        let mut outputs = Vec::new();
-        for v in inputs(&mut dag) {
-            outputs.extend(block::solve(&mut dag, blk, &v, ia, ic));
-        }
-        Formula { dag, guards: vec![(da, sa), (dc, sc)], outputs }
+        let v = velocities(&mut dag);
+        let (guards, outputs) = solve(&mut dag, &v);
+        Formula { dag, guards, outputs }
     };
     let joint_rates = build(&|dag: &mut Dag| vec![std::array::from_fn(|i| Some(Signed { id: dag.add_node(Node::Input(0, i as u16)), negated: false }))]);
     let mut inverse = build(&|dag: &mut Dag| (0..6).map(|m| std::array::from_fn(|i| if i == m { staged::constant(dag, Number::ONE) } else { None })).collect());
     // Column-major (6 rates per unit vector) to row-major.
     let columns = std::mem::take(&mut inverse.outputs);
     inverse.outputs = (0..36).map(|k| columns[(k % 6) * 6 + k / 6]).collect();
-    Solve::Block { inverse, joint_rates }
+    (inverse, joint_rates)
 }
 
 /// The singular factors' values and scales, in pairs.

@@ -174,6 +174,34 @@ fn find_split(m: &Matrix) -> Option<(Vec<usize>, Vec<usize>)> {
     None
 }
 
+/// The diagonal blocks of M's block-triangular form by its zero pattern, as (rows, columns),
+/// in the order a triangular solve visits them: each block's rows have non-zeros only in its
+/// own columns and those of the blocks before it, so M x = b is solved block by block with
+/// each block's own adjugate, and det M is the product of the blocks' (up to sign). One
+/// block of everything when M does not split.
+pub fn triangular_blocks(m: &Matrix) -> Vec<(Vec<usize>, Vec<usize>)> {
+    fn visit(m: &Matrix, rows: Vec<usize>, cols: Vec<usize>, out: &mut Vec<(Vec<usize>, Vec<usize>)>) {
+        let Some((r, c)) = find_split(&submatrix(m, &rows, &cols)) else {
+            out.push((rows, cols));
+            return;
+        };
+        let first_rows: Vec<usize> = r.iter().map(|&i| rows[i]).collect();
+        let first_cols: Vec<usize> = c.iter().map(|&i| cols[i]).collect();
+        let rest_rows = rows.iter().copied().filter(|i| !first_rows.contains(i)).collect();
+        let rest_cols = cols.iter().copied().filter(|i| !first_cols.contains(i)).collect();
+        visit(m, first_rows, first_cols, out);
+        visit(m, rest_rows, rest_cols, out);
+    }
+    let mut out = Vec::new();
+    visit(m, (0..m.len()).collect(), (0..m.len()).collect(), &mut out);
+    out
+}
+
+/// The submatrix of the given rows and columns.
+pub fn select(m: &Matrix, rows: &[usize], cols: &[usize]) -> Matrix {
+    submatrix(m, rows, cols)
+}
+
 /// The determinant as a product of factors, splitting along the zero pattern first.
 pub fn det_factored(m: &Matrix, budget: &Budget) -> Result<Factored, Spent> {
     let n = m.len();
@@ -235,6 +263,34 @@ mod tests {
     /// Craig's 3J of the 2R arm: [[l1 s2, 0], [l1 c2 + l2, l2]].
     fn two_link_tool() -> Matrix {
         vec![vec![&l(0) * &s(1), Poly::zero()], vec![&(&l(0) * &c(1)) + &l(1), l(1)]]
+    }
+
+    /// The UR5's Jacobian in {4} about the origin of {4} has this zero pattern: it splits
+    /// into q1 and q6 from rows 1 and 3, then q5 from row 5, q2 and q3 from rows 0 and 2, and
+    /// q4 from row 4.
+    #[test]
+    fn a_sparse_matrix_splits_into_the_blocks_of_its_triangular_solve() {
+        let x = || l(0);
+        let o = Poly::zero;
+        let m: Matrix = vec![
+            vec![x(), x(), x(), o(), o(), x()],
+            vec![x(), o(), o(), o(), o(), x()],
+            vec![x(), x(), x(), o(), o(), o()],
+            vec![x(), o(), o(), o(), o(), x()],
+            vec![o(), x(), x(), x(), o(), x()],
+            vec![x(), o(), o(), o(), x(), o()],
+        ];
+        let blocks = triangular_blocks(&m);
+        assert_eq!(blocks, vec![(vec![1, 3], vec![0, 5]), (vec![5], vec![4]), (vec![0, 2], vec![1, 2]), (vec![4], vec![3])]);
+        // Every block's rows are zero in the columns of the blocks after it.
+        for (i, (rows, _)) in blocks.iter().enumerate() {
+            for (_, later) in &blocks[i + 1..] {
+                assert!(rows.iter().all(|&r| later.iter().all(|&c| m[r][c].is_zero())));
+            }
+        }
+        // A full matrix is one block.
+        let full: Matrix = vec![vec![x(), x()], vec![x(), x()]];
+        assert_eq!(triangular_blocks(&full), vec![(vec![0, 1], vec![0, 1])]);
     }
 
     #[test]
