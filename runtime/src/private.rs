@@ -134,8 +134,18 @@ pub fn finite<T: Real, const R: usize, const C: usize>(m: SMatrix<T, R, C>) -> O
 /// check would refuse. Pivoting swaps rows as it scans them, so no index is ever computed.
 #[inline]
 pub fn lu_solve_many<T: Real, const N: usize, const K: usize>(j: SMatrix<T, N, N>, b: SMatrix<T, N, K>) -> Option<SMatrix<T, N, K>> {
+    lu_solve_many_guarded(j, b, None)
+}
+
+/// [`lu_solve_many`], also `None` where `|det J| <= tol * scale` with scale the product of
+/// J's column norms (the guard of [`det_and_scale`] and [`is_negligible`]), det J being the
+/// product of this elimination's pivots: one elimination for the guard and the solve.
+#[inline]
+pub fn lu_solve_many_guarded<T: Real, const N: usize, const K: usize>(j: SMatrix<T, N, N>, b: SMatrix<T, N, K>, tol: Option<T>) -> Option<SMatrix<T, N, K>> {
+    let hadamard = tol.map(|_| j.column_iter().fold(T::one(), |acc, c| acc * c.norm()));
     let mut a = j;
     let mut x = b;
+    let mut det = T::one();
     let scale = a.amax();
     // SAFETY (every `unchecked` below): r, k and m range over 0..N, c over 0..N or 0..K,
     // which are the matrices' row and column counts.
@@ -150,6 +160,7 @@ pub fn lu_solve_many<T: Real, const N: usize, const K: usize>(j: SMatrix<T, N, N
                 for c in 0..K {
                     unsafe { x.swap_unchecked((k, c), (r, c)) };
                 }
+                det = -det;
             }
         }
         let pivot = at(&a, k, k);
@@ -157,6 +168,7 @@ pub fn lu_solve_many<T: Real, const N: usize, const K: usize>(j: SMatrix<T, N, N
         if !(pivot.abs() > T::default_epsilon() * scale) {
             return None;
         }
+        det *= pivot;
         for r in k + 1..N {
             let f = at(&a, r, k) / pivot;
             for c in k..N {
@@ -167,6 +179,11 @@ pub fn lu_solve_many<T: Real, const N: usize, const K: usize>(j: SMatrix<T, N, N
                 let v = xt(&x, r, c) - f * xt(&x, k, c);
                 unsafe { *x.get_unchecked_mut((r, c)) = v };
             }
+        }
+    }
+    if let (Some(tol), Some(hadamard)) = (tol, hadamard) {
+        if is_negligible(det, hadamard, tol) {
+            return None;
         }
     }
     for k in (0..N).rev() {
@@ -185,6 +202,18 @@ pub fn lu_solve_many<T: Real, const N: usize, const K: usize>(j: SMatrix<T, N, N
 #[inline]
 pub fn lu_solve<T: Real, const N: usize>(j: SMatrix<T, N, N>, v: &SVector<T, N>) -> Option<SVector<T, N>> {
     lu_solve_many(j, *v)
+}
+
+/// J x = v, `None` where J is singular to within `tol` (see [`lu_solve_many_guarded`]).
+#[inline]
+pub fn lu_solve_guarded<T: Real, const N: usize>(j: SMatrix<T, N, N>, v: &SVector<T, N>, tol: T) -> Option<SVector<T, N>> {
+    lu_solve_many_guarded(j, *v, Some(tol))
+}
+
+/// J^-1, `None` where J is singular to within `tol` (see [`lu_solve_many_guarded`]).
+#[inline]
+pub fn lu_inverse_guarded<T: Real, const N: usize>(j: SMatrix<T, N, N>, tol: T) -> Option<SMatrix<T, N, N>> {
+    lu_solve_many_guarded(j, SMatrix::<T, N, N>::identity(), Some(tol))
 }
 
 /// J^-1: one elimination with the identity as right-hand side.
@@ -208,26 +237,30 @@ pub fn det_and_scale<T: Real, const N: usize>(j: &SMatrix<T, N, N>) -> (T, T) {
     }
     let mut a = *j;
     let mut det = T::one();
+    // SAFETY (every `unchecked` below): r, k and c range over 0..N, the matrix's size.
+    // Unchecked and swapping as it scans for the reasons given at `lu_solve_many`.
+    let at = |m: &SMatrix<T, N, N>, r: usize, c: usize| unsafe { *m.get_unchecked((r, c)) };
     for k in 0..N {
-        let (pivot, value) = (k..N)
-            .map(|r| (r, a[(r, k)].abs()))
-            .fold((k, -T::one()), |best, c| if c.1 > best.1 { c } else { best });
+        for r in k + 1..N {
+            if at(&a, r, k).abs() > at(&a, k, k).abs() {
+                for c in 0..N {
+                    unsafe { a.swap_unchecked((k, c), (r, c)) };
+                }
+                det = -det;
+            }
+        }
+        let pivot = at(&a, k, k);
         #[allow(clippy::neg_cmp_op_on_partial_ord)] // a NaN pivot makes a NaN determinant
-        if !(value > T::zero()) {
-            let zero_or_nan = if value.is_finite() { T::zero() } else { value };
+        if !(pivot.abs() > T::zero()) {
+            let zero_or_nan = if pivot.is_finite() { T::zero() } else { pivot };
             return (zero_or_nan, scale);
         }
-        if pivot != k {
-            a.swap_rows(k, pivot);
-            det = -det;
-        }
-        let akk = a[(k, k)];
-        det *= akk;
+        det *= pivot;
         for r in k + 1..N {
-            let f = a[(r, k)] / akk;
+            let f = at(&a, r, k) / pivot;
             for c in k..N {
-                let akc = a[(k, c)];
-                a[(r, c)] -= f * akc;
+                let v = at(&a, r, c) - f * at(&a, k, c);
+                unsafe { *a.get_unchecked_mut((r, c)) = v };
             }
         }
     }
@@ -283,5 +316,47 @@ mod tests {
         assert!(is_negligible(d, s, 1e-12));
         let (d, s) = det_and_scale(&Matrix3::<f64>::new(f64::NAN, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0));
         assert!(d.is_nan() && is_negligible(d, s, 1e-12));
+    }
+
+    /// The guarded solve refuses exactly where the separate guard (`det_and_scale` then
+    /// `is_negligible`) would, and otherwise solves J x = v (checked against J x itself).
+    #[test]
+    fn the_guarded_solve_agrees_with_the_separate_guard() {
+        let mut seed = 7u64;
+        let mut next = || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+        };
+        let tol = 1e-6;
+        let (mut solved, mut refused) = (0, 0);
+        for case in 0..2000 {
+            let mut j = nalgebra::Matrix4::<f64>::from_fn(|_, _| next());
+            if case % 3 == 0 {
+                // Nearly rank-deficient: the last column close to a combination of the others.
+                let eps = 10f64.powi(-(case % 12));
+                let combination = j.column(0) * 0.7 - j.column(1) * 0.2;
+                j.set_column(3, &(combination + nalgebra::Vector4::from_fn(|_, _| eps * next())));
+            }
+            let v = nalgebra::Vector4::<f64>::from_fn(|_, _| next());
+            let (det, scale) = det_and_scale(&j);
+            match lu_solve_guarded(j, &v, tol) {
+                Some(x) => {
+                    assert!(!is_negligible(det, scale, tol), "solved where the guard refuses: det {det:e}, scale {scale:e}");
+                    assert!((j * x - v).amax() <= 1e-9 * x.amax().max(1.0));
+                    solved += 1;
+                }
+                None => {
+                    // Refused by the guard (allowing for the rounding of det near the line).
+                    assert!(is_negligible(det, scale, tol * (1.0 + 1e-9)), "refused where the guard passes: det {det:e}, scale {scale:e}");
+                    refused += 1;
+                }
+            }
+        }
+        assert!(solved > 1000 && refused > 100, "{solved} solved, {refused} refused");
+        let inverse = lu_inverse_guarded(Matrix3::<f64>::new(0.3, -1.2, 2.0, 4.0, 0.5, -0.7, 1.1, 2.2, 0.9), tol).expect("regular");
+        assert!((inverse * Matrix3::new(0.3, -1.2, 2.0, 4.0, 0.5, -0.7, 1.1, 2.2, 0.9) - Matrix3::identity()).amax() < 1e-12);
+        assert!(lu_inverse_guarded(Matrix3::<f64>::new(1.0, 2.0, 3.0, 2.0, 4.0, 6.0, 0.0, 1.0, 1.0), tol).is_none());
     }
 }

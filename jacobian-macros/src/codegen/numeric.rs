@@ -4,7 +4,7 @@
 //! run time, singular when |det| <= tol * (product of the columns' norms), Hadamard's bound.
 
 use super::{Method, Model, Ops};
-use crate::formulas::{det_and_scale_ops, lu_ops};
+use crate::formulas::{det_and_scale_ops, hadamard_ops, lu_ops};
 use proc_macro2::{Literal, TokenStream};
 use quote::quote;
 
@@ -33,23 +33,17 @@ pub(super) fn methods(model: &Model, task_ops: Option<Ops>) -> [Method; 5] {
             }
         }
     };
-    let guard = quote! {
-        let j = #j;
-        #det_and_scale
-        if #p::is_negligible(det, scale, #p::default_tolerance::<T>()) {
-            return None;
-        }
-    };
+    // The guard and the solve from one elimination: det J is the product of its pivots.
     let inverse = quote! {
         pub fn inverse(&self, q: &[T; #n]) -> Option<#p::SMatrix<T, #n, #n>> {
-            #guard
-            #p::lu_inverse(j)
+            let j = #j;
+            #p::lu_inverse_guarded(j, #p::default_tolerance::<T>())
         }
     };
     let joint_rates = quote! {
         pub fn joint_rates(&self, q: &[T; #n], v: &#p::SVector<T, #n>) -> Option<#p::SVector<T, #n>> {
-            #guard
-            #p::lu_solve(j, v)
+            let j = #j;
+            #p::lu_solve_guarded(j, v, #p::default_tolerance::<T>())
         }
     };
     let relative = quote!(if scale > T::zero() { det / scale } else { T::zero() });
@@ -76,12 +70,14 @@ pub(super) fn methods(model: &Model, task_ops: Option<Ops>) -> [Method; 5] {
     };
     let dof = model.robot.dof();
     let with = |extra: Ops| task_ops.map(|t| t + det_and_scale_ops(dof) + extra);
+    // The solves guard with their own elimination: the column norms and the pivots' product.
+    let solving = |k: usize| task_ops.map(|t| t + lu_ops(dof, k) + hadamard_ops(dof));
     let one_div = Ops { div: 1, ..Ops::default() };
     let method = |name: &str, what: &str, tokens: TokenStream, ops: Option<Ops>| Method { name: name.into(), doc: doc(what, ops), tokens, ops };
     [
         method("det", "The determinant of the square task Jacobian.", det_tokens, with(Ops::default())),
-        method("inverse", "The inverse of the square task Jacobian, or `None` at a singular configuration.", inverse, with(lu_ops(dof, dof))),
-        method("joint_rates", "The joint rates that produce the task velocity `v`: J^-1 v, or `None` at a singular configuration.", joint_rates, with(lu_ops(dof, 1))),
+        method("inverse", "The inverse of the square task Jacobian, or `None` at a singular configuration.", inverse, solving(dof)),
+        method("joint_rates", "The joint rates that produce the task velocity `v`: J^-1 v, or `None` at a singular configuration.", joint_rates, solving(1)),
         method("singularity", "`Some` when the configuration is singular to within `tol` (relative).", singularity, with(one_div)),
         method("singular_factors", "det J divided by its scale (Hadamard's bound), in [-1, 1]: 0 at a singularity.", factors, with(one_div)),
     ]

@@ -157,11 +157,17 @@ pub fn lu_ops(n: usize, k: usize) -> dag::Ops {
     ops
 }
 
-/// What `__private::det_and_scale` costs for an N x N matrix: the column norms' product
-/// (N^2 multiplications, N (N - 1) additions, N square roots, N products) and the
+/// The singularity scale of a run-time LU and its determinant: the column norms' product
+/// (N^2 multiplications, N (N - 1) additions, N square roots counted as divisions, N
+/// products) and the pivots' product (counted with the elimination's multiplications).
+pub fn hadamard_ops(n: usize) -> dag::Ops {
+    dag::Ops { mul: n * n + n, add: n * n.saturating_sub(1), div: n, ..dag::Ops::default() }
+}
+
+/// What `__private::det_and_scale` costs for an N x N matrix: [`hadamard_ops`] and the
 /// elimination of [`lu_ops`] without right-hand sides, with the pivots' product.
 pub fn det_and_scale_ops(n: usize) -> dag::Ops {
-    let mut ops = dag::Ops { mul: n * n + n, add: n * n.saturating_sub(1), div: n, ..dag::Ops::default() };
+    let mut ops = hadamard_ops(n);
     for col in 0..n {
         let below = n - col - 1;
         ops.div += below;
