@@ -210,9 +210,10 @@ fn panda(c: &mut Criterion, prefix: &str, robot: &Robot<jacobian_suite::Panda, 7
     group.finish();
 }
 
-/// The UR5 (issue #14): no closed-form inverse, so `joint_rates` is one arena (the det guard
-/// and the task Jacobian from one set of sines and cosines) and the run-time LU; against its
-/// own `jacobian`, and the Jacobian followed by nalgebra's LU, what a user would write.
+/// The UR5 (issue #14): no spherical wrist, so `joint_rates` is the triangular solve in the
+/// frame where its Jacobian splits finest; against its own `jacobian`, and the Jacobian
+/// followed by nalgebra's LU, what a user would write. Beside it the run-time LU that arms
+/// without a closed-form determinant still take (`Calibrated6`), against the same pair.
 fn ur5(c: &mut Criterion, prefix: &str, arm: &jacobian_suite::Ur5) {
     let q = [0.3, -1.2, 1.1, -0.5, 0.8, 0.2];
     let v = SVector::<f64, 6>::new(0.1, -0.2, 0.3, 0.05, -0.1, 0.2);
@@ -221,6 +222,29 @@ fn ur5(c: &mut Criterion, prefix: &str, arm: &jacobian_suite::Ur5) {
     group.bench_function("jacobian", |b| b.iter(|| arm.jacobian(black_box(&q))));
     group.bench_function("jacobian_and_nalgebra_lu", |b| b.iter(|| arm.jacobian(black_box(&q)).lu().solve(black_box(&v))));
     group.finish();
+    let arm = Calibrated6::new();
+    let mut group = c.benchmark_group(format!("{prefix}calibrated6/joint_rates"));
+    group.bench_function("generated", |b| b.iter(|| arm.joint_rates(black_box(&q), black_box(&v))));
+    group.bench_function("jacobian", |b| b.iter(|| arm.jacobian(black_box(&q))));
+    group.bench_function("jacobian_and_nalgebra_lu", |b| b.iter(|| arm.jacobian(black_box(&q)).lu().solve(black_box(&v))));
+    group.finish();
+}
+
+jacobian::robot! {
+    /// A calibrated six-joint arm (twists of 13 to 63 degrees): its determinant has no
+    /// closed form, so `det`, `inverse` and `joint_rates` run the runtime's LU.
+    pub struct Calibrated6;
+    convention: modified;
+    links: [
+        (alpha,  a,       d,      theta),
+        (0,      0,       0.1625, q1),
+        (13deg,  0.0303,  0,      q2 - 90deg),
+        (30deg,  -0.425,  0,      q3),
+        (47deg,  -0.3922, 0.1333, q4 + 0.1),
+        (63deg,  0,       0.0997, q5),
+        (-29deg, 0,       0.0996, q6),
+    ];
+    task: [vx, vy, vz, wx, wy, wz] in base;
 }
 
 fn checked_ur5() -> jacobian_suite::Ur5 {
@@ -229,6 +253,10 @@ fn checked_ur5() -> jacobian_suite::Ur5 {
     let rates = arm.joint_rates(&q, &v).expect("the benchmarked UR5 configuration is not singular");
     let lu = arm.jacobian(&q).lu().solve(&v).expect("nalgebra's LU solves it");
     assert!((rates - lu).amax() <= 1e-10 * (1.0 + lu.amax()), "UR5 joint rates: {rates} vs {lu}");
+    let calibrated = Calibrated6::new();
+    let rates = calibrated.joint_rates(&q, &v).expect("the benchmarked Calibrated6 configuration is not singular");
+    let lu = calibrated.jacobian(&q).lu().solve(&v).expect("nalgebra's LU solves it");
+    assert!((rates - lu).amax() <= 1e-10 * (1.0 + lu.amax()), "Calibrated6 joint rates: {rates} vs {lu}");
     arm
 }
 

@@ -141,16 +141,23 @@ const SPECS: [Spec; 2] = [
     },
 ];
 
-/// The UR5's LU path against its Jacobian and the Jacobian plus nalgebra's LU (issue #14).
+/// The UR5's closed-form joint rates, and the run-time LU of an arm without a closed-form
+/// det, each against its Jacobian and the Jacobian plus nalgebra's LU (issue #14).
 fn ur5_report(out: &mut String, run: &Run) -> std::fmt::Result {
-    let t = |function: &str| run.times("ur5/joint_rates", function);
-    let (rates, jac, lu) = (t("generated"), t("jacobian"), t("jacobian_and_nalgebra_lu"));
-    let (vs_jac, vs_lu) = (ratios(&rates, &jac), ratios(&rates, &lu));
-    writeln!(out, "#### UR5 (standard DH, 6 joints, `Ur5`: `joint_rates` by the run-time LU)\n")?;
-    writeln!(out, "| `joint_rates` | `jacobian` | `jacobian` + nalgebra LU | joint_rates / jacobian | joint_rates / (jacobian + LU) |")?;
-    writeln!(out, "|---:|---:|---:|---:|---:|")?;
-    writeln!(out, "| {} | {} | {} | {} | {} |\n", ns(&rates), ns(&jac), ns(&lu), x(&vs_jac), x(&vs_lu))?;
-    writeln!(out, "| target | measured | |\n|---|---:|---|")?;
+    let row = |group: &str| {
+        let t = |function: &str| run.times(&format!("{group}/joint_rates"), function);
+        let (rates, jac, lu) = (t("generated"), t("jacobian"), t("jacobian_and_nalgebra_lu"));
+        let (vs_jac, vs_lu) = (ratios(&rates, &jac), ratios(&rates, &lu));
+        (format!("| {} | {} | {} | {} | {} |", ns(&rates), ns(&jac), ns(&lu), x(&vs_jac), x(&vs_lu)), vs_jac, vs_lu)
+    };
+    let (ur5, vs_jac, vs_lu) = row("ur5");
+    let (calibrated, _, _) = row("calibrated6");
+    writeln!(out, "#### UR5 (standard DH, 6 joints, `Ur5`: `joint_rates` by the triangular solve) and a run-time LU (`Calibrated6`)\n")?;
+    writeln!(out, "| arm | `joint_rates` | `jacobian` | `jacobian` + nalgebra LU | joint_rates / jacobian | joint_rates / (jacobian + LU) |")?;
+    writeln!(out, "|---|---:|---:|---:|---:|---:|")?;
+    writeln!(out, "| UR5, closed form {ur5}")?;
+    writeln!(out, "| Calibrated6, run-time LU {calibrated}\n")?;
+    writeln!(out, "| target (UR5) | measured | |\n|---|---:|---|")?;
     writeln!(out, "| `joint_rates` <= 1.5x `jacobian` | {} | {} |", x(&vs_jac), verdict(&vs_jac, 1.5, false))?;
     writeln!(out, "| `joint_rates` faster than `jacobian` + nalgebra LU | {} | {} |\n", x(&vs_lu), verdict(&vs_lu, 1.0, false))
 }

@@ -151,13 +151,19 @@ pub const PUMA_PARAMS: [f32; 4] = [0.4318, 0.0203, 0.15005, 0.4318];
 /// The 2R arm's l1, l2 [m].
 pub const TWO_LINK_PARAMS: [f32; 2] = [1.0, 0.5];
 
-/// The LU path's methods, on inputs the optimiser cannot see through (feature `lu-path`).
+/// The six-joint solves' methods, on inputs the optimiser cannot see through (feature
+/// `lu-path`): the UR5's triangular solve and the run-time LU of an arm without a
+/// closed-form determinant.
 #[cfg(feature = "lu-path")]
 #[inline(never)]
 pub fn lu_path() {
-    let arm = black_box(crate::robots::Ur5::<f32>::new());
     let q = black_box([0.3f32, -1.2, 1.1, -0.5, 0.8, 0.2]);
     let v = black_box(SVector::<f32, 6>::repeat(0.1));
+    let arm = black_box(crate::robots::Ur5::<f32>::new());
+    black_box(arm.inverse(&q));
+    black_box(arm.joint_rates(&q, &v));
+    black_box(arm.det(&q));
+    let arm = black_box(crate::robots::Calibrated6::<f32>::new());
     black_box(arm.inverse(&q));
     black_box(arm.joint_rates(&q, &v));
     black_box(arm.det(&q));

@@ -17,8 +17,9 @@ jacobian::robot! {
 }
 
 jacobian::robot! {
-    /// The UR5 (standard DH, the manufacturer's parameters): no closed-form inverse, so its
-    /// `inverse` and `joint_rates` run the runtime's LU (feature `lu-path`).
+    /// The UR5 (standard DH, the manufacturer's parameters): no spherical wrist, so its
+    /// `inverse` and `joint_rates` are the triangular solve in the frame where its Jacobian
+    /// splits finest (feature `lu-path`, with `Calibrated6`).
     #[cfg(feature = "lu-path")]
     pub struct Ur5;
     convention: standard;
@@ -30,6 +31,24 @@ jacobian::robot! {
         (q4,    0.10915,  0,        90deg),
         (q5,    0.09465,  0,        -90deg),
         (q6,    0.0823,   0,        0),
+    ];
+    task: [vx, vy, vz, wx, wy, wz] in base;
+}
+
+jacobian::robot! {
+    /// A calibrated six-joint arm (twists of 13 to 63 degrees): its determinant has no closed
+    /// form, so `det`, `inverse` and `joint_rates` run the runtime's LU (feature `lu-path`).
+    #[cfg(feature = "lu-path")]
+    pub struct Calibrated6;
+    convention: modified;
+    links: [
+        (alpha,  a,       d,      theta),
+        (0,      0,       0.1625, q1),
+        (13deg,  0.0303,  0,      q2 - 90deg),
+        (30deg,  -0.425,  0,      q3),
+        (47deg,  -0.3922, 0.1333, q4 + 0.1),
+        (63deg,  0,       0.0997, q5),
+        (-29deg, 0,       0.0996, q6),
     ];
     task: [vx, vy, vz, wx, wy, wz] in base;
 }
