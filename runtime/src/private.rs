@@ -142,7 +142,7 @@ pub fn lu_solve_many<T: Real, const N: usize, const K: usize>(j: SMatrix<T, N, N
 /// product of this elimination's pivots: one elimination for the guard and the solve.
 #[inline]
 pub fn lu_solve_many_guarded<T: Real, const N: usize, const K: usize>(j: SMatrix<T, N, N>, b: SMatrix<T, N, K>, tol: Option<T>) -> Option<SMatrix<T, N, K>> {
-    let hadamard = tol.map(|_| j.column_iter().fold(T::one(), |acc, c| acc * c.norm()));
+    let hadamard = tol.map(|_| column_norms_product(&j));
     let mut a = j;
     let mut x = b;
     let mut det = T::one();
@@ -204,6 +204,23 @@ pub fn lu_solve<T: Real, const N: usize>(j: SMatrix<T, N, N>, v: &SVector<T, N>)
     lu_solve_many(j, *v)
 }
 
+/// The product of the columns' Euclidean norms, Hadamard's bound on |det J|. By index, not
+/// by `column_iter`, whose iterator keeps a panicking path at `opt-level = "z"`.
+#[inline]
+fn column_norms_product<T: Real, const N: usize>(j: &SMatrix<T, N, N>) -> T {
+    let mut product = T::one();
+    for c in 0..N {
+        let mut sum = T::zero();
+        for r in 0..N {
+            // SAFETY: r and c range over 0..N, the matrix's size.
+            let x = unsafe { *j.get_unchecked((r, c)) };
+            sum += x * x;
+        }
+        product *= sum.sqrt();
+    }
+    product
+}
+
 /// J x = v, `None` where J is singular to within `tol` (see [`lu_solve_many_guarded`]).
 #[inline]
 pub fn lu_solve_guarded<T: Real, const N: usize>(j: SMatrix<T, N, N>, v: &SVector<T, N>, tol: T) -> Option<SVector<T, N>> {
@@ -229,7 +246,7 @@ pub fn lu_inverse<T: Real, const N: usize>(j: SMatrix<T, N, N>) -> Option<SMatri
 /// a NaN determinant (which `is_negligible` counts as singular).
 #[inline]
 pub fn det_and_scale<T: Real, const N: usize>(j: &SMatrix<T, N, N>) -> (T, T) {
-    let scale = j.column_iter().fold(T::one(), |acc, c| acc * c.norm());
+    let scale = column_norms_product(j);
     if !j.iter().all(|x| x.is_finite()) {
         #[allow(clippy::eq_op)] // 0/0 is the NaN of any T
         let nan = T::zero() / T::zero();
