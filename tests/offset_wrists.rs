@@ -1,6 +1,7 @@
-//! Six-joint arms whose wrist axes do not meet (Universal Robots' arms and their kin): no
-//! block split about a wrist centre, so the inverse and the joint rates come from the
-//! triangular solve in the frame where the Jacobian splits finest (`task::SparseInverse`).
+//! Six-joint arms whose wrist axes do not meet (Universal Robots' arms and their kin): there
+//! is no wrist centre to split the Jacobian about, but the inverse and the joint rates still
+//! come from the triangular solve in the frame where it splits finest
+//! (`task::TriangularInverse`: for these, in {4} about the origin of {4}).
 //! Each arm is checked against its table rebuilt by hand as a numeric chain (an independent
 //! path to the same Jacobian): inverse times J is the identity, J times the joint rates is
 //! the task velocity, the rates equal nalgebra's LU on the chain's Jacobian, and the known

@@ -5,7 +5,7 @@
 //! Three tiers, each chosen by what fits the [`Budget`]:
 //! - the closed forms of the kinematics (pose, both Jacobians) in normal form, which the
 //!   textbook's arms and every chain of moderate size get;
-//! - on top of them, the task's closed forms (factored determinant, adjugate or block
+//! - on top of them, the task's closed forms (factored determinant, adjugate or triangular
 //!   inverse, singular conditions); a determinant too large for them (a 6-joint arm with
 //!   odd twists) is left to LU at run time (`codegen/numeric.rs`);
 //! - for a chain whose closed forms are too large (long chains with twists that are not

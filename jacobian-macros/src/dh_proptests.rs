@@ -614,8 +614,8 @@ fn six_joint_arm() -> impl Strategy<Value = TableSpec> {
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(48))]
 
-    /// The closed-form inverse and joint rates of a six-joint arm (the block solve of a
-    /// spherical wrist, or the triangular solve in the sparsest frame), evaluated as emitted:
+    /// The closed-form inverse and joint rates of a six-joint arm (the triangular solve in the
+    /// frame where its Jacobian splits finest), evaluated as emitted:
     /// wherever their guards pass, inverse times the reference Jacobian (central differences
     /// of the numeric chain) is the identity, and J qd reproduces the task velocity.
     #[test]
@@ -626,11 +626,11 @@ proptest! {
         let model = crate::derive::derive(&robot, &budget).map_err(|e| TestCaseError::fail(format!("{e}\n{}", t.source())))?;
         let Some(square) = crate::formulas::formulas(&model).square else { return Ok(()) };
         if std::env::var("DH_TRACE").is_ok() {
-            let how = match &square.solve { Solve::Block { .. } => "block", Solve::Sparse { .. } => "sparse", Solve::Adjugate { .. } => "adjugate", Solve::Lu { .. } => "lu" };
+            let how = match &square.solve { Solve::Triangular { .. } => "triangular", Solve::Adjugate { .. } => "adjugate", Solve::Lu { .. } => "lu" };
             eprintln!("{how}: {}", t.source());
         }
         let (inverse, rates) = match &square.solve {
-            Solve::Block { inverse, joint_rates } | Solve::Sparse { inverse, joint_rates } => (inverse, joint_rates),
+            Solve::Triangular { inverse, joint_rates } => (inverse, joint_rates),
             Solve::Adjugate { .. } | Solve::Lu { .. } => return Ok(()),
         };
         let reference = t.forward(&t.q[..6]);

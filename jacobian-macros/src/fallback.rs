@@ -223,7 +223,7 @@ mod tests {
     }
 
     /// Robots of every kind the code generator distinguishes: no task, a 2 x 2 closed-form
-    /// task, a redundant one, a spherical wrist (block inverse), Euler-rate rows, a
+    /// task, a redundant one, a spherical wrist (triangular inverse), Euler-rate rows, a
     /// determinant left to LU, and a chain without closed forms.
     const ROBOTS: [&str; 8] = [
         "pub struct L; convention: modified; links: [(alpha, a, d, theta), (0, 0, 0, q1), (0, 0.3, q2, 0)]; limits: [(-1, 1), (0, 0.2)];",

@@ -331,28 +331,6 @@ impl Derived {
 }
 
 impl Derived {
-    /// A frame {k} and a point (a frame origin, or N+1 for the tool origin) about which the
-    /// 6 x 6 Jacobian is block lower-triangular, [[A, 0], [B, C]] with 3 x 3 blocks: the
-    /// spherical wrist's case (PUMA 560: about the wrist centre, in {3}). The sparsest such
-    /// candidate, or `None`.
-    pub fn wrist_partition(robot: &Robot, everywhere: &[(usize, usize, Matrix)]) -> Option<(usize, usize, Matrix)> {
-        if robot.dof() != 6 {
-            return None;
-        }
-        let mut best: Option<(usize, usize, usize, &Matrix)> = None;
-        for (k, point, m) in everywhere {
-            let split = (0..3).all(|r| (3..6).all(|c| m[r][c].is_zero()));
-            if !split {
-                continue;
-            }
-            let size: usize = m.iter().flatten().map(Poly::len).sum();
-            if best.as_ref().map(|b| size < b.0).unwrap_or(true) {
-                best = Some((size, *k, *point, m));
-            }
-        }
-        best.map(|(_, k, point, m)| (k, point, m.clone()))
-    }
-
     /// The origin of frame `point` (or the tool origin for N+1) in {B}.
     pub fn point_in_base(&self, point: usize) -> Vec3 {
         match self.frames_in_base.get(point) {

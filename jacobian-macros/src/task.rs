@@ -58,10 +58,9 @@ impl TaskAnalysis {
 
 pub struct SquareTask {
     pub det: Factored,
-    /// The closed-form block inverse, for 6 x 6 tasks with a spherical wrist.
-    pub block: Option<BlockInverse>,
-    /// The sparse-frame adjugate, for other 6 x 6 geometric tasks (when within budget).
-    pub sparse: Option<SparseInverse>,
+    /// The closed-form inverse of a 6 x 6 geometric task, by the triangular solve in the
+    /// frame where its Jacobian splits finest (when within budget).
+    pub triangular: Option<TriangularInverse>,
     /// Where det was computed, for the docs.
     pub det_where: String,
     /// adj(J) in presentation form, when M <= MAX_ADJUGATE.
@@ -69,34 +68,17 @@ pub struct SquareTask {
     pub singular: Vec<SingularFactor>,
 }
 
-/// The closed-form inverse of a 6 x 6 task that is block-triangular in some frame:
-/// J_task = [[I, -skew(d)], [0, I]] blockdiag(R, R) [[A, 0], [B, C]], so
-/// qd = [A^-1 u; C^-1 (w - B A^-1 u)] with [u; w] = blockdiag(R^T) [v + d x w_task; w_task].
-pub struct BlockInverse {
-    pub k: usize,
-    pub point: usize,
-    pub a: Matrix,
-    pub b: Matrix,
-    pub c: Matrix,
-    pub adj_a: Matrix,
-    pub adj_c: Matrix,
-    pub det_a: Factored,
-    pub det_c: Factored,
-    /// R: frame {k} in the task's frame.
-    pub rot: [[Poly; 3]; 3],
-    /// d: from the point to the tool origin, in the task's frame.
-    pub offset: [Poly; 3],
-}
-
-/// The closed-form inverse of a 6 x 6 task without a spherical wrist, in the frame and about
-/// the point where its Jacobian M splits finest by its zero pattern: J_task = [[I, -skew(d)],
-/// [0, I]] blockdiag(R, R) M, so qd = M^-1 [R^T (v + d x w); R^T w], and M^-1 is applied as a
+/// The closed-form inverse of a 6 x 6 task, in the frame and about the point where its
+/// Jacobian M splits finest by its zero pattern: J_task = [[I, -skew(d)], [0, I]]
+/// blockdiag(R, R) M, so qd = M^-1 [R^T (v + d x w); R^T w], and M^-1 is applied as a
 /// triangular solve over M's diagonal blocks (`matrix::triangular_blocks`), each block by its
-/// own adjugate over its factored determinant. The UR5 in {4} about the origin of {4} splits
-/// into blocks of 2, 1, 2 and 1 unknowns; an arm whose M does not split gets one 6 x 6
-/// adjugate, if that is within the budget. Either is a fraction of a run-time LU, whose
-/// pivoting branches and divisions dominate at this size.
-pub struct SparseInverse {
+/// own adjugate over its factored determinant. A spherical wrist splits about its centre
+/// (the PUMA 560 in {3} about the origin of {4}: blocks of 1 and 2 unknowns for the arm,
+/// then 2 and 1 for the wrist); the UR5, without one, in {4} about the origin of {4} into
+/// blocks of 2, 1, 2 and 1; an arm whose M does not split gets one 6 x 6 adjugate, if that is
+/// within the budget. Either is a fraction of a run-time LU, whose pivoting branches and
+/// divisions dominate at this size.
+pub struct TriangularInverse {
     pub k: usize,
     pub point: usize,
     /// M, presentation form.
@@ -116,13 +98,13 @@ pub struct SolveBlock {
     pub det: Factored,
 }
 
-/// What the sparse inverse may spend: the UR5's takes about 20,000 units.
-const SPARSE_WORK: u64 = 400_000;
+/// What the triangular inverse may spend: the UR5's takes about 20,000 units.
+const TRIANGULAR_WORK: u64 = 400_000;
 
-/// How many of the sparsest frames and points the sparse inverse is tried in.
-const SPARSE_CANDIDATES: usize = 6;
+/// How many of the finest-splitting frames and points the triangular inverse is tried in.
+const TRIANGULAR_CANDIDATES: usize = 6;
 
-fn sparse_inverse(robot: &Robot, derived: &Derived, everywhere: &[(usize, usize, Matrix)], budget: &Budget) -> Result<Option<SparseInverse>, Spent> {
+fn triangular_inverse(robot: &Robot, derived: &Derived, everywhere: &[(usize, usize, Matrix)], budget: &Budget) -> Result<Option<TriangularInverse>, Spent> {
     let Some(task) = robot.task.as_ref().filter(|t| t.rows == [0, 1, 2, 3, 4, 5] && robot.dof() == 6) else { return Ok(None) };
     let size = |m: &Matrix| m.iter().flatten().map(Poly::len).sum::<usize>();
     let split = |m: &Matrix| triangular_blocks(m).iter().map(|(r, _)| r.len() * r.len()).sum::<usize>();
@@ -131,8 +113,8 @@ fn sparse_inverse(robot: &Robot, derived: &Derived, everywhere: &[(usize, usize,
     // the smallest entries.
     candidates.sort_by_cached_key(|(k, point, m)| (split(m), m.iter().flatten().filter(|e| !e.is_zero()).count(), size(m), *k, *point));
     let present = |x: &Matrix| -> Matrix { x.iter().map(|r| r.iter().map(recombine).collect()).collect() };
-    let mut best: Option<(usize, SparseInverse)> = None;
-    for (k, point, m) in candidates.into_iter().take(SPARSE_CANDIDATES) {
+    let mut best: Option<(usize, TriangularInverse)> = None;
+    for (k, point, m) in candidates.into_iter().take(TRIANGULAR_CANDIDATES) {
         let mut blocks = Vec::new();
         for (rows, cols) in triangular_blocks(m) {
             let block = select(m, &rows, &cols);
@@ -150,7 +132,7 @@ fn sparse_inverse(robot: &Robot, derived: &Derived, everywhere: &[(usize, usize,
         if best.as_ref().is_some_and(|(c, _)| *c <= cost) {
             continue;
         }
-        let inverse = SparseInverse {
+        let inverse = TriangularInverse {
             k: *k,
             point: *point,
             m: present(m),
@@ -185,31 +167,6 @@ fn frame_change(derived: &Derived, frame: crate::model::TaskFrame, k: usize, poi
             (rot, rt.rotate_inverse(&d_base))
         }
     }
-}
-
-fn block(m: &Matrix, rows: std::ops::Range<usize>, cols: std::ops::Range<usize>) -> Matrix {
-    m[rows].iter().map(|r| r[cols.clone()].to_vec()).collect()
-}
-
-fn block_inverse(robot: &Robot, derived: &Derived, everywhere: &[(usize, usize, Matrix)], budget: &Budget) -> Result<Option<BlockInverse>, Spent> {
-    let Some(task) = robot.task.as_ref().filter(|t| t.rows == [0, 1, 2, 3, 4, 5]) else { return Ok(None) };
-    let Some((k, point, m)) = Derived::wrist_partition(robot, everywhere) else { return Ok(None) };
-    let (a, b, c) = (block(&m, 0..3, 0..3), block(&m, 3..6, 0..3), block(&m, 3..6, 3..6));
-    let present = |x: &Matrix| -> Matrix { x.iter().map(|r| r.iter().map(recombine).collect()).collect() };
-    let (rot, offset) = frame_change(derived, task.frame, k, point);
-    Ok(Some(BlockInverse {
-        k,
-        point,
-        adj_a: present(&adjugate(&a, budget)?),
-        adj_c: present(&adjugate(&c, budget)?),
-        det_a: det_factored(&a, budget)?,
-        det_c: det_factored(&c, budget)?,
-        a: present(&a),
-        b: present(&b),
-        c: present(&c),
-        rot: rot.map(|r| r.map(|e| recombine(&e))),
-        offset: offset.map(|e| recombine(&e)),
-    }))
 }
 
 pub struct SingularFactor {
@@ -300,17 +257,16 @@ fn square_task(robot: &Robot, derived: &Derived, jacobian: &Matrix, geometric: b
         let text = set.d_text.to_string();
         singular.push(SingularFactor { condition: format!("D = {text} = 0: the {} angles' own singularity, {}", set.name, set.singular_when), text, factor: d });
     }
-    let block = if geometric && adjugate.is_none() { block_inverse(robot, derived, &everywhere, budget)? } else { None };
-    // Without a wrist partition, the adjugate where J is sparsest; beyond its budget, LU.
-    let sparse = match geometric && adjugate.is_none() && block.is_none() {
-        true => budget.attempt(SPARSE_WORK, |b| sparse_inverse(robot, derived, &everywhere, b)).ok().flatten(),
+    // Six rows: the triangular solve where J splits finest; beyond its budget, LU.
+    let triangular = match geometric && adjugate.is_none() {
+        true => budget.attempt(TRIANGULAR_WORK, |b| triangular_inverse(robot, derived, &everywhere, b)).ok().flatten(),
         false => None,
     };
     // A determinant whose coefficients left f64's range (lengths of 1e200) is left to LU.
     if !det.constant.is_finite() || det.factors.iter().any(|(p, _)| p.terms().any(|(_, c)| !c.is_finite())) {
         return Err(Spent);
     }
-    Ok(SquareTask { det, block, sparse, det_where, adjugate, singular })
+    Ok(SquareTask { det, triangular, det_where, adjugate, singular })
 }
 
 fn singular_factor(robot: &Robot, names: &Names, f: &Poly) -> SingularFactor {

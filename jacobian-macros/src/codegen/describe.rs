@@ -334,12 +334,8 @@ fn inverse_method_text(sq: &SquareTask, lu: bool) -> String {
     if lu {
         return LU_TEXT.to_string();
     }
-    if let Some(b) = &sq.block {
-        let at = if b.point <= 6 { format!("the origin of {{{}}}", b.point) } else { "the tool origin".to_string() };
-        return format!("closed form: the Jacobian about {at} in frame {{{}}} is block-triangular [[A, 0], [B, C]]; inverse from adj(A)/det(A) and adj(C)/det(C)", b.k);
-    }
-    if let Some(sp) = &sq.sparse {
-        return inverse_method_text_sparse(sp);
+    if let Some(sp) = &sq.triangular {
+        return triangular_method_text(sp);
     }
     match sq.adjugate {
         Some(_) => "closed form: adjugate / det".to_string(),
@@ -508,27 +504,7 @@ pub fn joint_rates_doc(sq: &SquareTask, ops: Option<Ops>, method: &str) -> Strin
     format!("The joint rates that produce the task velocity `v` (in the task's rows and frame): J(q)^-1 v.\n\n{how}\n\n{}\n\n{cost}", tolerance_text())
 }
 
-pub fn block_inverse_doc(model: &Model, sq: &SquareTask, blk: &crate::task::BlockInverse, ops: Ops) -> String {
-    let names = model.robot.names();
-    let m = |x: &Matrix| x.iter().map(|r| format!("[{}]", r.iter().map(|p| names.poly(p)).collect::<Vec<_>>().join(", "))).collect::<Vec<_>>();
-    let mut lines = vec!["A =".to_string()];
-    lines.extend(m(&blk.a));
-    lines.push("B =".into());
-    lines.extend(m(&blk.b));
-    lines.push("C =".into());
-    lines.extend(m(&blk.c));
-    lines.push(format!("det A = {}", factored_text(&names, &blk.det_a)));
-    lines.push(format!("det C = {}", factored_text(&names, &blk.det_c)));
-    format!(
-        "The inverse of the task Jacobian (or, for `joint_rates`, its product with `v`), in closed form: {}. J_task = [[I, -skew(d)], [0, I]] blockdiag(R, R) [[A, 0], [B, C]] with R the frame's orientation and d the offset from the point to the tool origin, so qd = [A^-1 u; C^-1 (w - B A^-1 u)] with [u; w] = blockdiag(R^T, R^T) [v + d x w_task; w_task].\n\n{}\n\n{}\n\n{}",
-        inverse_method_text(sq, false),
-        code_block(&lines),
-        tolerance_text().replace("|det| <= tol * scale", "|det A| <= tol * scale(A) or |det C| <= tol * scale(C)"),
-        ops_text(ops)
-    )
-}
-
-pub fn sparse_inverse_doc(model: &Model, sp: &crate::task::SparseInverse, ops: Ops) -> String {
+pub fn triangular_inverse_doc(model: &Model, sp: &crate::task::TriangularInverse, ops: Ops) -> String {
     let names = model.robot.names();
     let mut lines = vec!["M =".to_string()];
     lines.extend(sp.m.iter().map(|r| format!("[{}]", r.iter().map(|p| names.poly(p)).collect::<Vec<_>>().join(", "))));
@@ -541,14 +517,14 @@ pub fn sparse_inverse_doc(model: &Model, sp: &crate::task::SparseInverse, ops: O
     let guard = if sp.blocks.iter().all(|b| b.det.factors.is_empty()) { tolerance_text().to_string() } else { tolerance_text().replace("|det| <= tol * scale", "|det B| <= tol * scale(B) for a block B") };
     format!(
         "The inverse of the task Jacobian (or, for `joint_rates`, its product with `v`), in closed form: {}. J_task = [[I, -skew(d)], [0, I]] blockdiag(R, R) M with R the frame's orientation and d the offset from the point to the tool origin, so qd = M^-1 [u; w] with [u; w] = blockdiag(R^T, R^T) [v + d x w_task; w_task], and M^-1 is applied block by block along M's zero pattern, each block by its adjugate over its determinant (det J is their product, up to sign).\n\n{}\n\n{}\n\n{}",
-        inverse_method_text_sparse(sp),
+        triangular_method_text(sp),
         code_block(&lines),
         guard,
         ops_text(ops)
     )
 }
 
-fn inverse_method_text_sparse(sp: &crate::task::SparseInverse) -> String {
+fn triangular_method_text(sp: &crate::task::TriangularInverse) -> String {
     let at = if sp.point <= 6 { format!("the origin of {{{}}}", sp.point) } else { "the tool origin".to_string() };
     format!("closed form: a triangular solve over the blocks of M, the Jacobian about {at} in frame {{{}}}, where it splits finest", sp.k)
 }

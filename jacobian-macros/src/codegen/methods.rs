@@ -189,8 +189,7 @@ impl Model<'_> {
         let rates_sig = quote!(pub fn joint_rates(&self, q: &[T; #n], v: &::jacobian::__private::SVector<T, #n>) -> ::core::option::Option<::jacobian::__private::SVector<T, #n>>);
         let (inverse, joint_rates, how) = match solve {
             Solve::Adjugate { inverse, joint_rates } => (inverse, joint_rates, "adjugate"),
-            Solve::Block { inverse, joint_rates } => (inverse, joint_rates, "block"),
-            Solve::Sparse { inverse, joint_rates } => (inverse, joint_rates, "sparse"),
+            Solve::Triangular { inverse, joint_rates } => (inverse, joint_rates, "triangular"),
             Solve::Lu { guarded_jacobian } => {
                 // The guard and the matrix from one set of sines and cosines, then LU.
                 let dof = self.robot.dof();
@@ -220,9 +219,8 @@ impl Model<'_> {
         let er = self.emit(joint_rates, &["v"], false);
         let (stmts, value) = (&er.statements, vector_tokens(&er.outputs));
         let rates_tokens = quote!(#rates_sig { #stmts ::jacobian::__private::finite(#value) });
-        let (inverse_doc, rates_doc) = match (how, &sq.block, &sq.sparse) {
-            ("block", Some(blk), _) => (describe::block_inverse_doc(self, sq, blk, ei.ops), describe::block_inverse_doc(self, sq, blk, er.ops)),
-            ("sparse", _, Some(sp)) => (describe::sparse_inverse_doc(self, sp, ei.ops), describe::sparse_inverse_doc(self, sp, er.ops)),
+        let (inverse_doc, rates_doc) = match (how, &sq.triangular) {
+            ("triangular", Some(sp)) => (describe::triangular_inverse_doc(self, sp, ei.ops), describe::triangular_inverse_doc(self, sp, er.ops)),
             _ => (describe::inverse_doc(self, sq, Some(ei.ops), how), describe::joint_rates_doc(sq, Some(er.ops), how)),
         };
         [

@@ -4,7 +4,7 @@
 //! What comes in is exact mathematics (`derive`: normal forms, factored determinants,
 //! adjugates, blocks, Euler sets); what goes out is the arithmetic the code will run: the
 //! kinematics either as the expanded closed forms or composed link by link ([`staged`]),
-//! and the task's quantities assembled from them (adjugate times v over det, the block
+//! and the task's quantities assembled from them (adjugate times v over det, the triangular
 //! solve, Euler denominators, the singular scale: [`task`]). `codegen` only wraps these in
 //! signatures and turns each arena into `let` statements.
 //!
@@ -12,7 +12,7 @@
 //! fewer operations; both come from the same model, and the crate's property tests hold them
 //! equal on random tables (`dh_proptests`) and on every gallery robot.
 
-mod block;
+mod triangular;
 pub mod dag;
 mod second_order;
 pub mod staged;

@@ -1,13 +1,13 @@
 //! The task's formulas: det, inverse and joint rates (adjugate times v over det, the
 //! block-triangular solve, or the guard in front of a run-time LU), the singular factors
 //! with their scales, and manipulability. What comes in is derived in `TaskAnalysis`
-//! (factored determinant, adjugate, blocks, Euler sets); what goes out is arithmetic.
+//! (factored determinant, adjugate, triangular blocks, Euler sets); what goes out is arithmetic.
 //!
 //! The singularity model lives here: a value is negligible against a scale built from the
 //! robot's own lengths ([`magnitude`]), so that tolerances are relative and dimensionless.
 
 use super::dag::{Dag, Id, Node, Signed};
-use super::{block, roots_of, staged, Formula};
+use super::{roots_of, staged, triangular, Formula};
 use crate::derive::Model;
 use crate::euler::Denom;
 use crate::symbolic::matrix::Factored;
@@ -182,31 +182,29 @@ pub struct SquareFormulas {
 pub enum Solve {
     /// adj(J) / det, entry by entry (tasks up to `task::MAX_ADJUGATE` rows).
     Adjugate { inverse: Formula, joint_rates: Formula },
-    /// The block-triangular solve of a 6 x 6 task with a spherical wrist.
-    Block { inverse: Formula, joint_rates: Formula },
-    /// adj(M) / det in the frame where the 6 x 6 Jacobian M is sparsest.
-    Sparse { inverse: Formula, joint_rates: Formula },
+    /// The triangular solve of a 6 x 6 task over the blocks of its Jacobian in the frame
+    /// where it splits finest (a spherical wrist, the UR arms).
+    Triangular { inverse: Formula, joint_rates: Formula },
     /// The closed-form det's guards and the task Jacobian in one arena (one set of sines and
     /// cosines for both), N x N row-major; the method then runs LU on it.
     Lu { guarded_jacobian: Formula },
 }
 
 pub fn square(model: &Model, analysis: &TaskAnalysis, sq: &SquareTask) -> SquareFormulas {
-    let solve = match (&sq.block, &sq.sparse, &sq.adjugate) {
-        (Some(blk), _, _) => block_solve(model, blk),
-        (None, Some(sp), _) => {
+    let solve = match (&sq.triangular, &sq.adjugate) {
+        (Some(sp), _) => {
             // The triangular solve where it is cheaper than the Jacobian and an LU (an arm
             // whose M hardly splits has long cofactors); both are straight-line arithmetic
             // but the LU also pivots, so equal counts go to the closed form.
-            let (sparse, lu) = (sparse_solve(model, sp), lu_solve(model, analysis, sq));
+            let (sparse, lu) = (triangular_solve(model, sp), lu_solve(model, analysis, sq));
             let cost = |f: &Formula| f.dag.count_ops(&f.dag.reachable(&f.roots())).total();
             match (&sparse, &lu) {
-                (Solve::Sparse { joint_rates, .. }, Solve::Lu { guarded_jacobian }) if cost(joint_rates) > cost(guarded_jacobian) + super::lu_ops(6, 1).total() => lu,
+                (Solve::Triangular { joint_rates, .. }, Solve::Lu { guarded_jacobian }) if cost(joint_rates) > cost(guarded_jacobian) + super::lu_ops(6, 1).total() => lu,
                 _ => sparse,
             }
         }
-        (None, None, Some(adj)) => adjugate_solve(model, analysis, sq, adj),
-        (None, None, None) => lu_solve(model, analysis, sq),
+        (None, Some(adj)) => adjugate_solve(model, analysis, sq, adj),
+        (None, None) => lu_solve(model, analysis, sq),
     };
     SquareFormulas { det: det(analysis, sq), solve, singular: singular(model, sq) }
 }
@@ -289,22 +287,9 @@ fn adjugate_solve(model: &Model, analysis: &TaskAnalysis, sq: &SquareTask, adj: 
     Solve::Adjugate { inverse, joint_rates }
 }
 
-/// inverse and joint_rates from the block-triangular form (spherical wrists).
-fn block_solve(model: &Model, blk: &crate::task::BlockInverse) -> Solve {
-    let (inverse, joint_rates) = inverse_and_rates(&|dag, velocities| {
-        let reach = reach(model, dag);
-        let (da, sa) = (factored_node(dag, &blk.det_a), factored_scale(dag, &blk.det_a, reach));
-        let (dc, sc) = (factored_node(dag, &blk.det_c), factored_scale(dag, &blk.det_c, reach));
-        let (ia, ic) = (block::reciprocal(dag, da), block::reciprocal(dag, dc));
-        let rates = velocities.iter().flat_map(|v| block::solve(dag, blk, v, ia, ic)).collect();
-        (vec![(da, sa), (dc, sc)], rates)
-    });
-    Solve::Block { inverse, joint_rates }
-}
-
-/// inverse and joint_rates by the triangular solve in the sparsest frame, guarded by each
+/// inverse and joint_rates by the triangular solve in the frame where J splits finest, guarded by each
 /// block's determinant that depends on the configuration (det J is their product).
-fn sparse_solve(model: &Model, sp: &crate::task::SparseInverse) -> Solve {
+fn triangular_solve(model: &Model, sp: &crate::task::TriangularInverse) -> Solve {
     let (inverse, joint_rates) = inverse_and_rates(&|dag, velocities| {
         let reach = reach(model, dag);
         let mut guards = Vec::new();
@@ -316,14 +301,14 @@ fn sparse_solve(model: &Model, sp: &crate::task::SparseInverse) -> Solve {
                 false => {
                     let det = factored_node(dag, &b.det);
                     guards.push((det, factored_scale(dag, &b.det, reach)));
-                    Some(Signed { id: block::reciprocal(dag, det), negated: false })
+                    Some(Signed { id: triangular::reciprocal(dag, det), negated: false })
                 }
             })
             .collect();
-        let rates = velocities.iter().flat_map(|v| block::sparse_solve(dag, sp, v, &inv_dets)).collect();
+        let rates = velocities.iter().flat_map(|v| triangular::solve(dag, sp, v, &inv_dets)).collect();
         (guards, rates)
     });
-    Solve::Sparse { inverse, joint_rates }
+    Solve::Triangular { inverse, joint_rates }
 }
 
 /// The velocities a solve is applied to, and what it returns: its guards and the rates.

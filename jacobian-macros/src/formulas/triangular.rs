@@ -1,24 +1,12 @@
 //! inverse and joint_rates of a 6 x 6 task in closed form, in the frame and about the point
-//! where its Jacobian is simplest: with a spherical wrist from the block-triangular form (see
-//! `task::BlockInverse`), two 3 x 3 adjugates over the factored determinants of the blocks;
-//! otherwise from the 6 x 6 adjugate there (`task::SparseInverse`). Either instead of an LU.
+//! where its Jacobian splits finest (`task::TriangularInverse`): block by block along its
+//! zero pattern, each block by its adjugate over its factored determinant, instead of an LU.
 
-use super::dag::{Dag, Id, Node, Signed};
+use super::dag::{Dag, Id, Node};
 use super::staged::{add, mul, neg, resolve, small, S};
 use crate::symbolic::number::Number;
 use crate::symbolic::poly::Poly;
-use crate::task::{BlockInverse, SparseInverse};
-
-/// sum_j m[i][j] * x[j] for a matrix of polynomials and staged x.
-fn apply(dag: &mut Dag, m: &[Vec<Poly>], x: &[S; 3]) -> [S; 3] {
-    std::array::from_fn(|i| {
-        (0..3).fold(None, |acc, j| {
-            let e = small(dag, &m[i][j]);
-            let t = mul(dag, e, x[j]);
-            add(dag, acc, t)
-        })
-    })
-}
+use crate::task::TriangularInverse;
 
 /// R^T x.
 fn rotate_back(dag: &mut Dag, rot: &[[Poly; 3]; 3], x: &[S; 3]) -> [S; 3] {
@@ -47,25 +35,10 @@ fn in_frame(dag: &mut Dag, rot: &[[Poly; 3]; 3], offset: &[Poly; 3], v: &[S; 6])
     (rotate_back(dag, rot, &moved), rotate_back(dag, rot, &w))
 }
 
-/// The joint rates for the task velocity `v`: `inv_a`, `inv_c` are 1/det A and 1/det C.
-pub fn solve(dag: &mut Dag, blk: &BlockInverse, v: &[S; 6], inv_a: Id, inv_c: Id) -> [Id; 6] {
-    let (u, wk) = in_frame(dag, &blk.rot, &blk.offset, v);
-    let inv_a = Some(Signed { id: inv_a, negated: false });
-    let inv_c = Some(Signed { id: inv_c, negated: false });
-    let xa = apply(dag, &blk.adj_a, &u);
-    let x: [S; 3] = std::array::from_fn(|i| mul(dag, xa[i], inv_a));
-    let bx = apply(dag, &blk.b, &x);
-    let t: [S; 3] = std::array::from_fn(|i| add(dag, wk[i], neg(bx[i])));
-    let yc = apply(dag, &blk.adj_c, &t);
-    let y: [S; 3] = std::array::from_fn(|i| mul(dag, yc[i], inv_c));
-    let all = [x[0], x[1], x[2], y[0], y[1], y[2]];
-    all.map(|s| resolve(dag, s))
-}
-
-/// The joint rates for the task velocity `v` by the triangular solve over the sparse frame's
+/// The joint rates for the task velocity `v` by the triangular solve over the chosen frame's
 /// blocks: each block's right-hand side less what the earlier blocks' unknowns contribute,
 /// times its adjugate, times `inv_dets[i]`, its determinant's reciprocal.
-pub fn sparse_solve(dag: &mut Dag, sp: &SparseInverse, v: &[S; 6], inv_dets: &[S]) -> [Id; 6] {
+pub fn solve(dag: &mut Dag, sp: &TriangularInverse, v: &[S; 6], inv_dets: &[S]) -> [Id; 6] {
     let (u, wk) = in_frame(dag, &sp.rot, &sp.offset, v);
     let b = [u[0], u[1], u[2], wk[0], wk[1], wk[2]];
     let mut x: [S; 6] = [None; 6];
