@@ -6,7 +6,7 @@ use crate::euler::{euler_set, Denom, EulerSet};
 use crate::kinematics::Derived;
 use crate::model::{AngleSource, Robot};
 use crate::symbolic::display::Names;
-use crate::symbolic::matrix::{adjugate, det_factored, select, triangular_blocks, Factored, Matrix};
+use crate::symbolic::matrix::{adjugate, det_factored, submatrix, triangular_blocks, Factored, Matrix};
 use crate::symbolic::poly::{Atom, Poly, TrigFn};
 use crate::symbolic::number::Number;
 use crate::symbolic::trig::recombine;
@@ -117,7 +117,7 @@ fn triangular_inverse(robot: &Robot, derived: &Derived, everywhere: &[(usize, us
     for (k, point, m) in candidates.into_iter().take(TRIANGULAR_CANDIDATES) {
         let mut blocks = Vec::new();
         for (rows, cols) in triangular_blocks(m) {
-            let block = select(m, &rows, &cols);
+            let block = submatrix(m, &rows, &cols);
             blocks.push(SolveBlock { adj: present(&adjugate(&block, budget)?), det: det_factored(&block, budget)?, rows, cols });
         }
         if blocks.iter().any(|b| b.det.is_zero()) {

@@ -196,11 +196,11 @@ pub fn square(model: &Model, analysis: &TaskAnalysis, sq: &SquareTask) -> Square
             // The triangular solve where it is cheaper than the Jacobian and an LU (an arm
             // whose M hardly splits has long cofactors); both are straight-line arithmetic
             // but the LU also pivots, so equal counts go to the closed form.
-            let (sparse, lu) = (triangular_solve(model, sp), lu_solve(model, analysis, sq));
+            let (closed, lu) = (triangular_solve(model, sp), lu_solve(model, analysis, sq));
             let cost = |f: &Formula| f.dag.count_ops(&f.dag.reachable(&f.roots())).total();
-            match (&sparse, &lu) {
+            match (&closed, &lu) {
                 (Solve::Triangular { joint_rates, .. }, Solve::Lu { guarded_jacobian }) if cost(joint_rates) > cost(guarded_jacobian) + super::lu_ops(6, 1).total() => lu,
-                _ => sparse,
+                _ => closed,
             }
         }
         (None, Some(adj)) => adjugate_solve(model, analysis, sq, adj),

@@ -150,7 +150,8 @@ pub fn minor(m: &Matrix, row: usize, col: usize) -> Matrix {
         .collect()
 }
 
-fn submatrix(m: &Matrix, rows: &[usize], cols: &[usize]) -> Matrix {
+/// The submatrix of the given rows and columns.
+pub fn submatrix(m: &Matrix, rows: &[usize], cols: &[usize]) -> Matrix {
     rows.iter().map(|&r| cols.iter().map(|&c| m[r][c].clone()).collect()).collect()
 }
 
@@ -195,11 +196,6 @@ pub fn triangular_blocks(m: &Matrix) -> Vec<(Vec<usize>, Vec<usize>)> {
     let mut out = Vec::new();
     visit(m, (0..m.len()).collect(), (0..m.len()).collect(), &mut out);
     out
-}
-
-/// The submatrix of the given rows and columns.
-pub fn select(m: &Matrix, rows: &[usize], cols: &[usize]) -> Matrix {
-    submatrix(m, rows, cols)
 }
 
 /// The determinant as a product of factors, splitting along the zero pattern first.
