@@ -14,11 +14,18 @@ use super::single::{self as K, REDUCED};
 pub fn sin_cos_f32s<const M: usize>(x: [f32; M]) -> [(f32, f32); M] {
     #[cfg(target_arch = "x86_64")]
     {
+        // All lanes first, with one flag for any angle beyond the reduced range (or NaN),
+        // instead of a branch per angle between the groups: the flag sends the whole call to
+        // the scalar path. Measured in a quick loop, the PUMA's f32 jacobian: 41-46 ns so,
+        // 44-50 with a test and call per angle, 52-60 with a cold function writing into
+        // `out` (both keep the results in memory rather than in registers).
         let mut out = [(0.0, 0.0); M];
+        let mut beyond = false;
         let mut i = 0;
         while i < M {
             let lane = |j: usize| if i + j < M { x[i + j] } else { 0.0 };
-            let (s, c) = sse::reduced([lane(0), lane(1), lane(2), lane(3)]);
+            let (s, c, outside) = sse::reduced([lane(0), lane(1), lane(2), lane(3)]);
+            beyond |= outside;
             for j in 0..4 {
                 if i + j < M {
                     out[i + j] = (s[j], c[j]);
@@ -26,16 +33,22 @@ pub fn sin_cos_f32s<const M: usize>(x: [f32; M]) -> [(f32, f32); M] {
             }
             i += 4;
         }
-        for (o, &x) in out.iter_mut().zip(&x) {
-            #[allow(clippy::neg_cmp_op_on_partial_ord)] // NaN goes to the scalar path too
-            if !(x.abs() <= REDUCED) {
-                *o = super::sin_cos_f32(x);
-            }
+        if beyond {
+            return x.map(scalar);
         }
         out
     }
     #[cfg(not(target_arch = "x86_64"))]
     x.map(super::sin_cos_f32)
+}
+
+/// [`super::sin_cos_f32`] of one angle, out of line: the lanes' path for a call with an
+/// angle beyond [`REDUCED`] or a NaN, which redoes every angle so (the same bits for those
+/// within the range) and so leaves the lanes' results in registers on the hot path.
+#[cfg(target_arch = "x86_64")]
+#[cold]
+fn scalar(x: f32) -> (f32, f32) {
+    super::sin_cos_f32(x)
 }
 
 /// Four f32 lanes in one SSE register (every x86-64 has SSE2).
@@ -46,9 +59,12 @@ mod sse {
     use core::arch::x86_64::*;
 
     // SAFETY (every block below): SSE and SSE2 are part of the x86-64 baseline, so these
-    // instructions exist on every target this module is compiled for; none touches memory.
+    // instructions exist on every target this module is compiled for; the only memory they
+    // touch is the two unaligned stores into `pairs`, 8 floats long.
     #[inline(always)]
-    pub fn reduced(x: [f32; 4]) -> ([f32; 4], [f32; 4]) {
+    /// (sin x0, cos x0, sin x1, cos x1, ...) and whether any lane is beyond the reduced
+    /// range or NaN (its result then is garbage, to be replaced).
+    pub fn reduced(x: [f32; 4]) -> ([f32; 4], [f32; 4], bool) {
         unsafe {
             let splat = |v: f32| _mm_set1_ps(v);
             let (add, sub, mul) = (|a, b| _mm_add_ps(a, b), |a, b| _mm_sub_ps(a, b), |a, b| _mm_mul_ps(a, b));
@@ -60,12 +76,11 @@ mod sse {
             let (w2, w3) = (mul(kf, splat(K::P2)), mul(kf, splat(K::P3)));
             let b = sub(a, w2);
             let r = sub(b, w3);
-            let neg = |v| _mm_xor_ps(v, splat(-0.0));
-            let two_sum_error = |a, b, s| {
-                let bb = sub(s, a);
-                add(sub(a, sub(s, bb)), sub(b, bb))
+            let two_diff_error = |a, b, d| {
+                let bb = sub(d, a);
+                sub(sub(a, sub(d, bb)), add(b, bb))
             };
-            let tail = add(two_sum_error(a, neg(w2), b), two_sum_error(b, neg(w3), r));
+            let tail = add(two_diff_error(a, w2, b), two_diff_error(b, w3, r));
             let z = mul(r, r);
             let hz = mul(splat(0.5), z);
             let w = sub(splat(1.0), hz);
@@ -80,12 +95,13 @@ mod sse {
             let select = |m, yes, no| _mm_or_ps(_mm_and_ps(m, yes), _mm_andnot_ps(m, no));
             let sin = _mm_xor_ps(select(swap, c, s), sign(0));
             let cos = _mm_xor_ps(select(swap, s, c), sign(1));
+            let outside = _mm_movemask_ps(_mm_cmpnle_ps(_mm_andnot_ps(splat(-0.0), x), splat(super::REDUCED))) != 0;
             let get = |v: __m128| {
                 let mut out = [0.0f32; 4];
                 _mm_storeu_ps(out.as_mut_ptr(), v);
                 out
             };
-            (get(sin), get(cos))
+            (get(sin), get(cos), outside)
         }
     }
 }

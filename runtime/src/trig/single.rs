@@ -57,7 +57,7 @@ pub fn sin_cos_f32(x: f32) -> (f32, f32) {
     let (w2, w3) = (kf * P2, kf * P3);
     let b = a - w2;
     let r = b - w3;
-    let tail = two_sum_error(a, -w2, b) + two_sum_error(b, -w3, r);
+    let tail = two_diff_error(a, w2, b) + two_diff_error(b, w3, r);
     kernels(r, tail, kf as i32)
 }
 
@@ -66,6 +66,14 @@ pub fn sin_cos_f32(x: f32) -> (f32, f32) {
 pub(crate) fn two_sum_error(a: f32, b: f32, s: f32) -> f32 {
     let bb = s - a;
     (a - (s - bb)) + (b - bb)
+}
+
+/// The rounding error of `d = a - b`: [`two_sum_error`] of a + (-b), its last term written
+/// -(b + bb) (the same bits: rounding is symmetric), which saves negating b.
+#[inline(always)]
+fn two_diff_error(a: f32, b: f32, d: f32) -> f32 {
+    let bb = d - a;
+    (a - (d - bb)) - (b + bb)
 }
 
 /// (sin, cos) of k pi/2 + r + tail from the polynomials on [-pi/4, pi/4] and the quadrant.
