@@ -510,7 +510,7 @@ pub fn triangular_inverse_doc(model: &Model, sp: &crate::task::TriangularInverse
     lines.extend(sp.m.iter().map(|r| format!("[{}]", r.iter().map(|p| names.poly(p)).collect::<Vec<_>>().join(", "))));
     lines.push("solved for, in order:".into());
     for b in &sp.blocks {
-        let unknowns: Vec<String> = b.cols.iter().map(|c| format!("qd{}", c + 1)).collect();
+        let unknowns: Vec<String> = b.cols.iter().map(|&c| model.robot.variables.get(c).map_or_else(|| format!("qd{}", c + 1), |v| rate_name(&v.name.to_string()))).collect();
         let rows: Vec<String> = b.rows.iter().map(|r| ["vx", "vy", "vz", "wx", "wy", "wz"][*r].to_string()).collect();
         lines.push(format!("  {} from rows {} (det {})", unknowns.join(", "), rows.join(", "), factored_text(&names, &b.det)));
     }
@@ -573,5 +573,35 @@ pub fn new_doc(model: &Model) -> String {
         format!("Creates the robot (its table has no symbolic parameters).{typed}")
     } else {
         format!("Creates the robot from its link parameters {}, in the order declared.{typed}", params.join(", "))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    /// The triangular solve's rustdoc names each unknown after its variable (the UR5 with
+    /// its joints named as a URDF names them), not by its column.
+    #[test]
+    fn the_triangular_solve_names_the_rates_after_the_variables() {
+        let ur5 = quote::quote! {
+            pub struct Ur5Named;
+            convention: standard;
+            links: [
+                (theta,    d,        a,        alpha),
+                (pan,      0.089159, 0,        90deg),
+                (lift,     0,        -0.425,   0),
+                (elbow,    0,        -0.39225, 0),
+                (wrist1,   0.10915,  0,        90deg),
+                (wrist2,   0.09465,  0,        -90deg),
+                (wrist3,   0.0823,   0,        0),
+            ];
+            task: [vx, vy, vz, wx, wy, wz] in base;
+        };
+        let out = crate::expand(ur5).expect("the UR5 expands").to_string();
+        let docs = out.split("solved for, in order:").nth(1).expect("the triangular solve's doc");
+        let listed = docs.split("|det").next().unwrap_or_default();
+        for rate in ["pan_dot", "lift_dot", "elbow_dot", "wrist1_dot", "wrist2_dot", "wrist3_dot"] {
+            assert!(listed.contains(rate), "{rate} missing from {listed}");
+        }
+        assert!(!listed.contains("qd"), "{listed}");
     }
 }
