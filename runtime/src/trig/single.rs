@@ -100,39 +100,57 @@ const TWO_OVER_PI_BITS: [u32; 7] = [0xa2f9_836e, 0x4e44_1529, 0xfc27_57d1, 0xf53
 /// |x| beyond [`REDUCED`] (and NaN, infinities): Payne and Hanek's reduction in integers, so
 /// that no f64 (software on the M4F) and no libm is linked. x = m 2^e with m < 2^24; only
 /// the bits of 2/pi from 2^-(e-2) on matter mod 4, so a 96-bit window of them times m gives
-/// k mod 4 and the fraction to 2^-90 or better.
+/// k mod 4 and 64 bits of the fraction.
+///
+/// In u64 arithmetic (three 32-bit words of the window, each product exact in a u64): on
+/// Thumb a u128 shift or product is a long inline sequence, and this function was 1,160 bytes
+/// of the firmware's kinematics with them.
 #[cold]
 fn large(x: f32) -> (f32, f32) {
     if !x.is_finite() {
         return (f32::NAN, f32::NAN);
     }
+    // Reduced for |x|; sine is odd, cosine even.
     let bits = x.to_bits();
-    let m = (bits & 0x007f_ffff) | 0x0080_0000;
+    let (s, c) = large_magnitude(bits & 0x7fff_ffff);
+    if bits >> 31 == 0 { (s, c) } else { (-s, c) }
+}
+
+/// [`large`] of the finite f32 with these bits (sign clear).
+fn large_magnitude(bits: u32) -> (f32, f32) {
+    let m = u64::from((bits & 0x007f_ffff) | 0x0080_0000);
     let e = ((bits >> 23) & 0xff) as i32 - 150; // x = m 2^e; e >= -10 here
     let start = (e - 2).max(0) as u32; // the window's first bit of 2/pi
-    let shift = e - start as i32; // x 2/pi = m 2^shift (window / 2^96) mod 4
-    let word = (start / 32) as usize;
-    let mut wide = 0u128;
-    for w in TWO_OVER_PI_BITS.iter().skip(word).take(4) {
-        wide = (wide << 32) | u128::from(*w);
-    }
-    let window = (wide << (start % 32)) >> 32; // 96 bits
-    // m window 2^(shift - 96): its fraction has `frac` bits.
-    let product = u128::from(m) * window;
-    let frac = (96 - shift) as u32;
-    let rounded = product + (1u128 << (frac - 1));
-    let k = ((rounded >> frac) & 3) as i32;
-    let f = (rounded & ((1u128 << frac) - 1)) as i128 - (1i128 << (frac - 1)); // in 2^-frac
-    // r = f 2^-frac pi/2, with f's top 48 bits as two exact f32s and pi/2 as two parts.
+    // The window's i-th word: bits start + 32 i .. of 2/pi (past the table: zeros, which
+    // the largest e does not reach; `get` keeps the firmware free of a panicking path).
+    let table = |i: u32| u64::from(TWO_OVER_PI_BITS.get(i as usize).copied().unwrap_or(0));
+    let word = |i: u32| {
+        let at = start / 32 + i;
+        u64::from((((table(at) << 32) | table(at + 1)) >> (32 - start % 32)) as u32)
+    };
+    // m times the window, 120 bits: `top` holds bits 64.. and `low` the 64 below.
+    let p2 = m * word(2);
+    let p1 = m * word(1) + (p2 >> 32);
+    let top = m * word(0) + (p1 >> 32);
+    let low = (p1 << 32) | (p2 & 0xffff_ffff);
+    // x 2/pi = product 2^(shift - 96), shift = e - start in [-10, 2]: its integer part is
+    // top >> s, s = 32 - shift in [30, 42], and the 64 bits after the point follow.
+    let s = (32 - (e - start as i32)) as u32;
+    let fraction = (top << (64 - s)) | (low >> s);
+    // Rounded to the nearest quadrant: a fraction of one half or more counts from the next
+    // one, and as an i64 it is then that negative distance (in 2^-64 quadrants).
+    let k = ((top >> s) as i32 + (fraction >> 63) as i32) & 3;
+    let f = fraction as i64;
+    // r = f 2^-64 pi/2, with f's top 48 bits as two exact f32s and pi/2 as two parts.
     let magnitude = f.unsigned_abs();
     if magnitude == 0 {
         return kernels(0.0, 0.0, k);
     }
-    let top = 127 - magnitude.leading_zeros() as i32; // f's highest set bit
-    let bits48 = if top >= 47 { (magnitude >> (top - 47)) as u64 } else { (magnitude << (47 - top)) as u64 };
+    let highest = 63 - magnitude.leading_zeros() as i32; // f's highest set bit
+    let bits48 = if highest >= 47 { magnitude >> (highest - 47) } else { magnitude << (47 - highest) };
     let scale = |p: i32| f32::from_bits(((p + 127) as u32) << 23); // 2^p, normal here
-    let hi = (bits48 >> 24) as f32 * scale(top - 23 - frac as i32);
-    let lo = (bits48 & 0x00ff_ffff) as f32 * scale(top - 47 - frac as i32);
+    let hi = ((bits48 >> 24) as u32) as f32 * scale(highest - 23 - 64);
+    let lo = ((bits48 & 0x00ff_ffff) as u32) as f32 * scale(highest - 47 - 64);
     const PIO2_HI: f32 = 1.570_796_4;
     const PIO2_LO: f32 = -4.371_139e-8;
     let r = hi * PIO2_HI + (hi * PIO2_LO + lo * PIO2_HI);
@@ -188,6 +206,11 @@ mod tests {
     fn special_values() {
         assert_eq!(sin_cos_f32(0.0), (0.0, 1.0));
         assert!(sin_cos_f32(f32::NAN).0.is_nan() && sin_cos_f32(f32::INFINITY).1.is_nan() && sin_cos_f32(f32::NEG_INFINITY).0.is_nan());
+        // Negative beyond the reduced range: sine odd, cosine even (the sign was once lost).
+        for x in [8192.5f32, 1e6, 3e9, f32::MAX] {
+            let ((s, c), (ns, nc)) = (sin_cos_f32(x), sin_cos_f32(-x));
+            assert!(ns.to_bits() == (-s).to_bits() && nc.to_bits() == c.to_bits(), "{x:e}");
+        }
         // Just inside the reduced range, still accurate.
         let (s, c) = sin_cos_f32(8000.0);
         assert!(errors(s, 8000f64.sin()).1 < 2e-7 && errors(c, 8000f64.cos()).1 < 2e-7);
@@ -200,8 +223,8 @@ mod tests {
         assert!((v - core::f64::consts::FRAC_2_PI).abs() < 1e-17);
     }
 
-    /// Beyond the reduced range, every exponent up to f32::MAX: within 1.5 ulp or 1.2e-7 of
-    /// libm's `sin`/`cos` of the same f32 in f64 (whose own reduction is exact).
+    /// Beyond the reduced range, every exponent up to f32::MAX and both signs: within 1.5 ulp
+    /// or 1.2e-7 of libm's `sin`/`cos` of the same f32 in f64 (whose own reduction is exact).
     #[test]
     fn large_arguments_are_accurate_to_the_top_of_f32() {
         let mut state = 0x2545_f491_4f6c_dd1du64;
@@ -211,7 +234,7 @@ mod tests {
                 state ^= state << 13;
                 state ^= state >> 7;
                 state ^= state << 17;
-                let bits = ((exponent + 127) << 23) | (state as u32 & 0x007f_ffff) | ((state >> 40) as u32 & 0x8000_0000);
+                let bits = ((exponent + 127) << 23) | (state as u32 & 0x007f_ffff) | ((state >> 32) as u32 & 0x8000_0000);
                 let x = f32::from_bits(bits);
                 let (s, c) = sin_cos_f32(x);
                 for (got, want) in [(s, libm::sin(f64::from(x))), (c, libm::cos(f64::from(x)))] {
