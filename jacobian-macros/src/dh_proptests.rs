@@ -360,7 +360,13 @@ fn robot_of(t: &TableSpec) -> Result<Robot, String> {
 }
 
 fn assert_close(what: &str, symbolic: &DMatrix<f64>, reference: &DMatrix<f64>, tol: f64) -> Result<(), TestCaseError> {
-    let scale = 1.0 + reference.amax();
+    assert_close_on_scale(what, symbolic, reference, tol, 1.0 + reference.amax())
+}
+
+/// As [`assert_close`], relative to `scale`: a selection of rows whose entries all vanish
+/// (a 1R arm's tool-frame vx) is still compared on the scale of the whole matrix, which is
+/// what the finite differences' error is relative to.
+fn assert_close_on_scale(what: &str, symbolic: &DMatrix<f64>, reference: &DMatrix<f64>, tol: f64, scale: f64) -> Result<(), TestCaseError> {
     let err = (symbolic - reference).amax();
     prop_assert!(err <= tol * scale, "{what}: off by {err:e}\nsymbolic {symbolic}\nreference {reference}");
     Ok(())
@@ -413,7 +419,8 @@ proptest! {
             let (rows, tool) = t.task.clone().unwrap_or_default();
             let source = if tool { &fd_tool } else { &fd };
             let task = DMatrix::from_fn(rows.len(), n, |r, c| source[(rows[r], c)]);
-            assert_close("task_jacobian", &eval_matrix(&analysis.jacobian, &robot, &t), &task, 1e-7)?;
+            let whole = 1.0 + source.amax();
+            assert_close_on_scale("task_jacobian", &eval_matrix(&analysis.jacobian, &robot, &t), &task, 1e-7, whole)?;
             if let Some(square) = &analysis.square {
                 let det = square.det.expand().eval(&|a| atom_value(&robot, &t, a));
                 let reference = task.determinant();
