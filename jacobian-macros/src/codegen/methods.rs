@@ -91,6 +91,28 @@ impl Model<'_> {
         Method { name: name.into(), doc: describe::jacobian_doc(self, m, frame, e.ops), tokens, ops: Some(e.ops) }
     }
 
+    /// `task_jacobian` as a call of `jacobian` or `jacobian_tool` when the task is all six
+    /// rows, in order, of one of them: the same values, and a firmware that calls both
+    /// carries the code once (the PUMA's is 504 bytes on the Cortex-M4F).
+    fn full_jacobian_of(&self, decl: &crate::model::Task, f: &Formula, methods: &[Method]) -> Option<Method> {
+        if decl.rows != [0, 1, 2, 3, 4, 5] || !f.guards.is_empty() {
+            return None;
+        }
+        let full = match decl.frame {
+            crate::model::TaskFrame::Base => "jacobian",
+            crate::model::TaskFrame::Tool => "jacobian_tool",
+        };
+        let same = methods.iter().find(|m| m.name == full)?;
+        let (n, ident) = (self.n_lit(), format_ident!("{}", full));
+        let tokens = quote! {
+            pub fn task_jacobian(&self, q: &[T; #n]) -> ::jacobian::__private::SMatrix<T, 6, #n> {
+                self.#ident(q)
+            }
+        };
+        let doc = format!("{}\n\nThe same as `{full}`, which it calls.", describe::jacobian_doc(self, None, "task", same.ops.unwrap_or_default()));
+        Some(Method { name: "task_jacobian".into(), doc, tokens, ops: same.ops })
+    }
+
     fn torques_method(&self, name: &str, f: &Formula, m: Option<&Matrix>, frame: &str) -> Method {
         let e = self.emit(f, &["wrench"], false);
         let (stmts, n, value) = (&e.statements, self.n_lit(), vector_tokens(&e.outputs));
@@ -279,7 +301,10 @@ impl Model<'_> {
         out.extend(self.second_order_methods(f));
         let (Some(decl), Some(task_jacobian)) = (&self.robot.task, &f.task_jacobian) else { return out };
         let analysis = self.task.as_ref();
-        let task_method = self.jacobian_method("task_jacobian", task_jacobian, analysis.map(|t| &t.jacobian), "task", decl.rows.len());
+        let task_method = match self.full_jacobian_of(decl, task_jacobian, &out) {
+            Some(full) => full,
+            None => self.jacobian_method("task_jacobian", task_jacobian, analysis.map(|t| &t.jacobian), "task", decl.rows.len()),
+        };
         let task_ops = task_method.ops;
         out.push(task_method);
         if let (Some(formula), Some(minors)) = (&f.manipulability, analysis.and_then(|t| t.minors.as_ref())) {
