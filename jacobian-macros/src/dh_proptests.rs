@@ -268,6 +268,21 @@ impl TableSpec {
         }
     }
 
+    /// The sum of every |a| and |d| of the chain at `q` (tool and base rows included): the
+    /// size of the positions the finite differences subtract, so of their rounding error
+    /// (about epsilon times this over the step), which the Jacobian's own entries need not
+    /// show (two 1.5 km links folded back on each other).
+    fn reach(&self) -> f64 {
+        let p = &self.params;
+        let row = |(r, &qi): (&RowSpec, &f64)| {
+            let d = if r.revolute { r.fixed.value(p) } else { r.sign * qi + r.offset.value(p) };
+            r.a.value(p).abs() + d.abs()
+        };
+        let rows: f64 = self.rows.iter().zip(&self.q).map(row).sum();
+        let frames: f64 = [&self.tool, &self.base].into_iter().flatten().map(|c| c[1].value(p).abs() + c[2].value(p).abs()).sum();
+        rows + frames
+    }
+
     fn forward(&self, q: &[f64]) -> Matrix4<f64> {
         let p = &self.params;
         let mut t = self.constant_frame(&self.base);
@@ -363,9 +378,9 @@ fn assert_close(what: &str, symbolic: &DMatrix<f64>, reference: &DMatrix<f64>, t
     assert_close_on_scale(what, symbolic, reference, tol, 1.0 + reference.amax())
 }
 
-/// As [`assert_close`], relative to `scale`: a selection of rows whose entries all vanish
-/// (a 1R arm's tool-frame vx) is still compared on the scale of the whole matrix, which is
-/// what the finite differences' error is relative to.
+/// As [`assert_close`], relative to `scale`: finite differences are compared on the scale
+/// of the positions they subtract (see `TableSpec::reach`), not on that of the entries,
+/// which may all vanish (a 1R arm's tool-frame vx) or be small.
 fn assert_close_on_scale(what: &str, symbolic: &DMatrix<f64>, reference: &DMatrix<f64>, tol: f64, scale: f64) -> Result<(), TestCaseError> {
     let err = (symbolic - reference).amax();
     prop_assert!(err <= tol * scale, "{what}: off by {err:e}\nsymbolic {symbolic}\nreference {reference}");
@@ -390,11 +405,16 @@ proptest! {
 
         let pose = eval_frame(&derived.pose, &robot, &t);
         let reference = t.forward(q);
-        assert_close("pose", &DMatrix::from_column_slice(4, 4, pose.as_slice()), &DMatrix::from_column_slice(4, 4, reference.as_slice()), 1e-12)?;
+        let reach = 1.0 + t.reach();
+        let pose_ref = DMatrix::from_column_slice(4, 4, reference.as_slice());
+        assert_close_on_scale("pose", &DMatrix::from_column_slice(4, 4, pose.as_slice()), &pose_ref, 1e-12, reach.max(1.0 + pose_ref.amax()))?;
 
         let j = eval_matrix(&derived.jacobian, &robot, &t);
         let fd = t.jacobian_fd();
-        assert_close("jacobian (base frame)", &j, &fd, 1e-7)?;
+        // Finite differences lose about epsilon * reach / h; the base and tool Jacobians and
+        // the task rows are compared on that scale.
+        let fd_scale = reach.max(1.0 + fd.amax());
+        assert_close_on_scale("jacobian (base frame)", &j, &fd, 1e-7, fd_scale)?;
 
         // The tool-frame Jacobian is blockdiag(R^T, R^T) J.
         let r: Matrix3<f64> = reference.fixed_view::<3, 3>(0, 0).into();
@@ -408,7 +428,7 @@ proptest! {
                 }
             }
         }
-        assert_close("jacobian_tool", &eval_matrix(&derived.jacobian_tool, &robot, &t), &fd_tool, 1e-7)?;
+        assert_close_on_scale("jacobian_tool", &eval_matrix(&derived.jacobian_tool, &robot, &t), &fd_tool, 1e-7, fd_scale)?;
 
         // A square task: the factored determinant (computed in whichever frame and about
         // whichever point is sparsest) is the determinant of the task rows.
@@ -419,8 +439,7 @@ proptest! {
             let (rows, tool) = t.task.clone().unwrap_or_default();
             let source = if tool { &fd_tool } else { &fd };
             let task = DMatrix::from_fn(rows.len(), n, |r, c| source[(rows[r], c)]);
-            let whole = 1.0 + source.amax();
-            assert_close_on_scale("task_jacobian", &eval_matrix(&analysis.jacobian, &robot, &t), &task, 1e-7, whole)?;
+            assert_close_on_scale("task_jacobian", &eval_matrix(&analysis.jacobian, &robot, &t), &task, 1e-7, fd_scale)?;
             if let Some(square) = &analysis.square {
                 let det = square.det.expand().eval(&|a| atom_value(&robot, &t, a));
                 let reference = task.determinant();
@@ -527,13 +546,16 @@ proptest! {
         let fd = t.jacobian_fd();
         let (pose, jacobian, tool) = eval_staged(&robot, &t, &model);
         let flat = |m: &Matrix4<f64>| DMatrix::from_column_slice(4, 4, m.as_slice());
-        assert_close("staged pose", &flat(&pose), &flat(&reference), 1e-12)?;
-        assert_close("staged jacobian", &jacobian, &fd, 1e-6)?;
-        assert_close("staged jacobian_tool", &tool, &tool_frame(&fd, &reference), 1e-6)?;
+        // Rounding in either form is relative to the positions summed (see `reach`).
+        let on = |m: &DMatrix<f64>| (1.0 + t.reach()).max(1.0 + m.amax());
+        let (pose_ref, tool_ref) = (flat(&reference), tool_frame(&fd, &reference));
+        assert_close_on_scale("staged pose", &flat(&pose), &pose_ref, 1e-12, on(&pose_ref))?;
+        assert_close_on_scale("staged jacobian", &jacobian, &fd, 1e-6, on(&fd))?;
+        assert_close_on_scale("staged jacobian_tool", &tool, &tool_ref, 1e-6, on(&tool_ref))?;
         if let Some(derived) = &model.derived {
-            assert_close("closed-form pose = staged", &flat(&eval_frame(&derived.pose, &robot, &t)), &flat(&pose), 1e-12)?;
-            assert_close("closed-form jacobian = staged", &eval_matrix(&derived.jacobian, &robot, &t), &jacobian, 1e-12)?;
-            assert_close("closed-form jacobian_tool = staged", &eval_matrix(&derived.jacobian_tool, &robot, &t), &tool, 1e-12)?;
+            assert_close_on_scale("closed-form pose = staged", &flat(&eval_frame(&derived.pose, &robot, &t)), &flat(&pose), 1e-12, on(&pose_ref))?;
+            assert_close_on_scale("closed-form jacobian = staged", &eval_matrix(&derived.jacobian, &robot, &t), &jacobian, 1e-12, on(&fd))?;
+            assert_close_on_scale("closed-form jacobian_tool = staged", &eval_matrix(&derived.jacobian_tool, &robot, &t), &tool, 1e-12, on(&tool_ref))?;
         }
     }
 }
