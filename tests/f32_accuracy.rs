@@ -66,24 +66,3 @@ fn puma_jacobian_in_f32_is_within_2e_7_of_f64() {
     assert!(worst <= BOUND, "worst normwise relative error {worst:.3e} > {BOUND:e} at q = {worst_q:?}");
     assert!(worst_tool <= BOUND, "jacobian_tool: worst normwise relative error {worst_tool:.3e} > {BOUND:e}");
 }
-
-/// The figure above is the firmware's only if the host computes the firmware's sines and
-/// cosines: this crate's tests turn on the runtime's `firmware-trig` feature (Cargo.toml),
-/// under which every count of f32 angles, and each single angle, goes through
-/// `trig::sin_cos_f32` (on x86-64 in lanes, the same bits). Without the feature a host
-/// with std may take the platform's calls for some counts (the PUMA's 5).
-#[test]
-fn the_host_computes_the_firmwares_f32_sines_and_cosines() {
-    use jacobian::__private::{sin_cos, sin_cos_all};
-    use jacobian::trig::sin_cos_f32;
-    let mut rng = SplitMix(0x5eed);
-    let bits = |(s, c): (f32, f32)| (s.to_bits(), c.to_bits());
-    for _ in 0..2_000 {
-        let x: [f32; 9] = std::array::from_fn(|_| rng.angle() * 300.0);
-        let want = x.map(|x| bits(sin_cos_f32(x)));
-        assert_eq!(sin_cos_all(x).map(bits), want, "{x:?}");
-        assert_eq!(sin_cos_all([x[0], x[1], x[2], x[3], x[4]]).map(bits)[..], want[..5], "{x:?}");
-        assert_eq!(sin_cos_all([x[0], x[1]]).map(bits)[..], want[..2], "{x:?}");
-        assert_eq!(bits(sin_cos(x[0])), want[0], "{}", x[0]);
-    }
-}

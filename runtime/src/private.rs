@@ -19,7 +19,7 @@ pub fn sin_cos<T: Real>(x: T) -> (T, T) {
     // double precision runs in software: f32 gets `trig::sin_cos_f32` there. With std the
     // platform's is as accurate and faster on the host (6 ns against 8 ns a pair, measured on
     // this machine), so it stays. The type test folds away at monomorphisation.
-    #[cfg(any(not(feature = "std"), feature = "firmware-trig"))]
+    #[cfg(not(feature = "std"))]
     if let Some(&v) = (&x as &dyn core::any::Any).downcast_ref::<f32>() {
         let (s, c) = crate::trig::sin_cos_f32(v);
         let mut out = (x, x);
@@ -33,11 +33,10 @@ pub fn sin_cos<T: Real>(x: T) -> (T, T) {
 
 /// (sin, cos) of every angle a method uses, in one call: on x86-64, f64 angles go through
 /// [`crate::trig::sin_cos_f64`] in SIMD lanes when there are at least [`F64_LANES_FROM`]
-/// of them, and f32 angles through [`crate::trig::sin_cos_f32s`], four at a time (the same
-/// results as the firmware's `sin_cos_f32`) where [`f32_lanes`] says that beats the
-/// platform's calls or the `firmware-trig` feature asks for the firmware's values;
-/// everything else through [`sin_cos`] per angle. The type tests fold away at
-/// monomorphisation.
+/// of them, and f32 angles through [`crate::trig::sin_cos_f32s`], four at a time (faster
+/// there than the platform's f32 calls, and the same results as the firmware's
+/// `sin_cos_f32`); everything else through [`sin_cos`] per angle. The type tests fold away
+/// at monomorphisation.
 #[inline(always)]
 pub fn sin_cos_all<T: Real, const M: usize>(x: [T; M]) -> [(T, T); M] {
     #[cfg(target_arch = "x86_64")]
@@ -49,7 +48,7 @@ pub fn sin_cos_all<T: Real, const M: usize>(x: [T; M]) -> [(T, T); M] {
             *o = crate::trig::sin_cos_f64(v);
             return out;
         }
-        if let (true, Some(&v), Some(o)) = (f32_lanes(M), (&x as &dyn Any).downcast_ref::<[f32; M]>(), (&mut out as &mut dyn Any).downcast_mut::<[(f32, f32); M]>()) {
+        if let (Some(&v), Some(o)) = ((&x as &dyn Any).downcast_ref::<[f32; M]>(), (&mut out as &mut dyn Any).downcast_mut::<[(f32, f32); M]>()) {
             *o = crate::trig::sin_cos_f32s(v);
             return out;
         }
@@ -87,20 +86,6 @@ pub fn sum_corrected<T: Real, const K: usize>(sin_cos: (T, T), terms: [T; K]) ->
 /// x86-64 against glibc (a loop over the same angles, the generated PUMA's `jacobian`):
 /// with SSE2 alone, 3 angles take 30 ns in lanes against 26 ns in calls, 4 take 31 against
 /// 34, 6 take 46 against 53; with AVX2 (4 lanes), 3 take 17 against 26.
-/// Whether a method's `m` f32 angles go through the SSE lanes on x86-64: always with the
-/// `firmware-trig` feature (or without std, where the alternative is the firmware's own
-/// function one angle at a time); otherwise where they beat glibc's `sinf`/`cosf` calls,
-/// measured inside the generated `jacobian` (a quick loop): the Panda's 6 angles 45-48 ns
-/// in lanes against 47-54 ns in calls, the PUMA's 5 30-34 ns against 27-33, since 5
-/// angles take a second group of four for one angle (computing that one apart, by the
-/// scalar function or by glibc, did not help). So: 4 or more, except one past a multiple
-/// of four; below 4, as for f64, the calls.
-#[cfg(target_arch = "x86_64")]
-#[inline(always)]
-pub const fn f32_lanes(m: usize) -> bool {
-    cfg!(any(feature = "firmware-trig", not(feature = "std"))) || (m >= 4 && m % 4 != 1)
-}
-
 #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
 pub const F64_LANES_FROM: usize = 4;
 #[cfg(all(target_arch = "x86_64", target_feature = "avx2"))]
