@@ -60,10 +60,11 @@ mod sse {
 
     // SAFETY (every block below): SSE and SSE2 are part of the x86-64 baseline, so these
     // instructions exist on every target this module is compiled for; the only memory they
-    // touch is the two unaligned stores into `pairs`, 8 floats long.
+    // touch is `get`'s unaligned store of 4 floats into its own `[f32; 4]`.
+    /// The four lanes' sines and cosines, and whether any lane is beyond the reduced range
+    /// or NaN (its results are then meaningless; the caller redoes the call by the scalar
+    /// function).
     #[inline(always)]
-    /// (sin x0, cos x0, sin x1, cos x1, ...) and whether any lane is beyond the reduced
-    /// range or NaN (its result then is garbage, to be replaced).
     pub fn reduced(x: [f32; 4]) -> ([f32; 4], [f32; 4], bool) {
         unsafe {
             let splat = |v: f32| _mm_set1_ps(v);
