@@ -112,6 +112,11 @@ fn expand_stages(input: TokenStream, budget: &symbolic::budget::Budget) -> syn::
     let parsed: parse::ast::RobotInput = syn::parse2(input)?;
     let robot = check::check(&parsed)?;
     let robot = lower::lower(robot);
+    if let Some(tree) = &robot.tree {
+        let model = derive::tree::derive(&robot, tree)?;
+        let formulas = formulas::tree::formulas(&model);
+        return Ok(codegen::tree::generate(&model, &formulas));
+    }
     let model = derive::derive(&robot, budget)?;
     let formulas = formulas::formulas(&model);
     Ok(codegen::generate(&model, &formulas))

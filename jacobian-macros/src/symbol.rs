@@ -17,7 +17,11 @@ pub const XYZ: &str = "xyz";
 pub const RPY: &str = "rpy";
 pub const LIMITS: &str = "limits";
 pub const SNAP: &str = "snap";
-pub const KEYS: [&str; 10] = [CONVENTION, PARAMS, LINKS, TOOL, BASE, TASK, GENERATE, URDF, LIMITS, SNAP];
+/// A URDF read as a tree: `tips: [fl = "FL_FOOT", ...];` names the frames wanted.
+pub const TIPS: &str = "tips";
+/// `floating_base;`: the tree's base is a free body, whose pose the methods take first.
+pub const FLOATING_BASE: &str = "floating_base";
+pub const KEYS: [&str; 12] = [CONVENTION, PARAMS, LINKS, TOOL, BASE, TASK, GENERATE, URDF, LIMITS, SNAP, TIPS, FLOATING_BASE];
 
 pub const MODIFIED: &str = "modified";
 pub const STANDARD: &str = "standard";
@@ -52,6 +56,25 @@ pub const LINK_POSES: &str = "link_poses";
 pub const LINK_JACOBIANS: &str = "link_jacobians";
 pub const MANIPULABILITY_GRADIENT: &str = "manipulability_gradient";
 pub const OUTPUTS: [&str; 10] = [DET, INVERSE, JOINT_RATES, SINGULARITY, JACOBIAN_DOT, JACOBIAN_DOT_QD, HESSIAN, LINK_POSES, LINK_JACOBIANS, MANIPULABILITY_GRADIENT];
+
+/// The methods of a tree (`tips:`) that `generate:` may name: every frame at once, and the
+/// mass properties, which need the file's `<inertial>`s. (`forward_<frame>` and
+/// `jacobian_<frame>` are always generated.)
+pub const FRAME_POSES: &str = "frame_poses";
+pub const FRAME_JACOBIANS: &str = "frame_jacobians";
+pub const CENTER_OF_MASS: &str = "center_of_mass";
+pub const COM_JACOBIAN: &str = "com_jacobian";
+pub const GRAVITY_TORQUES: &str = "gravity_torques";
+pub const TREE_OUTPUTS: [&str; 5] = [FRAME_POSES, FRAME_JACOBIANS, CENTER_OF_MASS, COM_JACOBIAN, GRAVITY_TORQUES];
+
+/// The most joints a tree (`tips:`) may move: a humanoid with two five-fingered hands has
+/// about 60. A tree is always composed link by link (its cost is linear in the joints), and
+/// what limits it is the generated fixed-size matrices on the stack: with a floating base the
+/// CoM Jacobian of 60 joints is 3 x 66, each frame's Jacobian 6 x 66 (3.1 KB of f64).
+pub const MAX_TREE_JOINTS: usize = 60;
+
+/// The most frames `tips:` may name.
+pub const MAX_TIPS: usize = 16;
 
 /// The largest robot the macro accepts: a humanoid's foot-to-hand chain has 14 to 16 joints,
 /// a snake arm a few more. The limit is the engine's angle table (`symbolic::poly::MAX_ANGLES`:

@@ -22,7 +22,7 @@ pub mod transform;
 pub mod trig;
 
 pub use real::Real;
-pub use symbolic::{Cost, Singularity, Symbolic, SymbolicSingularity, SymbolicTask};
+pub use symbolic::{Cost, Singularity, Symbolic, SymbolicFrame, SymbolicSingularity, SymbolicTask, SymbolicTree};
 
 #[doc(hidden)]
 #[path = "private.rs"]

@@ -241,3 +241,74 @@ pub struct Singularity<T> {
     /// the singularity and at most 1 in magnitude.
     pub relative_value: T,
 }
+
+/// What the macro derived for a tree (`tips:`): each frame's path and Jacobian, and the mass
+/// properties, as the generated code computes them. A tree is composed link by link, so its
+/// entries are Whitney's quantities rather than expanded closed forms.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SymbolicTree {
+    /// The struct's name.
+    pub name: &'static str,
+    /// The methods' variables in column order (after the base's six with a floating base).
+    pub joints: &'static [&'static str],
+    /// Whether the base is a free body whose pose the methods take first.
+    pub floating_base: bool,
+    /// Every frame `tips:` names, in order.
+    pub frames: &'static [SymbolicFrame],
+    /// The mass the mass properties count, in kg (0 without `<inertial>`s).
+    pub total_mass: f64,
+    /// The centre of mass, its Jacobian and the gravity torques, as formulas over the links
+    /// (empty where not generated).
+    pub mass_properties: &'static [&'static str],
+    /// The constant angles and joint axes taken as exact quarter turns although not written
+    /// exactly.
+    pub snapped: &'static [&'static str],
+    /// What each generated method costs per call.
+    pub costs: &'static [Cost],
+}
+
+/// One frame of a tree.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct SymbolicFrame {
+    /// The name `tips:` gives it.
+    pub name: &'static str,
+    /// The URDF link it is.
+    pub link: &'static str,
+    /// The joints that move it, from the base out; every other column of its Jacobian is 0.
+    pub path: &'static [&'static str],
+    /// Its Jacobian's columns, as formulas.
+    pub jacobian: &'static [&'static str],
+}
+
+impl fmt::Display for SymbolicTree {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let base = if self.floating_base { "floating base, then joints " } else { "fixed base, joints " };
+        write!(f, "{} (URDF tree, {base}", self.name)?;
+        write_joined(f, self.joints, ", ")?;
+        writeln!(f, ")")?;
+        if !self.snapped.is_empty() {
+            writeln!(f, "taken as exact quarter turns:")?;
+            for s in self.snapped {
+                writeln!(f, "  {s}")?;
+            }
+        }
+        for frame in self.frames {
+            write!(f, "frame {} (link `{}`), moved by ", frame.name, frame.link)?;
+            write_joined(f, frame.path, ", ")?;
+            writeln!(f)?;
+            for line in frame.jacobian {
+                writeln!(f, "  {line}")?;
+            }
+        }
+        if !self.mass_properties.is_empty() {
+            writeln!(f, "mass properties (total mass {} kg):", self.total_mass)?;
+            for line in self.mass_properties {
+                writeln!(f, "  {line}")?;
+            }
+        }
+        for c in self.costs {
+            writeln!(f, "{}: {} add, {} mul, {} div, {} neg, {} sin_cos", c.method, c.add, c.mul, c.div, c.neg, c.sin_cos)?;
+        }
+        Ok(())
+    }
+}

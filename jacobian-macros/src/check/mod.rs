@@ -21,6 +21,7 @@ pub mod cell;
 mod frames;
 pub mod model;
 pub mod snap;
+pub mod tree;
 pub mod urdf;
 mod rows;
 mod task;
@@ -95,6 +96,8 @@ struct Entries<'a> {
     urdf: Option<&'a crate::parse::urdf::UrdfInput>,
     limits: Option<(&'a [Row], Span)>,
     snap: Option<&'a Cell>,
+    tips: Option<&'a crate::parse::ast::TipsInput>,
+    floating_base: Option<Span>,
     /// Keys whose entry did not parse (already reported).
     broken: Vec<&'static str>,
 }
@@ -126,6 +129,8 @@ fn collect_entries<'a>(input: &'a RobotInput, cx: &mut Ctxt) -> Entries<'a> {
             Value::Limits(rows, span) => out.limits = Some((rows, *span)),
             Value::Urdf(u) => out.urdf = Some(u),
             Value::Snap(c) => out.snap = Some(c),
+            Value::Tips(t) => out.tips = Some(t),
+            Value::FloatingBase(span) => out.floating_base = Some(*span),
         }
     }
     out
@@ -312,9 +317,8 @@ fn check_table(table: &Table, e: &Entries, b: &mut Builder, cx: &mut Ctxt) -> Bu
     out
 }
 
-/// Rule: a robot comes from a URDF or from a DH table, not both; with a URDF only `task`
-/// may be given besides.
-fn check_urdf(input: &RobotInput, entries: &Entries, urdf: &crate::parse::urdf::UrdfInput, mut cx: Ctxt) -> syn::Result<Checked> {
+/// Rule: the entries that belong to a DH table are not given with a URDF.
+fn check_not_table(entries: &Entries, cx: &mut Ctxt) {
     let table_only = [
         (entries.convention.map(|c| c.span()), symbol::CONVENTION),
         (entries.links.map(|t| t.bracket_span), symbol::LINKS),
@@ -328,9 +332,32 @@ fn check_urdf(input: &RobotInput, entries: &Entries, urdf: &crate::parse::urdf::
             cx.error(span, format!("`{key}` belongs to a DH table, but this robot comes from a URDF: remove it (the URDF gives the chain, and `tip` names the tool frame)"));
         }
     }
+}
+
+/// Rule: a URDF robot is a chain (`tip:` in the `urdf` entry) or a tree (a `tips:` entry),
+/// and `floating_base` is a tree's.
+fn check_urdf_form(urdf: &crate::parse::urdf::UrdfInput, entries: &Entries, cx: &mut Ctxt) {
+    match (&urdf.tip, entries.tips) {
+        (None, None) => cx.push(crate::parse::urdf::error(urdf.base.span(), &urdf.file.value(), "name the tool frame, as in `urdf: \"arm.urdf\", base: \"base_link\", tip: \"tool0\";`, or the frames of a tree with a `tips: [fl = \"FL_FOOT\", ...];` entry")),
+        (Some(tip), Some(_)) => cx.error(tip.span(), "this robot names both a `tip` (a chain) and `tips:` (a tree): keep one"),
+        _ => {}
+    }
+    if let (Some(span), None) = (entries.floating_base, entries.tips) {
+        cx.error(span, "`floating_base` is for a tree: name its frames with a `tips:` entry (a chain's base is fixed)");
+    }
+}
+
+/// Rule: a robot comes from a URDF or from a DH table, not both; with a URDF only `task`
+/// may be given besides.
+fn check_urdf(input: &RobotInput, entries: &Entries, urdf: &crate::parse::urdf::UrdfInput, mut cx: Ctxt) -> syn::Result<Checked> {
+    check_not_table(entries, &mut cx);
+    check_urdf_form(urdf, entries, &mut cx);
+    if let Some(tips) = entries.tips.filter(|_| urdf.tip.is_none()) {
+        return check_tree(input, entries, urdf, tips, cx);
+    }
     let task = entries.task.and_then(|t| check_task(t, &mut cx));
     let snap = check_snap(entries.snap, &mut cx);
-    let loaded = crate::check::urdf::check(urdf, snap).map_err(|e| cx.push(e)).ok();
+    let loaded = urdf.tip.as_ref().and_then(|tip| crate::check::urdf::check(urdf, tip, snap).map_err(|e| cx.push(e)).ok());
     let dof = loaded.as_ref().map(|(_, variables, _)| variables.len());
     let outputs = match entries.generate {
         Some(generate) => check_generate(generate, entries.task, task.is_some() || entries.task.is_none(), dof, &mut cx),
@@ -368,6 +395,35 @@ fn check_urdf(input: &RobotInput, entries: &Entries, urdf: &crate::parse::urdf::
     })
 }
 
+/// A tree (`tips:`): the URDF's part in `tree.rs`. Rule: a tree has no `task` (each frame's
+/// Jacobian is its own method).
+fn check_tree(input: &RobotInput, entries: &Entries, urdf: &crate::parse::urdf::UrdfInput, tips: &crate::parse::ast::TipsInput, mut cx: Ctxt) -> syn::Result<Checked> {
+    if let Some(t) = entries.task {
+        cx.error(t.bracket_span, "a tree has no `task:`: each frame's Jacobian is a method of its own (`jacobian_<frame>`), whose rows you can select");
+    }
+    let snap = check_snap(entries.snap, &mut cx);
+    let loaded = crate::check::tree::check(urdf, tips, entries.floating_base.is_some(), entries.generate, snap).map_err(|e| cx.push(e)).ok();
+    cx.finish()?;
+    let Some((joints, variables, mut path)) = loaded else {
+        return Err(syn::Error::new(urdf.file.span(), "the URDF could not be loaded"));
+    };
+    let snapped = std::mem::take(&mut path.snapped);
+    Ok(Checked {
+        attrs: input.attrs.clone(),
+        vis: input.vis.clone(),
+        name: input.name.clone(),
+        convention: Convention::Urdf,
+        params: Vec::new(),
+        joints,
+        variables,
+        task: None,
+        outputs: Outputs::NONE,
+        limits: None,
+        geometry: Geometry::Tree(path),
+        snapped,
+    })
+}
+
 /// Checks the whole input, reporting every independent mistake, in
 /// the order of the input.
 pub fn check(input: &RobotInput) -> syn::Result<Checked> {
@@ -375,6 +431,12 @@ pub fn check(input: &RobotInput) -> syn::Result<Checked> {
     let entries = collect_entries(input, &mut cx);
     if let Some(urdf) = entries.urdf {
         return check_urdf(input, &entries, urdf, cx);
+    }
+    if let Some(tips) = entries.tips {
+        cx.error(tips.bracket_span, "`tips:` names the frames of a tree read from a URDF: give a `urdf: \"robot.urdf\", base: \"base_link\";` entry (a DH table's tool frame is `tool:`)");
+    }
+    if let Some(span) = entries.floating_base {
+        cx.error(span, "`floating_base` is for a tree read from a URDF (`urdf:` with `tips:`)");
     }
     let convention = check_convention(input, &entries, &mut cx);
     let params = check_params(entries.params.unwrap_or(&[]), &mut cx);

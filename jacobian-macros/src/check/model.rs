@@ -140,6 +140,68 @@ pub struct UrdfPath {
     pub snapped: Vec<String>,
 }
 
+/// A URDF read as a tree (`tips:`), checked: the base and every link below it.
+pub struct TreePath {
+    /// The file's absolute path.
+    pub file: String,
+    /// The base first, then every link below it depth first (children in the file's order):
+    /// a link's parent comes before it.
+    pub links: Vec<TreeLink>,
+    /// The frames `tips:` names: the name as written and the link (index into `links`).
+    pub tips: Vec<(Ident, usize)>,
+    /// The base is a free body (`floating_base;`).
+    pub floating: bool,
+    /// Each variable's (lower, upper) limits from the file.
+    pub limits: Vec<Option<(f64, f64)>>,
+    /// Each variable's URDF joint name, as the file writes it.
+    pub joint_names: Vec<String>,
+    /// What the snapping rule changed, as text for `SYMBOLIC.snapped`.
+    pub snapped: Vec<String>,
+    pub outputs: TreeOutputs,
+}
+
+/// A link of a tree.
+pub struct TreeLink {
+    /// The URDF link's name.
+    pub name: String,
+    /// The parent link (index into `TreePath::links`), the joint's `<origin>` and how it moves;
+    /// `None` for the base.
+    pub parent: Option<(usize, Origin, Motion)>,
+    /// The mass the tree's mass properties count (0 for a link without `<inertial>`, and for a
+    /// link rigidly attached to a fixed base) and its centre in the link's frame.
+    pub mass: f64,
+    pub com: [Number; 3],
+}
+
+/// How a tree's joint moves.
+#[derive(Clone, Copy)]
+pub enum Motion {
+    /// Off every tip's path (or fixed): locked at zero.
+    Locked,
+    /// On a tip's path: joint `joint` of `Checked::joints`, about (or along) `axis`.
+    Moves { joint: usize, axis: JointAxis },
+}
+
+/// Which of a tree's optional methods to generate (`forward_<frame>` and `jacobian_<frame>`
+/// always are).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct TreeOutputs {
+    pub frame_poses: bool,
+    pub frame_jacobians: bool,
+    pub center_of_mass: bool,
+    pub com_jacobian: bool,
+    pub gravity_torques: bool,
+}
+
+impl TreeOutputs {
+    pub const ALL: TreeOutputs = TreeOutputs { frame_poses: true, frame_jacobians: true, center_of_mass: true, com_jacobian: true, gravity_torques: true };
+
+    /// Whether any method needs the masses.
+    pub fn mass(&self) -> bool {
+        self.center_of_mass || self.com_jacobian || self.gravity_torques
+    }
+}
+
 /// A checked robot's geometry: a DH table's rows, or a URDF chain.
 // One value per expansion, moved once into `lower`: its size does not matter.
 #[allow(clippy::large_enum_variant)]
@@ -148,6 +210,7 @@ pub enum Geometry {
     /// each a product of its parts in order (empty: the identity).
     Table { links: Vec<Cells>, tool: Vec<FrameCells>, base: Vec<FrameCells> },
     Urdf(UrdfPath),
+    Tree(TreePath),
 }
 
 /// What `check` produces; `lower` turns it into a [`Robot`].

@@ -17,25 +17,26 @@ use crate::check::model::{ConstAngle, Drive, Joint, JointAxis, JointKind, Origin
 use crate::check::snap::Snap;
 use crate::parse::urdf::{error, Document, RawJoint, RawOrigin, UrdfInput, Written};
 use proc_macro2::Span;
+use syn::LitStr;
 
 /// The joints from `base` down to `tip`.
-fn chain<'a>(joints: &'a [RawJoint], links: &[String], input: &UrdfInput, file: &str) -> syn::Result<Vec<&'a RawJoint>> {
-    for lit in [&input.base, &input.tip] {
+pub(super) fn chain<'a>(joints: &'a [RawJoint], links: &[String], base: &LitStr, tip_lit: &LitStr, file: &str) -> syn::Result<Vec<&'a RawJoint>> {
+    for lit in [base, tip_lit] {
         let name = lit.value();
         if !links.contains(&name) {
             let hint = crate::symbol::nearest(&name, links.iter().map(String::as_str)).map(|n| format!("; did you mean `{n}`?")).unwrap_or_default();
             return Err(error(lit.span(), file, format!("no <link name=\"{name}\">{hint}")));
         }
     }
-    let (base, tip) = (input.base.value(), input.tip.value());
+    let (base_lit, base, tip) = (base, base.value(), tip_lit.value());
     let mut out: Vec<&RawJoint> = Vec::new();
     let mut current = tip.clone();
     while current != base {
-        let j = parent_joint(joints, &current, input, file)?.ok_or_else(|| {
-            error(input.tip.span(), file, format!("link `{tip}` is not below `{base}`: going up from it the chain ends at `{current}`, which has no parent joint"))
+        let j = parent_joint(joints, &current, tip_lit, file)?.ok_or_else(|| {
+            error(tip_lit.span(), file, format!("link `{tip}` is not below `{base}`: going up from it the chain ends at `{current}`, which has no parent joint"))
         })?;
         if out.iter().any(|k| k.child == j.parent) || j.parent == tip {
-            return Err(error(input.tip.span(), file, format!("the joints form a loop: going up from `{tip}`, joint `{}` leads back to `{}`; a URDF is a tree", j.name, j.parent)));
+            return Err(error(tip_lit.span(), file, format!("the joints form a loop: going up from `{tip}`, joint `{}` leads back to `{}`; a URDF is a tree", j.name, j.parent)));
         }
         out.push(j);
         current = j.parent.clone();
@@ -43,9 +44,9 @@ fn chain<'a>(joints: &'a [RawJoint], links: &[String], input: &UrdfInput, file: 
     // Above the base the file must still be a tree: no loop back into the chain.
     let mut above = base.clone();
     let mut steps = 0;
-    while let Some(j) = parent_joint(joints, &above, input, file)? {
+    while let Some(j) = parent_joint(joints, &above, base_lit, file)? {
         if j.parent == tip || out.iter().any(|k| k.child == j.parent) || steps > joints.len() {
-            return Err(error(input.base.span(), file, format!("the joints form a loop through `{base}`: joint `{}` makes `{}` a parent of the base; a URDF is a tree", j.name, j.parent)));
+            return Err(error(base_lit.span(), file, format!("the joints form a loop through `{base}`: joint `{}` makes `{}` a parent of the base; a URDF is a tree", j.name, j.parent)));
         }
         above = j.parent.clone();
         steps += 1;
@@ -55,19 +56,19 @@ fn chain<'a>(joints: &'a [RawJoint], links: &[String], input: &UrdfInput, file: 
 }
 
 /// The joint whose child is `link`, or `None` at the root. Rule: a link has at most one
-/// parent joint (a URDF is a tree); two are an error naming both.
-fn parent_joint<'a>(joints: &'a [RawJoint], link: &str, input: &UrdfInput, file: &str) -> syn::Result<Option<&'a RawJoint>> {
+/// parent joint (a URDF is a tree); two are an error naming both, at `at`.
+pub(super) fn parent_joint<'a>(joints: &'a [RawJoint], link: &str, at: &LitStr, file: &str) -> syn::Result<Option<&'a RawJoint>> {
     let mut parents = joints.iter().filter(|j| j.child == link);
     let first = parents.next();
     if let (Some(a), Some(b)) = (first, parents.next()) {
-        return Err(error(input.tip.span(), file, format!("link `{link}` has two parent joints, `{}` and `{}`; a URDF is a tree, so one of them must go", a.name, b.name)));
+        return Err(error(at.span(), file, format!("link `{link}` has two parent joints, `{}` and `{}`; a URDF is a tree, so one of them must go", a.name, b.name)));
     }
     Ok(first)
 }
 
 /// An axis as a unit vector, a coordinate axis where it is within rounding of one (`snap.rs`);
 /// `None` for a zero or non-finite one.
-fn joint_axis(joint: &str, written: [Written; 3], snap: Snap, snapped: &mut Vec<String>) -> Option<JointAxis> {
+pub(super) fn joint_axis(joint: &str, written: [Written; 3], snap: Snap, snapped: &mut Vec<String>) -> Option<JointAxis> {
     // Scaled by its largest component first, so that `1e308 1e308 0` is a direction too.
     let largest = written.iter().map(|w| w.value.to_f64().abs()).fold(0.0_f64, f64::max);
     if !largest.is_finite() || largest < 1e-12 {
@@ -89,7 +90,7 @@ fn joint_axis(joint: &str, written: [Written; 3], snap: Snap, snapped: &mut Vec<
 }
 
 /// An origin with its rpy angles through the snapping rule.
-fn origin(joint: &str, raw: &RawOrigin, snap: Snap, snapped: &mut Vec<String>) -> Origin {
+pub(super) fn origin(joint: &str, raw: &RawOrigin, snap: Snap, snapped: &mut Vec<String>) -> Origin {
     let rpy = std::array::from_fn(|i| {
         let w = raw.rpy[i];
         let radians = w.value.to_f64();
@@ -123,7 +124,7 @@ pub fn quarter_text(radians: f64) -> &'static str {
 /// A joint's name as an identifier for the docs and `SYMBOLIC`: the name itself when it is a
 /// Rust identifier (`panda_joint1`, `関節1`), else with `_` for each character that cannot be
 /// in one (`joint-2` is `joint_2`) and a leading `j` before a digit.
-fn rust_name(name: &str) -> String {
+pub(super) fn rust_name(name: &str) -> String {
     if syn::parse_str::<syn::Ident>(name).is_ok() {
         return name.to_string();
     }
@@ -141,7 +142,7 @@ fn rust_name(name: &str) -> String {
 
 /// Rule: the names the methods' variables and joints are written with are distinct.
 /// `joint-2` and `joint_2` -> "would both be written `joint_2`".
-fn check_distinct_names<'a>(names: impl IntoIterator<Item = &'a str>, span: Span, file: &str) -> syn::Result<()> {
+pub(super) fn check_distinct_names<'a>(names: impl IntoIterator<Item = &'a str>, span: Span, file: &str) -> syn::Result<()> {
     let mut seen: Vec<(&str, String)> = Vec::new();
     for name in names {
         let written = rust_name(name);
@@ -155,7 +156,7 @@ fn check_distinct_names<'a>(names: impl IntoIterator<Item = &'a str>, span: Span
 
 /// Rule: a URDF's links and joints each have a name of their own. Two `<link name="arm">`
 /// -> "two links named `arm`".
-fn check_unique(doc: &Document, span: Span, file: &str) -> syn::Result<()> {
+pub(super) fn check_unique(doc: &Document, span: Span, file: &str) -> syn::Result<()> {
     let twice = |names: &[&str]| names.iter().enumerate().find(|(i, n)| names[..*i].contains(n)).map(|(_, n)| n.to_string());
     let links: Vec<&str> = doc.links.iter().map(String::as_str).collect();
     if let Some(name) = twice(&links) {
@@ -170,7 +171,7 @@ fn check_unique(doc: &Document, span: Span, file: &str) -> syn::Result<()> {
 
 /// Rule: a mimic joint's own limits hold wherever its leader's allow it to go: the image of
 /// the leader's range under `multiplier * q + offset` lies within the mimic's `<limit>`.
-fn check_mimic_limits(mimic: &RawJoint, leader: &RawJoint, multiplier: f64, offset: f64, span: Span, file: &str) -> syn::Result<()> {
+pub(super) fn check_mimic_limits(mimic: &RawJoint, leader: &RawJoint, multiplier: f64, offset: f64, span: Span, file: &str) -> syn::Result<()> {
     let limits = |j: &RawJoint| if j.kind == "continuous" { None } else { j.geometry.as_ref().ok().and_then(|g| g.limits) };
     let (Some((lo, hi)), Some((leader_lo, leader_hi))) = (limits(mimic), limits(leader)) else { return Ok(()) };
     let (a, b) = (multiplier * leader_lo + offset, multiplier * leader_hi + offset);
@@ -187,12 +188,12 @@ fn check_mimic_limits(mimic: &RawJoint, leader: &RawJoint, multiplier: f64, offs
 /// and the methods' variables: one per movable joint, except that a `<mimic>` joint moves
 /// with its leader's (the leader's own when it is on the chain, else one named after the
 /// leader, at the first of its mimics).
-pub fn check(input: &UrdfInput, snap: Snap) -> syn::Result<(Vec<Joint>, Vec<Variable>, UrdfPath)> {
+pub fn check(input: &UrdfInput, tip: &LitStr, snap: Snap) -> syn::Result<(Vec<Joint>, Vec<Variable>, UrdfPath)> {
     let doc = input.document.as_ref().map_err(Clone::clone)?;
     let file = input.file.value();
     let span = input.file.span();
     check_unique(doc, span, &file)?;
-    let path_joints = chain(&doc.joints, &doc.links, input, &file)?;
+    let path_joints = chain(&doc.joints, &doc.links, &input.base, tip, &file)?;
     let mut movable: Vec<(&RawJoint, JointKind)> = Vec::new();
     let mut segments = Vec::new();
     let mut fixed: Vec<Origin> = Vec::new();
@@ -212,7 +213,7 @@ pub fn check(input: &UrdfInput, snap: Snap) -> syn::Result<(Vec<Joint>, Vec<Vari
         movable.push((j, kind));
     }
     if movable.is_empty() {
-        return Err(error(input.tip.span(), &file, "no movable joint between the base and the tip"));
+        return Err(error(tip.span(), &file, "no movable joint between the base and the tip"));
     }
     if movable.len() > crate::symbol::MAX_JOINTS {
         return Err(error(span, &file, format!("{} joints: the macro supports at most {}", movable.len(), crate::symbol::MAX_JOINTS)));
@@ -226,7 +227,7 @@ pub fn check(input: &UrdfInput, snap: Snap) -> syn::Result<(Vec<Joint>, Vec<Vari
 /// a mistake in the file leaves the robot's API in place.
 pub fn size(input: &UrdfInput) -> Option<(usize, usize)> {
     let doc = input.document.as_ref().ok()?;
-    let movable: Vec<&RawJoint> = chain(&doc.joints, &doc.links, input, "").ok()?.into_iter().filter(|j| j.kind != "fixed").collect();
+    let movable: Vec<&RawJoint> = chain(&doc.joints, &doc.links, &input.base, input.tip.as_ref()?, "").ok()?.into_iter().filter(|j| j.kind != "fixed").collect();
     let mut owners: Vec<&str> = Vec::new();
     for j in &movable {
         let name = match j.mimic.as_ref().and_then(|m| m.as_ref().ok()) {
@@ -242,7 +243,7 @@ pub fn size(input: &UrdfInput) -> Option<(usize, usize)> {
 }
 
 /// Rule: a chain's joints are revolute, continuous, prismatic or fixed (`None`).
-fn joint_kind(j: &RawJoint, span: Span, file: &str) -> syn::Result<Option<JointKind>> {
+pub(super) fn joint_kind(j: &RawJoint, span: Span, file: &str) -> syn::Result<Option<JointKind>> {
     match j.kind.as_str() {
         "revolute" | "continuous" => Ok(Some(JointKind::Revolute)),
         "prismatic" => Ok(Some(JointKind::Prismatic)),
@@ -256,7 +257,7 @@ type Limits = Option<(f64, f64)>;
 
 /// The joints' drives, the variables and each variable's limits. Rule: a mimic joint's
 /// leader is a movable joint of the file that is not itself a mimic joint.
-fn drives(doc: &Document, movable: &[(&RawJoint, JointKind)], span: Span, file: &str) -> syn::Result<(Vec<Joint>, Vec<Variable>, Vec<Limits>)> {
+pub(super) fn drives(doc: &Document, movable: &[(&RawJoint, JointKind)], span: Span, file: &str) -> syn::Result<(Vec<Joint>, Vec<Variable>, Vec<Limits>)> {
     // The joints whose variables these are, in order.
     let mut owners: Vec<(&RawJoint, JointKind)> = Vec::new();
     let mut leaders = Vec::new();

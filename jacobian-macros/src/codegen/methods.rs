@@ -206,18 +206,7 @@ impl Model<'_> {
     /// `within_limits`: every variable within its limits, bounds included, and finite (false
     /// for a NaN or an infinity on every joint, with limits or without).
     fn within_limits_method(&self) -> Method {
-        let limits = self.robot.joint_limits();
-        let checks = (0..self.robot.dof()).map(|i| {
-            let at = Literal::usize_unsuffixed(i);
-            match limits.and_then(|l| l.get(i).copied().flatten()) {
-                Some((lo, hi)) => quote!(::jacobian::__private::lit::<T>(#lo) <= q[#at] && q[#at] <= ::jacobian::__private::lit::<T>(#hi)),
-                None => quote!(q[#at].is_finite()),
-            }
-        });
-        let sig = self.signature("within_limits");
-        let tokens = quote!(#sig { #(#checks)&&* });
-        let doc = "Whether every joint of `q` is within its limits (`JOINT_LIMITS`, bounds included) and finite: false for a NaN or an infinity, also on a joint without limits (a continuous joint).".to_string();
-        Method { name: "within_limits".into(), doc, tokens, ops: None }
+        within_limits_method(self.robot, self.signature("within_limits"))
     }
 
     /// [det, inverse, joint_rates, singularity, singular_factors] of a square task with a
@@ -396,6 +385,22 @@ impl Model<'_> {
     pub(super) fn ik_frame_is_tool(&self) -> bool {
         self.robot.task.as_ref().is_some_and(|t| t.frame == crate::check::model::TaskFrame::Tool)
     }
+}
+
+/// `within_limits` (signature `sig`): every variable within its limits, bounds included, and
+/// finite (false for a NaN or an infinity on every joint, with limits or without).
+pub(super) fn within_limits_method(robot: &crate::lower::model::Robot, sig: TokenStream) -> Method {
+    let limits = robot.joint_limits();
+    let checks = (0..robot.dof()).map(|i| {
+        let at = Literal::usize_unsuffixed(i);
+        match limits.and_then(|l| l.get(i).copied().flatten()) {
+            Some((lo, hi)) => quote!(::jacobian::__private::lit::<T>(#lo) <= q[#at] && q[#at] <= ::jacobian::__private::lit::<T>(#hi)),
+            None => quote!(q[#at].is_finite()),
+        }
+    });
+    let tokens = quote!(#sig { #(#checks)&&* });
+    let doc = "Whether every joint of `q` is within its limits (`JOINT_LIMITS`, bounds included) and finite: false for a NaN or an infinity, also on a joint without limits (a continuous joint).".to_string();
+    Method { name: "within_limits".into(), doc, tokens, ops: None }
 }
 
 /// The pose from outputs [px, py, pz, r00 .. r22].

@@ -11,6 +11,7 @@ mod numeric;
 mod second_order;
 mod stub;
 pub mod table;
+pub mod tree;
 
 pub use crate::derive::Model;
 use crate::formulas::Formulas;
@@ -184,7 +185,7 @@ fn ik_robot_impl(model: &Model, cfgs: &[&syn::Attribute]) -> TokenStream {
 
 /// `JOINT_LIMITS`: every variable's limits from a URDF or a table's `limits:`, `None` for a
 /// joint without (and for every joint of a robot without any).
-fn joint_limits_const(robot: &crate::lower::model::Robot) -> TokenStream {
+pub(crate) fn joint_limits_const(robot: &crate::lower::model::Robot) -> TokenStream {
     let n = Literal::usize_unsuffixed(robot.dof());
     let limits = robot.joint_limits();
     let entries = (0..robot.dof()).map(|i| match limits.and_then(|l| l.get(i).copied().flatten()) {
@@ -193,6 +194,7 @@ fn joint_limits_const(robot: &crate::lower::model::Robot) -> TokenStream {
     });
     let source = match (&robot.urdf, limits) {
         (Some(u), _) => format!("from `{}`", u.file),
+        (None, _) if robot.tree.is_some() => "from the URDF".to_string(),
         (None, Some(_)) => "from the table's `limits:`".to_string(),
         (None, None) => "(this table gives none: add a `limits:` entry to give them)".to_string(),
     };
@@ -204,7 +206,7 @@ fn joint_limits_const(robot: &crate::lower::model::Robot) -> TokenStream {
 /// to every item emitted for it, or a configured-out struct leaves its impls behind), and the
 /// traits of the user's `#[derive]`s that the macro does not derive itself (Clone, Copy,
 /// Debug and PartialEq are always derived: listing them again is no conflict).
-fn split_attributes(attrs: &[syn::Attribute]) -> (Vec<&syn::Attribute>, Vec<&syn::Attribute>, Vec<syn::Path>) {
+pub(crate) fn split_attributes(attrs: &[syn::Attribute]) -> (Vec<&syn::Attribute>, Vec<&syn::Attribute>, Vec<syn::Path>) {
     const DERIVED: [&str; 4] = ["Clone", "Copy", "Debug", "PartialEq"];
     let (mut rest, mut cfgs, mut derives) = (Vec::new(), Vec::new(), Vec::new());
     for attr in attrs {

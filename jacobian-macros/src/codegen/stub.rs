@@ -5,7 +5,7 @@
 //! mistake in one entry leaves the others' API in place. A test below holds the stub's
 //! signatures equal to the real methods' on robots of every kind.
 
-use super::table::{Shape, TaskShape};
+use super::table::{Shape, TaskShape, TreeShape};
 use crate::check::model::Outputs;
 use crate::parse::ast::{RobotInput, Value};
 use crate::symbol;
@@ -18,6 +18,8 @@ struct Stub {
     name: Ident,
     params: Vec<Ident>,
     shape: Option<Shape>,
+    /// A tree's shape (`tips:`), when the input tells it.
+    tree: Option<TreeShape>,
 }
 
 /// The stub's outline from the parsed input.
@@ -48,7 +50,44 @@ fn outline(input: &RobotInput) -> Stub {
         }
     }
     let shape = size.filter(|&(dof, _)| dof > 0 && dof <= symbol::MAX_JOINTS).map(|(dof, links)| Shape { dof, links, task, outputs });
-    Stub { vis, name: input.name.clone(), params, shape }
+    let tree = tree_outline(input);
+    Stub { vis, name: input.name.clone(), params, shape: shape.filter(|_| tree.is_none()), tree }
+}
+
+/// A tree's shape from what parsed: its variables counted from the file, its frames as
+/// named, the mass properties where `generate:` names them (or, without the entry, where the
+/// file has a mass).
+fn tree_outline(input: &RobotInput) -> Option<TreeShape> {
+    let (mut urdf, mut tips, mut floating, mut generate) = (None, None, false, None);
+    for entry in &input.entries {
+        match &entry.value {
+            Value::Urdf(u) => urdf = Some(u),
+            Value::Tips(t) => tips = Some(t),
+            Value::FloatingBase(_) => floating = true,
+            Value::Generate(items) => generate = Some(items),
+            _ => {}
+        }
+    }
+    let (urdf, tips) = (urdf?, tips?);
+    let dof = crate::check::tree::size(urdf, tips).filter(|&n| n > 0 && n <= symbol::MAX_TREE_JOINTS)?;
+    let has_mass = urdf.document.as_ref().is_ok_and(|d| d.inertials.iter().flatten().any(|i| i.as_ref().is_ok_and(|i| i.mass > 0.0)));
+    let mut outputs = crate::check::model::TreeOutputs::ALL;
+    if let Some(items) = generate {
+        let named = |k: &str| items.iter().any(|i| i == k);
+        outputs = crate::check::model::TreeOutputs {
+            frame_poses: named(symbol::FRAME_POSES),
+            frame_jacobians: named(symbol::FRAME_JACOBIANS),
+            center_of_mass: named(symbol::CENTER_OF_MASS),
+            com_jacobian: named(symbol::COM_JACOBIAN),
+            gravity_torques: named(symbol::GRAVITY_TORQUES),
+        };
+    } else if !has_mass {
+        outputs.center_of_mass = false;
+        outputs.com_jacobian = false;
+        outputs.gravity_torques = false;
+    }
+    let frames = tips.tips.iter().map(|(n, _)| n.to_string()).collect();
+    Some(TreeShape { dof, frames, floating, outputs })
 }
 
 /// The methods a `generate:` entry names (the unknown names are the error being reported).
@@ -82,7 +121,7 @@ fn raw_outline(input: &TokenStream) -> Option<Stub> {
         Some(TokenTree::Ident(p)) if p == "pub" => quote!(pub),
         _ => TokenStream::new(),
     };
-    Some(Stub { vis, name: name.clone(), params: Vec::new(), shape: None })
+    Some(Stub { vis, name: name.clone(), params: Vec::new(), shape: None, tree: None })
 }
 
 /// On bad input, a struct of the same name, fields and (where the input tells the shape)
@@ -95,7 +134,7 @@ pub fn stub(input: &TokenStream) -> TokenStream {
             None => return TokenStream::new(),
         },
     };
-    let Stub { vis, name, params, shape } = &outline;
+    let Stub { vis, name, params, shape, tree } = &outline;
     let fields = if params.is_empty() {
         quote!({ _scalar: ::core::marker::PhantomData<T> })
     } else {
@@ -128,7 +167,29 @@ pub fn stub(input: &TokenStream) -> TokenStream {
             }
         }
     });
+    let tree_items = tree.as_ref().map(|shape| {
+        let signatures = shape.methods().into_iter().filter_map(|m| shape.signature(&m));
+        let n = Literal::usize_unsuffixed(shape.dof);
+        let k = Literal::usize_unsuffixed(shape.frames.len());
+        let frames = &shape.frames;
+        quote! {
+            #[allow(dead_code)]
+            impl #name<f64> {
+                pub const DOF: usize = #n;
+                pub const JOINTS: [&'static str; #n] = [""; #n];
+                pub const FRAMES: [&'static str; #k] = [#(#frames),*];
+                pub const TOTAL_MASS: f64 = 0.0;
+                pub const JOINT_LIMITS: [Option<(f64, f64)>; #n] = [None; #n];
+            }
+            #[allow(dead_code, unused_variables)]
+            impl<T: #p::Real> #name<T> {
+                #( #signatures { #unreachable } )*
+            }
+        }
+    });
     quote! {
+        #tree_items
+
         #[allow(dead_code)]
         #[derive(::core::clone::Clone, ::core::marker::Copy, ::core::fmt::Debug, ::core::cmp::PartialEq)]
         #vis struct #name<T = f64> #fields

@@ -140,3 +140,80 @@ impl Shape {
         quote!(pub fn singular_factors(&self, q: &[T; #n]) -> [T; #k])
     }
 }
+
+/// What decides a tree's methods (`tips:`) and their signatures.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TreeShape {
+    /// The joints' variables.
+    pub dof: usize,
+    /// The frames' names, in `tips:` order.
+    pub frames: Vec<String>,
+    pub floating: bool,
+    /// What `generate:` asks for, the mass properties only where the file has masses.
+    pub outputs: crate::check::model::TreeOutputs,
+}
+
+impl TreeShape {
+    /// The Jacobians' columns: the joints', after the base's six with a floating base.
+    pub fn columns(&self) -> usize {
+        self.dof + if self.floating { 6 } else { 0 }
+    }
+
+    /// Every method, in the order the docs list them.
+    pub fn methods(&self) -> Vec<String> {
+        let mut out: Vec<String> = Vec::new();
+        for f in &self.frames {
+            out.push(format!("forward_{f}"));
+            out.push(format!("jacobian_{f}"));
+        }
+        let o = self.outputs;
+        let wanted = [
+            (o.frame_poses, symbol::FRAME_POSES),
+            (o.frame_jacobians, symbol::FRAME_JACOBIANS),
+            (o.center_of_mass, symbol::CENTER_OF_MASS),
+            (o.com_jacobian, symbol::COM_JACOBIAN),
+            (o.gravity_torques, symbol::GRAVITY_TORQUES),
+        ];
+        out.extend(wanted.iter().filter(|w| w.0).map(|w| w.1.to_string()));
+        out.push("within_limits".into());
+        out
+    }
+
+    /// The signature of method `name` (without its body), or `None` for a name this shape
+    /// does not have.
+    pub fn signature(&self, name: &str) -> Option<TokenStream> {
+        if !self.methods().iter().any(|m| m == name) {
+            return None;
+        }
+        let p = quote!(::jacobian::__private);
+        let n = Literal::usize_unsuffixed(self.dof);
+        let v = Literal::usize_unsuffixed(self.columns());
+        let k = Literal::usize_unsuffixed(self.frames.len());
+        let iso = quote!(#p::IsometryMatrix3<T>);
+        let args = if self.floating { quote!(base: &#iso, q: &[T; #n]) } else { quote!(q: &[T; #n]) };
+        let ident = proc_macro2::Ident::new(name, proc_macro2::Span::call_site());
+        let jac = |rows: usize| {
+            let rows = Literal::usize_unsuffixed(rows);
+            quote!(#p::SMatrix<T, #rows, #v>)
+        };
+        Some(match name {
+            symbol::FRAME_POSES => quote!(pub fn frame_poses(&self, #args) -> [#iso; #k]),
+            symbol::FRAME_JACOBIANS => {
+                let j = jac(6);
+                quote!(pub fn frame_jacobians(&self, #args) -> [#j; #k])
+            }
+            symbol::CENTER_OF_MASS => quote!(pub fn center_of_mass(&self, #args) -> #p::SVector<T, 3>),
+            symbol::COM_JACOBIAN => {
+                let j = jac(3);
+                quote!(pub fn com_jacobian(&self, #args) -> #j)
+            }
+            symbol::GRAVITY_TORQUES => quote!(pub fn gravity_torques(&self, #args, gravity: &#p::SVector<T, 3>) -> #p::SVector<T, #v>),
+            "within_limits" => quote!(pub fn within_limits(&self, q: &[T; #n]) -> bool),
+            _ if name.starts_with("forward_") => quote!(pub fn #ident(&self, #args) -> #iso),
+            _ => {
+                let j = jac(6);
+                quote!(pub fn #ident(&self, #args) -> #j)
+            }
+        })
+    }
+}

@@ -15,6 +15,7 @@
 
 pub mod euler;
 pub mod kinematics;
+pub mod tree;
 pub mod task;
 
 use crate::symbolic::budget::Budget;

@@ -16,6 +16,7 @@ mod triangular;
 pub mod dag;
 mod second_order;
 pub mod staged;
+pub mod tree;
 mod task;
 
 use crate::derive::Model;

@@ -63,13 +63,14 @@ pub(super) fn exact_or(dag: &mut Dag, normal: Option<&Poly>, build: impl FnOnce(
     }
 }
 
+#[derive(Clone, Copy)]
 pub struct StagedFrame {
     pub r: [[S; 3]; 3],
     pub p: [S; 3],
 }
 
 /// `prev * link`, entry by entry, with `normal` the product's exact normal form if known.
-fn compose(dag: &mut Dag, prev: &StagedFrame, link: &Frame, normal: Option<&Frame>) -> StagedFrame {
+pub(super) fn compose(dag: &mut Dag, prev: &StagedFrame, link: &Frame, normal: Option<&Frame>) -> StagedFrame {
     let mut r: [[S; 3]; 3] = Default::default();
     for a in 0..3 {
         for b in 0..3 {
@@ -101,7 +102,7 @@ pub(super) fn rotate(dag: &mut Dag, frame: &StagedFrame, a: usize, v: &[Poly; 3]
     })
 }
 
-fn from_frame(dag: &mut Dag, f: &Frame) -> StagedFrame {
+pub(super) fn from_frame(dag: &mut Dag, f: &Frame) -> StagedFrame {
     let mut r: [[S; 3]; 3] = Default::default();
     let mut p: [S; 3] = Default::default();
     for a in 0..3 {

@@ -15,6 +15,7 @@
 pub mod model;
 mod table;
 pub mod transform;
+mod tree;
 mod urdf;
 
 use transform::steps_transform;
@@ -26,6 +27,8 @@ use crate::symbolic::poly::Angle;
 pub fn lower(checked: Checked) -> Robot {
     let mut robot = in_algebra(checked);
     match (&robot.urdf, robot.convention) {
+        // A tree's angles stay each joint's own: its frames are composed link by link.
+        _ if robot.tree.is_some() => {}
         (Some(_), _) => merge_urdf(&mut robot),
         (None, Convention::Standard) => merge_dh(&mut robot, false),
         (None, _) => merge_dh(&mut robot, true),
@@ -37,6 +40,7 @@ pub fn lower(checked: Checked) -> Robot {
 /// algebra (identity sums).
 fn in_algebra(c: Checked) -> Robot {
     let mut angles = Vec::new();
+    let mut lowered_tree = None;
     let (links, tool, base, urdf) = match c.geometry {
         Geometry::Table { links, tool, base } => {
             let links: Vec<Link> = links.iter().enumerate().map(|(i, cells)| table::link(cells, c.joints.get(i).map(|j| (i, j)), &mut angles)).collect();
@@ -45,6 +49,10 @@ fn in_algebra(c: Checked) -> Robot {
             (links, tool, base, None)
         }
         Geometry::Urdf(path) => (Vec::new(), Vec::new(), Vec::new(), Some(urdf::steps(path, &c.joints, &mut angles))),
+        Geometry::Tree(path) => {
+            lowered_tree = Some(tree::lower(path, &c.joints, &mut angles));
+            (Vec::new(), Vec::new(), Vec::new(), None)
+        }
     };
     number_joint_angles(&mut angles, &c.joints);
     Robot {
@@ -65,6 +73,7 @@ fn in_algebra(c: Checked) -> Robot {
         limits: c.limits,
         urdf,
         snapped: c.snapped,
+        tree: lowered_tree,
     }
 }
 

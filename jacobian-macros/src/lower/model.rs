@@ -130,6 +130,39 @@ pub struct Link {
     pub theta: TrigCell,
 }
 
+/// A tree read from a URDF, in the algebra's types. Link i's URDF frame in the base is
+/// F_i = A_i U_i, where A_i = A_parent `fixed_i` M(q_i) is its joint's frame turned so that the
+/// axis is z (M = Rz(q) or Tz(q); the identity for a locked joint) and U_i the constant turn
+/// back; `fixed_i` already holds the parent's U.
+pub struct Tree {
+    /// The file's absolute path.
+    pub file: String,
+    pub links: Vec<TreeLink>,
+    /// Each frame `tips:` names, and its link.
+    pub tips: Vec<(Ident, usize)>,
+    pub floating: bool,
+    pub limits: Vec<Option<(f64, f64)>>,
+    /// Each variable's URDF joint name.
+    pub joint_names: Vec<String>,
+    pub outputs: crate::check::model::TreeOutputs,
+}
+
+pub struct TreeLink {
+    /// The URDF link's name.
+    pub name: String,
+    pub parent: Option<usize>,
+    /// U_parent Trans(xyz) Rz(yaw) Ry(pitch) Rx(roll) C, constant.
+    pub fixed: crate::symbolic::frame::Frame,
+    /// The joint that moves it (index into `Robot::joints`), or `None` where locked.
+    pub joint: Option<usize>,
+    /// U = C^-1: the joint's turned frame back to the link's URDF frame.
+    pub unturn: crate::symbolic::frame::Frame,
+    /// The mass counted (kg) and its centre in the turned frame A_i (that is, U times the
+    /// file's `<inertial><origin xyz>`).
+    pub mass: f64,
+    pub com: [Number; 3],
+}
+
 pub struct Robot {
     pub attrs: Vec<Attribute>,
     pub vis: Visibility,
@@ -159,12 +192,15 @@ pub struct Robot {
     pub urdf: Option<UrdfChain>,
     /// What the snapping rule changed, for `SYMBOLIC.snapped`.
     pub snapped: Vec<String>,
+    /// Set when the robot is a tree (`tips:`): then `links`, `tool`, `base` and `urdf` are
+    /// empty, `joints` are the tree's moving joints and every angle is a joint's own.
+    pub tree: Option<Tree>,
 }
 
 impl Robot {
     /// Each joint's (lower, upper) position limit, from `limits:` or the URDF.
     pub fn joint_limits(&self) -> Option<&[Option<(f64, f64)>]> {
-        self.limits.as_deref().or(self.urdf.as_ref().map(|u| u.limits.as_slice()))
+        self.limits.as_deref().or(self.urdf.as_ref().map(|u| u.limits.as_slice())).or(self.tree.as_ref().map(|t| t.limits.as_slice()))
     }
 
     /// The number of the methods' variables (the joints, but for mimic joints).

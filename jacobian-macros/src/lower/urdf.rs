@@ -50,7 +50,7 @@ fn quarter(axis: usize, turns: u8) -> Step {
 /// C, which turns z onto the joint axis `unit` (checked to be a unit vector), and C^-1:
 /// exact quarter turns for the coordinate axes, else the rotation about z x u by the angle
 /// between them (Rodrigues), as numbers.
-fn align(axis: JointAxis) -> (Vec<Step>, Vec<Step>) {
+pub(super) fn align(axis: JointAxis) -> (Vec<Step>, Vec<Step>) {
     let (c, inv) = match axis {
         JointAxis::Coordinate { axis: 2, negative: false } => (vec![], vec![]),
         JointAxis::Coordinate { axis: 2, negative: true } => (vec![quarter(0, 2)], vec![quarter(0, 2)]),
@@ -81,7 +81,7 @@ fn turn_z_onto(u: [f64; 3]) -> [[f64; 3]; 3] {
 }
 
 /// Trans(xyz) Rz(yaw) Ry(pitch) Rx(roll), skipping identities.
-fn origin_steps(j: &Origin) -> Vec<Step> {
+pub(super) fn origin_steps(j: &Origin) -> Vec<Step> {
     let mut steps = Vec::new();
     if j.xyz.iter().any(|c| !c.is_zero()) {
         steps.push(Step::Trans(j.xyz.map(Poly::constant)));

@@ -35,6 +35,17 @@ pub enum Value {
     Limits(Vec<Row>, proc_macro2::Span),
     /// `snap: 1e-6;`: how far from a quarter turn a constant angle may be and still be one.
     Snap(Cell),
+    /// `tips: [fl = "FL_FOOT", fr = "FR_FOOT"];`: a URDF read as a tree, with the frames wanted.
+    Tips(TipsInput),
+    /// `floating_base;` (the keyword's span).
+    FloatingBase(Span),
+}
+
+/// `tips: [name = "link", ...];`
+pub struct TipsInput {
+    /// Each frame's name as written and the link it is.
+    pub tips: Vec<(Ident, syn::LitStr)>,
+    pub bracket_span: Span,
 }
 
 impl Entry {
@@ -52,6 +63,8 @@ impl Entry {
             Value::Limits(..) => LIMITS,
             Value::Urdf(_) => URDF,
             Value::Snap(_) => SNAP,
+            Value::Tips(_) => TIPS,
+            Value::FloatingBase(_) => FLOATING_BASE,
         }
     }
 }

@@ -79,6 +79,13 @@ fn parse_entry(input: ParseStream) -> syn::Result<Entry> {
             .unwrap_or_default();
         return Err(syn::Error::new(key.span(), format!("unknown entry `{key}`: expected one of {list}{hint}")));
     };
+    if known == symbol::FLOATING_BASE {
+        if !input.peek(Token![;]) {
+            return Err(input.error("`floating_base` takes no value: write `floating_base;`"));
+        }
+        input.parse::<Token![;]>()?;
+        return Ok(Entry { value: Value::FloatingBase(key.span()), key });
+    }
     if !input.peek(Token![:]) {
         return Err(input.error(format!("expected `:` after `{key}`, as in `{key}: ...;`")));
     }
@@ -93,6 +100,7 @@ fn parse_entry(input: ParseStream) -> syn::Result<Entry> {
         symbol::URDF => Value::Urdf(parse_urdf(input)?),
         symbol::LIMITS => parse_limits(input)?,
         symbol::SNAP => Value::Snap(parse_value_cell(input)?),
+        symbol::TIPS => Value::Tips(parse_tips(input)?),
         _ => Value::Generate(parse_list(input, &key, "`generate: det, joint_rates;`")?),
     };
     if !input.peek(Token![;]) {
@@ -168,9 +176,29 @@ fn parse_limits(input: ParseStream) -> syn::Result<Value> {
     Ok(Value::Limits(rows, bracket.span.join()))
 }
 
-/// `"robots/panda.urdf", base: "panda_link0", tip: "panda_hand"`
+/// `[fl = "FL_FOOT", fr = "FR_FOOT"]`
+fn parse_tips(input: ParseStream) -> syn::Result<crate::parse::ast::TipsInput> {
+    let example = "write `tips: [fl = \"FL_FOOT\", fr = \"FR_FOOT\"];`: each frame's name, then the URDF link it is";
+    let content;
+    let bracket = bracketed!(content in input);
+    let mut tips = Vec::new();
+    while !content.is_empty() {
+        let name: Ident = content.call(Ident::parse_any).map_err(|e| syn::Error::new(e.span(), format!("expected a frame's name: {example}")))?;
+        content.parse::<Token![=]>().map_err(|e| syn::Error::new(e.span(), format!("expected `=` after `{name}`: {example}")))?;
+        let link: syn::LitStr = content.parse().map_err(|e| syn::Error::new(e.span(), format!("expected the link's name as a string: {example}")))?;
+        tips.push((name, link));
+        if content.is_empty() {
+            break;
+        }
+        content.parse::<Token![,]>().map_err(|e| syn::Error::new(e.span(), format!("expected `,` between the frames: {example}")))?;
+    }
+    Ok(crate::parse::ast::TipsInput { tips, bracket_span: bracket.span.join() })
+}
+
+/// `"robots/panda.urdf", base: "panda_link0", tip: "panda_hand"`, or without the tip for a
+/// tree (whose frames a `tips:` entry names).
 fn parse_urdf(input: ParseStream) -> syn::Result<crate::parse::urdf::UrdfInput> {
-    let example = "write `urdf: \"robots/arm.urdf\", base: \"base_link\", tip: \"tool0\";` (the path relative to the crate's Cargo.toml)";
+    let example = "write `urdf: \"robots/arm.urdf\", base: \"base_link\", tip: \"tool0\";` for a chain, or `urdf: \"robots/dog.urdf\", base: \"base_link\";` with a `tips:` entry for a tree (the path relative to the crate's Cargo.toml)";
     let file: syn::LitStr = input.parse().map_err(|e| syn::Error::new(e.span(), format!("expected the URDF file's path as a string: {example}")))?;
     let named = |key: &str| -> syn::Result<syn::LitStr> {
         input.parse::<Token![,]>().map_err(|e| syn::Error::new(e.span(), format!("expected `, {key}: \"...\"`: {example}")))?;
@@ -182,7 +210,7 @@ fn parse_urdf(input: ParseStream) -> syn::Result<crate::parse::urdf::UrdfInput> 
         input.parse::<syn::LitStr>().map_err(|e| syn::Error::new(e.span(), format!("expected the {key} link's name as a string: {example}")))
     };
     let base = named(symbol::BASE)?;
-    let tip = named(symbol::TIP)?;
+    let tip = if input.peek(Token![;]) { None } else { Some(named(symbol::TIP)?) };
     // The file is part of the input: read here, so that checking it is pure.
     let document = crate::parse::urdf::read(&file);
     Ok(crate::parse::urdf::UrdfInput { file, base, tip, document })

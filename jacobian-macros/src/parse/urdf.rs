@@ -8,11 +8,12 @@ use crate::symbolic::number::Number;
 use proc_macro2::Span;
 use syn::LitStr;
 
-/// `urdf: "robots/panda.urdf", base: "panda_link0", tip: "panda_hand";`
+/// `urdf: "robots/panda.urdf", base: "panda_link0", tip: "panda_hand";` (a chain), or without
+/// `tip` (a tree, whose frames the `tips:` entry names).
 pub struct UrdfInput {
     pub file: LitStr,
     pub base: LitStr,
-    pub tip: LitStr,
+    pub tip: Option<LitStr>,
     /// The file as read by the parse stage, or why it could not be.
     pub document: syn::Result<Document>,
 }
@@ -22,7 +23,16 @@ pub struct Document {
     /// The file's absolute path.
     pub path: String,
     pub links: Vec<String>,
+    /// Each link's `<inertial>` (beside `links`), read likewise: reported only where used.
+    pub inertials: Vec<Option<syn::Result<RawInertial>>>,
     pub joints: Vec<RawJoint>,
+}
+
+/// A link's `<inertial>`: its `<mass value>` and the centre of mass, `<origin xyz>` in the
+/// link's frame (the inertia tensor does not enter kinematics or gravity).
+pub struct RawInertial {
+    pub mass: f64,
+    pub xyz: [Number; 3],
 }
 
 pub struct RawJoint {
@@ -142,6 +152,28 @@ fn read_geometry(j: roxmltree::Node, name: &str, file: &str, span: Span) -> syn:
     Ok(Geometry { origin: RawOrigin { xyz, rpy }, axis, limits })
 }
 
+/// A link's `<inertial>`, if it has one. Rule: the mass is a finite number, not negative, and
+/// the centre's coordinates are finite (`<mass value="nan"/>`, `-1` are errors naming the link).
+fn read_inertial(link: roxmltree::Node, file: &str, span: Span) -> Option<syn::Result<RawInertial>> {
+    let inertial = link.children().find(|n| n.has_tag_name("inertial"))?;
+    let name = link.attribute("name").unwrap_or("?");
+    let bad = |e: String| error(span, file, format!("<link name=\"{name}\">: <inertial>: {e}"));
+    let read = || -> syn::Result<RawInertial> {
+        let mass_text = inertial.children().find(|n| n.has_tag_name("mass")).and_then(|m| m.attribute("value")).unwrap_or("0");
+        let mass = parse_number(mass_text).map(|m| m.to_f64()).filter(|m| m.is_finite()).ok_or_else(|| bad(format!("malformed <mass value=\"{mass_text}\">: write a decimal number of kilograms")))?;
+        if mass < 0.0 {
+            return Err(bad(format!("<mass value=\"{mass_text}\"> is negative: a link's mass is zero or more")));
+        }
+        let origin = inertial.children().find(|n| n.has_tag_name("origin"));
+        let xyz = parse_triple(origin.and_then(|o| o.attribute("xyz")), ["0", "0", "0"]).map_err(|e| bad(format!("<origin xyz>: {e}")))?.map(|w| w.value);
+        if xyz.iter().any(|c| !c.to_f64().is_finite()) {
+            return Err(bad("<origin xyz>: the centre of mass must be finite".into()));
+        }
+        Ok(RawInertial { mass, xyz })
+    };
+    Some(read())
+}
+
 /// The parse stage's part: reads the file (relative to the crate's Cargo.toml) and its
 /// links and joints.
 pub fn read(file_lit: &LitStr) -> syn::Result<Document> {
@@ -154,8 +186,10 @@ pub fn read(file_lit: &LitStr) -> syn::Result<Document> {
     if !doc.root_element().has_tag_name("robot") {
         return Err(error(span, &file, "the root element must be <robot>"));
     }
-    let links: Vec<String> = doc.root_element().children().filter(|n| n.has_tag_name("link")).filter_map(|n| n.attribute("name")).map(str::to_string).collect();
+    let link_nodes: Vec<roxmltree::Node> = doc.root_element().children().filter(|n| n.has_tag_name("link")).filter(|n| n.attribute("name").is_some()).collect();
+    let links: Vec<String> = link_nodes.iter().filter_map(|n| n.attribute("name")).map(str::to_string).collect();
+    let inertials = link_nodes.iter().map(|n| read_inertial(*n, &file, span)).collect();
     let joints = read_joints(&doc, &file, span)?;
-    Ok(Document { path: path.to_string_lossy().into_owned(), links, joints })
+    Ok(Document { path: path.to_string_lossy().into_owned(), links, inertials, joints })
 }
 

@@ -1,0 +1,320 @@
+//! A tree's methods as arenas: every link frame composed once from its parent's (so that
+//! the frames share their prefixes and each joint's sine and cosine), each frame's Jacobian
+//! by Whitney's columns [z_k x (p - o_k); z_k] over the joints of its path, and the mass
+//! properties from the subtree sums S_k = sum over the links i below joint k of m_i p_i:
+//! the CoM Jacobian's column k is z_k x (S_k - M_k o_k) / M and the gravity torque
+//! tau_k = -g . (z_k x (S_k - M_k o_k)), which is -sum_i J_i^T m_i g, in one pass each.
+//!
+//! A floating base is six more variables before the joints: the base's linear and angular
+//! velocity in its own frame. Their columns are Whitney's too, for "joints" along and about
+//! the base's axes R e_j through its origin: [R e_j; 0] and [R e_j x (p - p_base); R e_j].
+//! The base's pose is input 0 ([r00, r01, .., r22, px, py, pz]), gravity input 1.
+
+use super::dag::{Dag, Id, Node, Signed};
+use super::staged::{add, compose, constant, from_frame, mul, neg, resolve, rotate, StagedFrame, S};
+use super::Formula;
+use crate::check::model::JointKind;
+use crate::derive::tree::TreeModel;
+use crate::symbolic::frame::Frame;
+use crate::symbolic::number::Number;
+use crate::symbolic::poly::TrigFn;
+
+/// Every method of a tree.
+pub struct TreeFormulas {
+    /// [px, py, pz, r00 .. r22] of every frame, in `tips:` order.
+    pub frame_poses: Option<Formula>,
+    /// Every frame's Jacobian, row-major 6 x V each.
+    pub frame_jacobians: Option<Formula>,
+    /// Each frame's pose and Jacobian on its own.
+    pub forward: Vec<Formula>,
+    pub jacobian: Vec<Formula>,
+    pub center_of_mass: Option<Formula>,
+    /// Row-major 3 x V.
+    pub com_jacobian: Option<Formula>,
+    pub gravity_torques: Option<Formula>,
+}
+
+const BASE_POSE: u16 = 0;
+const GRAVITY: u16 = 1;
+
+/// One arena and the link frames A_i composed into it.
+struct Builder<'m> {
+    model: &'m TreeModel<'m>,
+    dag: Dag,
+    /// The base's frame: the input pose, or the identity.
+    root: StagedFrame,
+    /// A_i of every link.
+    frames: Vec<StagedFrame>,
+}
+
+fn signed(id: Id) -> S {
+    Some(Signed { id, negated: false })
+}
+
+fn sub(dag: &mut Dag, a: S, b: S) -> S {
+    add(dag, a, neg(b))
+}
+
+fn cross(dag: &mut Dag, a: &[S; 3], b: &[S; 3]) -> [S; 3] {
+    std::array::from_fn(|r| {
+        let (j, k) = ((r + 1) % 3, (r + 2) % 3);
+        let x = mul(dag, a[j], b[k]);
+        let y = mul(dag, a[k], b[j]);
+        sub(dag, x, y)
+    })
+}
+
+fn scale(dag: &mut Dag, v: &[S; 3], k: f64) -> [S; 3] {
+    let k = constant(dag, Number::approx(k, 0.0));
+    v.map(|x| mul(dag, x, k))
+}
+
+impl<'m> Builder<'m> {
+    fn new(model: &'m TreeModel<'m>) -> Builder<'m> {
+        let mut dag = Dag::default();
+        let root = if model.tree.floating {
+            let input = |dag: &mut Dag, i: u16| signed(dag.add_node(Node::Input(BASE_POSE, i)));
+            let r = std::array::from_fn(|a| std::array::from_fn(|b| input(&mut dag, (3 * a + b) as u16)));
+            let p = std::array::from_fn(|a| input(&mut dag, 9 + a as u16));
+            StagedFrame { r, p }
+        } else {
+            from_frame(&mut dag, &Frame::identity())
+        };
+        let mut frames: Vec<StagedFrame> = Vec::with_capacity(model.tree.links.len());
+        for link in &model.tree.links {
+            let parent = link.parent.and_then(|p| frames.get(p)).copied().unwrap_or(root);
+            let placed = compose(&mut dag, &parent, &link.fixed, None);
+            let moved = match link.joint {
+                Some(j) => motion(&mut dag, model, j, placed),
+                None => placed,
+            };
+            frames.push(moved);
+        }
+        Builder { model, dag, root, frames }
+    }
+
+    /// Frame `k`'s URDF link frame F = A U.
+    fn link_frame(&mut self, link: usize) -> StagedFrame {
+        let unturn = &self.model.tree.links[link].unturn;
+        compose(&mut self.dag, &self.frames[link], unturn, None)
+    }
+
+    /// [px, py, pz, r00 .. r22] of frame `tip`.
+    fn pose(&mut self, tip: usize) -> Vec<S> {
+        let link = self.model.tree.tips[tip].1;
+        let f = self.link_frame(link);
+        let mut out = f.p.to_vec();
+        out.extend(f.r.iter().flatten().copied());
+        out
+    }
+
+    /// The 6 x V Jacobian of the point `x` moved by the joints of `path` (row-major).
+    fn point_jacobian(&mut self, x: &[S; 3], path: &[usize]) -> Vec<S> {
+        let v = self.model.columns();
+        let mut cols: Vec<[S; 6]> = vec![[None; 6]; v];
+        if self.model.tree.floating {
+            let base = self.root;
+            let lever = std::array::from_fn(|a| sub(&mut self.dag, x[a], base.p[a]));
+            for j in 0..3 {
+                let axis: [S; 3] = std::array::from_fn(|a| base.r[a][j]);
+                let lin = cross(&mut self.dag, &axis, &lever);
+                cols[j] = [axis[0], axis[1], axis[2], None, None, None];
+                cols[3 + j] = [lin[0], lin[1], lin[2], axis[0], axis[1], axis[2]];
+            }
+        }
+        for &k in path {
+            let Some(j) = self.model.tree.links[k].joint else { continue };
+            let f = self.frames[k];
+            let z: [S; 3] = std::array::from_fn(|a| f.r[a][2]);
+            let col: [S; 6] = match self.model.robot.joints[j].kind {
+                JointKind::Revolute => {
+                    let lever = std::array::from_fn(|a| sub(&mut self.dag, x[a], f.p[a]));
+                    let lin = cross(&mut self.dag, &z, &lever);
+                    [lin[0], lin[1], lin[2], z[0], z[1], z[2]]
+                }
+                JointKind::Prismatic => [z[0], z[1], z[2], None, None, None],
+            };
+            self.add_column(&mut cols, j, &col);
+        }
+        (0..6).flat_map(|r| cols.iter().map(move |c| c[r])).collect()
+    }
+
+    /// Adds joint `j`'s column to its variable's (times a mimic joint's multiplier).
+    fn add_column<const R: usize>(&mut self, cols: &mut [[S; R]], j: usize, col: &[S; R]) {
+        let drive = self.model.robot.joints[j].drive;
+        let k = constant(&mut self.dag, drive.multiplier);
+        let at = self.model.column(drive.variable);
+        let Some(slot) = cols.get_mut(at) else { return };
+        for r in 0..R {
+            let term = mul(&mut self.dag, col[r], k);
+            slot[r] = add(&mut self.dag, slot[r], term);
+        }
+    }
+
+    /// Frame `tip`'s Jacobian, row-major 6 x V.
+    fn jacobian(&mut self, tip: usize) -> Vec<S> {
+        let link = self.model.tree.tips[tip].1;
+        let f = self.link_frame(link);
+        let path = self.model.paths[tip].clone();
+        self.point_jacobian(&f.p, &path)
+    }
+
+    /// S_i = sum of m_j p_j over link i and every link below it (`None` where massless).
+    fn moments(&mut self) -> Vec<[S; 3]> {
+        let links = &self.model.tree.links;
+        let mut out: Vec<[S; 3]> = vec![[None; 3]; links.len()];
+        for i in (0..links.len()).rev() {
+            if links[i].mass > 0.0 {
+                let f = self.frames[i];
+                let com = links[i].com.map(crate::symbolic::poly::Poly::constant);
+                let point: [S; 3] = std::array::from_fn(|a| {
+                    let offset = rotate(&mut self.dag, &f, a, &com);
+                    add(&mut self.dag, f.p[a], offset)
+                });
+                let weighted = scale(&mut self.dag, &point, links[i].mass);
+                for a in 0..3 {
+                    out[i][a] = add(&mut self.dag, out[i][a], weighted[a]);
+                }
+            }
+            if let Some(p) = links[i].parent {
+                let below = out[i];
+                for a in 0..3 {
+                    out[p][a] = add(&mut self.dag, out[p][a], below[a]);
+                }
+            }
+        }
+        out
+    }
+
+    /// M J_com, column by column (3 rows each): z_k x (S_k - M_k o_k) for a revolute joint,
+    /// M_k z_k for a prismatic one, and the base's columns.
+    fn weighted_columns(&mut self) -> Vec<[S; 3]> {
+        let moments = self.moments();
+        let mut cols: Vec<[S; 3]> = vec![[None; 3]; self.model.columns()];
+        let total = self.model.total_mass;
+        if self.model.tree.floating {
+            let base = self.root;
+            let m_p = scale(&mut self.dag, &base.p, total);
+            let w: [S; 3] = std::array::from_fn(|a| sub(&mut self.dag, moments[0][a], m_p[a]));
+            for j in 0..3 {
+                let axis: [S; 3] = std::array::from_fn(|a| base.r[a][j]);
+                cols[j] = scale(&mut self.dag, &axis, total);
+                cols[3 + j] = cross(&mut self.dag, &axis, &w);
+            }
+        }
+        for (k, link) in self.model.tree.links.iter().enumerate() {
+            let (Some(j), mass) = (link.joint, self.model.subtree_mass[k]) else { continue };
+            if mass == 0.0 {
+                continue;
+            }
+            let f = self.frames[k];
+            let z: [S; 3] = std::array::from_fn(|a| f.r[a][2]);
+            let col = match self.model.robot.joints[j].kind {
+                JointKind::Revolute => {
+                    let m_o = scale(&mut self.dag, &f.p, mass);
+                    let w: [S; 3] = std::array::from_fn(|a| sub(&mut self.dag, moments[k][a], m_o[a]));
+                    cross(&mut self.dag, &z, &w)
+                }
+                JointKind::Prismatic => scale(&mut self.dag, &z, mass),
+            };
+            self.add_column(&mut cols, j, &col);
+        }
+        cols
+    }
+
+    fn formula(mut self, outputs: Vec<S>) -> Formula {
+        let roots = outputs.into_iter().map(|s| resolve(&mut self.dag, s)).collect();
+        Formula::new(self.dag, roots)
+    }
+}
+
+/// A joint's motion after its placed frame: Rz(q) (the sine and cosine of its angle) or Tz(q).
+fn motion(dag: &mut Dag, model: &TreeModel, joint: usize, f: StagedFrame) -> StagedFrame {
+    let robot = model.robot;
+    match robot.joints[joint].kind {
+        JointKind::Revolute => {
+            let Some(b) = robot.joint_angle(joint) else { return f };
+            let s = signed(dag.add_node(Node::Trig(b as u16, TrigFn::Sin)));
+            let c = signed(dag.add_node(Node::Trig(b as u16, TrigFn::Cos)));
+            let mut r = f.r;
+            for a in 0..3 {
+                let (x, y) = (f.r[a][0], f.r[a][1]);
+                let (xc, ys) = (mul(dag, x, c), mul(dag, y, s));
+                let (xs, yc) = (mul(dag, x, s), mul(dag, y, c));
+                r[a][0] = add(dag, xc, ys);
+                r[a][1] = sub(dag, yc, xs);
+            }
+            StagedFrame { r, p: f.p }
+        }
+        JointKind::Prismatic => {
+            let q = signed(dag.add_node(Node::Joint(joint as u16)));
+            let p = std::array::from_fn(|a| {
+                let t = mul(dag, f.r[a][2], q);
+                add(dag, f.p[a], t)
+            });
+            StagedFrame { r: f.r, p }
+        }
+    }
+}
+
+/// The tree's formulas, each with its negations folded where that is cheaper.
+pub fn formulas(model: &TreeModel) -> TreeFormulas {
+    let wanted = model.tree.outputs;
+    let frames = model.tree.tips.len();
+    let all = |f: &dyn Fn(&mut Builder, usize) -> Vec<S>| {
+        let mut b = Builder::new(model);
+        let outputs = (0..frames).flat_map(|t| f(&mut b, t)).collect();
+        b.formula(outputs)
+    };
+    let each = |f: &dyn Fn(&mut Builder, usize) -> Vec<S>| {
+        (0..frames)
+            .map(|t| {
+                let mut b = Builder::new(model);
+                let outputs = f(&mut b, t);
+                b.formula(outputs).with_free_negations()
+            })
+            .collect()
+    };
+    let mass = model.total_mass > 0.0;
+    TreeFormulas {
+        frame_poses: wanted.frame_poses.then(|| all(&|b, t| b.pose(t)).with_free_negations()),
+        frame_jacobians: wanted.frame_jacobians.then(|| all(&|b, t| b.jacobian(t)).with_free_negations()),
+        forward: each(&|b, t| b.pose(t)),
+        jacobian: each(&|b, t| b.jacobian(t)),
+        center_of_mass: (wanted.center_of_mass && mass).then(|| center_of_mass(model)),
+        com_jacobian: (wanted.com_jacobian && mass).then(|| com_jacobian(model)),
+        gravity_torques: (wanted.gravity_torques && mass).then(|| gravity_torques(model)),
+    }
+}
+
+fn center_of_mass(model: &TreeModel) -> Formula {
+    let mut b = Builder::new(model);
+    let moments = b.moments();
+    let c = scale(&mut b.dag, &moments[0], 1.0 / model.total_mass);
+    b.formula(c.to_vec()).with_free_negations()
+}
+
+fn com_jacobian(model: &TreeModel) -> Formula {
+    let mut b = Builder::new(model);
+    let cols = b.weighted_columns();
+    let cols: Vec<[S; 3]> = cols.iter().map(|c| scale(&mut b.dag, c, 1.0 / model.total_mass)).collect();
+    let outputs = (0..3).flat_map(|r| cols.iter().map(move |c| c[r])).collect();
+    b.formula(outputs).with_free_negations()
+}
+
+fn gravity_torques(model: &TreeModel) -> Formula {
+    let mut b = Builder::new(model);
+    let cols = b.weighted_columns();
+    let g: [S; 3] = std::array::from_fn(|a| signed(b.dag.add_node(Node::Input(GRAVITY, a as u16))));
+    let outputs = cols
+        .iter()
+        .map(|c| {
+            let dot = (0..3).fold(None, |acc, a| {
+                let t = mul(&mut b.dag, g[a], c[a]);
+                add(&mut b.dag, acc, t)
+            });
+            neg(dot)
+        })
+        .collect();
+    b.formula(outputs).with_free_negations()
+}

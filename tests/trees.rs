@@ -1,0 +1,421 @@
+//! Trees (`tips:`): quadrupeds, humanoids, a dual arm, a legged and a wheeled mobile
+//! manipulator, as their projects publish them (`tests/trees/`, with `SOURCES.md`), fixed and
+//! floating, against a numeric evaluator written here from the URDF specification.
+//!
+//! The evaluator reads the file at run time with roxmltree and shares no code with the macro.
+//! It walks the tree from the base down and composes for each joint Trans(xyz) RPY(rpy)
+//! motion(q) (RPY = Rz(yaw) Ry(pitch) Rx(roll); the motion a rotation about the normalised
+//! axis, a translation along it, or nothing), every joint off the tips' paths at zero. A
+//! point's Jacobian has the column [z x (p - o); z] of each revolute joint above it (axis z
+//! through o, in the world) and [z; 0] of each prismatic one; a mimic joint's column adds to
+//! its leader's, times its multiplier. With a floating base the six first columns are the
+//! base's linear and angular velocity in its own frame: [R e_j; 0] and [R e_j x (p - p_b);
+//! R e_j]. The centre of mass is sum m_i p_i / M over the links' `<inertial>` origins, its
+//! Jacobian sum m_i J(p_i) / M, and the generalized gravity -sum J(p_i)^T m_i g; with a
+//! fixed base the links without a variable between them and the base are not counted (they
+//! load no joint), as in Pinocchio. The evaluator checks its own Jacobians and CoM Jacobian
+//! against central differences of its poses and CoM.
+
+mod support;
+
+use jacobian::nalgebra::{IsometryMatrix3, Matrix3, Point3, Rotation3, SMatrix, Translation3, Unit, UnitQuaternion, Vector3};
+use jacobian::robot;
+use std::collections::HashMap;
+use std::f64::consts::PI;
+use support::Rng;
+
+const TOLERANCE: f64 = 1e-12;
+const SAMPLES: usize = 20;
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Kind {
+    Fixed,
+    Revolute,
+    Prismatic,
+}
+
+struct EvalJoint {
+    name: String,
+    kind: Kind,
+    parent: usize,
+    child: usize,
+    origin: IsometryMatrix3<f64>,
+    axis: Unit<Vector3<f64>>,
+    limits: Option<(f64, f64)>,
+    /// (leader joint name, multiplier, offset).
+    mimic: Option<(String, f64, f64)>,
+}
+
+/// A URDF tree from `base` down, the variables of `tips`' paths.
+struct EvalTree {
+    file: String,
+    links: Vec<String>,
+    /// (mass, centre in the link's frame).
+    inertial: Vec<(f64, Vector3<f64>)>,
+    /// The joints below the base, parents before children.
+    joints: Vec<EvalJoint>,
+    /// Per link: the joint above it (index into `joints`), `None` for the base.
+    above: Vec<Option<usize>>,
+    /// The variables' joint names and limits.
+    variables: Vec<(String, Option<(f64, f64)>)>,
+    /// Each joint's on-path flag.
+    on_path: Vec<bool>,
+    tips: Vec<usize>,
+    floating: bool,
+}
+
+fn numbers(text: &str) -> Vec<f64> {
+    text.split_whitespace().map(|t| t.parse::<f64>().expect("a number")).collect()
+}
+
+fn triple(node: Option<roxmltree::Node>, attribute: &str, default: [f64; 3]) -> Vector3<f64> {
+    match node.and_then(|n| n.attribute(attribute)) {
+        None => Vector3::from(default),
+        Some(t) => {
+            let v = numbers(t);
+            Vector3::new(v[0], v[1], v[2])
+        }
+    }
+}
+
+fn child<'a, 'b>(node: roxmltree::Node<'a, 'b>, tag: &str) -> Option<roxmltree::Node<'a, 'b>> {
+    node.children().find(|c| c.has_tag_name(tag))
+}
+
+fn rpy([roll, pitch, yaw]: [f64; 3]) -> Rotation3<f64> {
+    Rotation3::from_axis_angle(&Vector3::z_axis(), yaw) * Rotation3::from_axis_angle(&Vector3::y_axis(), pitch) * Rotation3::from_axis_angle(&Vector3::x_axis(), roll)
+}
+
+impl EvalTree {
+    fn load(path: &str, base: &str, tips: &[&str], floating: bool) -> EvalTree {
+        let text = std::fs::read_to_string(path).unwrap();
+        let doc = roxmltree::Document::parse(&text).unwrap();
+        let robot = doc.root_element();
+        let link_nodes: HashMap<&str, roxmltree::Node> = robot.children().filter(|n| n.has_tag_name("link")).map(|n| (n.attribute("name").unwrap(), n)).collect();
+        let joint_nodes: Vec<roxmltree::Node> = robot.children().filter(|n| n.has_tag_name("joint")).collect();
+        let mut links = vec![base.to_string()];
+        let mut above = vec![None];
+        let mut joints: Vec<EvalJoint> = Vec::new();
+        // Depth first, children in the file's order.
+        let mut stack = vec![0usize];
+        let mut preorder: Vec<usize> = Vec::new();
+        while let Some(l) = stack.pop() {
+            preorder.push(l);
+            let mut children = Vec::new();
+            let parent_name = links[l].clone();
+            for j in joint_nodes.iter().filter(|j| child(**j, "parent").and_then(|p| p.attribute("link")) == Some(parent_name.as_str())) {
+                let name = j.attribute("name").unwrap().to_string();
+                let kind = match j.attribute("type").unwrap() {
+                    "revolute" | "continuous" => Kind::Revolute,
+                    "prismatic" => Kind::Prismatic,
+                    _ => Kind::Fixed,
+                };
+                let o = child(*j, "origin");
+                let xyz = triple(o, "xyz", [0.0; 3]);
+                let r = triple(o, "rpy", [0.0; 3]);
+                let origin = IsometryMatrix3::from_parts(Translation3::from(xyz), rpy([r.x, r.y, r.z]));
+                let axis = Unit::new_normalize(triple(child(*j, "axis"), "xyz", [1.0, 0.0, 0.0]));
+                let limit = child(*j, "limit");
+                let bound = |a: &str| limit.and_then(|l| l.attribute(a)).map(|t| numbers(t)[0]);
+                let limits = match (j.attribute("type"), bound("lower"), bound("upper")) {
+                    (Some("revolute" | "prismatic"), Some(lo), Some(hi)) => Some((lo, hi)),
+                    _ => None,
+                };
+                let mimic = child(*j, "mimic").map(|m| {
+                    let number = |a: &str, d: f64| m.attribute(a).map_or(d, |t| numbers(t)[0]);
+                    (m.attribute("joint").unwrap().to_string(), number("multiplier", 1.0), number("offset", 0.0))
+                });
+                let child_link = child(*j, "child").unwrap().attribute("link").unwrap().to_string();
+                links.push(child_link);
+                above.push(Some(joints.len()));
+                let c = links.len() - 1;
+                joints.push(EvalJoint { name, kind, parent: l, child: c, origin, axis, limits, mimic });
+                children.push(c);
+            }
+            stack.extend(children.into_iter().rev());
+        }
+        let inertial = links
+            .iter()
+            .map(|l| {
+                let node = link_nodes[l.as_str()];
+                match child(node, "inertial") {
+                    None => (0.0, Vector3::zeros()),
+                    Some(i) => (child(i, "mass").and_then(|m| m.attribute("value")).map_or(0.0, |t| numbers(t)[0]), triple(child(i, "origin"), "xyz", [0.0; 3])),
+                }
+            })
+            .collect();
+        let tips: Vec<usize> = tips.iter().map(|t| links.iter().position(|l| l == t).unwrap_or_else(|| panic!("{path}: no tip {t}"))).collect();
+        let mut on_path = vec![false; joints.len()];
+        for &t in &tips {
+            let mut at = t;
+            while let Some(j) = above[at] {
+                on_path[j] = joints[j].kind != Kind::Fixed;
+                at = joints[j].parent;
+            }
+        }
+        // The variables in depth-first order of their joints.
+        let mut order: Vec<usize> = (0..joints.len()).collect();
+        order.sort_by_key(|&j| preorder.iter().position(|&l| l == joints[j].child));
+        let mut variables: Vec<(String, Option<(f64, f64)>)> = Vec::new();
+        for &j in &order {
+            if !on_path[j] {
+                continue;
+            }
+            let (name, limits) = match &joints[j].mimic {
+                None => (joints[j].name.clone(), joints[j].limits),
+                Some((leader, ..)) if order.iter().any(|&k| on_path[k] && joints[k].name == *leader) => continue,
+                Some((leader, ..)) => {
+                    let l = joint_nodes.iter().find(|n| n.attribute("name") == Some(leader.as_str())).unwrap();
+                    let limit = child(*l, "limit");
+                    let bound = |a: &str| limit.and_then(|x| x.attribute(a)).map(|t| numbers(t)[0]);
+                    (leader.clone(), bound("lower").zip(bound("upper")))
+                }
+            };
+            if !variables.iter().any(|(n, _)| *n == name) {
+                variables.push((name, limits));
+            }
+        }
+        EvalTree { file: path.into(), links, inertial, joints, above, variables, on_path, tips, floating }
+    }
+
+    fn columns(&self) -> usize {
+        self.variables.len() + if self.floating { 6 } else { 0 }
+    }
+
+    fn sample(&self, rng: &mut Rng) -> Vec<f64> {
+        self.variables
+            .iter()
+            .map(|(_, l)| match l {
+                Some((lo, hi)) => rng.uniform(*lo, *hi),
+                None => rng.uniform(-PI, PI),
+            })
+            .collect()
+    }
+
+    /// (variable, multiplier, offset) of an on-path joint.
+    fn drive(&self, j: &EvalJoint) -> (usize, f64, f64) {
+        let (name, m, o) = match &j.mimic {
+            Some((leader, m, o)) => (leader.as_str(), *m, *o),
+            None => (j.name.as_str(), 1.0, 0.0),
+        };
+        (self.variables.iter().position(|(n, _)| n == name).unwrap(), m, o)
+    }
+
+    /// Every link's pose in the world (the base at `base`), and each joint's world axis and origin.
+    fn poses(&self, base: &IsometryMatrix3<f64>, q: &[f64]) -> (Vec<IsometryMatrix3<f64>>, Vec<(Vector3<f64>, Vector3<f64>)>) {
+        let mut poses = vec![*base; self.links.len()];
+        let mut axes = vec![(Vector3::zeros(), Vector3::zeros()); self.joints.len()];
+        for (k, j) in self.joints.iter().enumerate() {
+            let placed = poses[j.parent] * j.origin;
+            axes[k] = (placed.rotation * j.axis.into_inner(), placed.translation.vector);
+            let position = if self.on_path[k] {
+                let (v, m, o) = self.drive(j);
+                m * q[v] + o
+            } else {
+                0.0
+            };
+            poses[j.child] = match j.kind {
+                Kind::Fixed => placed,
+                Kind::Revolute => placed * IsometryMatrix3::from_parts(Translation3::identity(), Rotation3::from_axis_angle(&j.axis, position)),
+                Kind::Prismatic => placed * IsometryMatrix3::from_parts(Translation3::from(j.axis.into_inner() * position), Rotation3::identity()),
+            };
+        }
+        (poses, axes)
+    }
+
+    /// The 6 x V Jacobian (columns [v; w]) of the point `p` on link `link`.
+    fn point_jacobian(&self, base: &IsometryMatrix3<f64>, axes: &[(Vector3<f64>, Vector3<f64>)], link: usize, p: &Vector3<f64>) -> Vec<[f64; 6]> {
+        let mut cols = vec![[0.0; 6]; self.columns()];
+        let shift = if self.floating { 6 } else { 0 };
+        if self.floating {
+            for j in 0..3 {
+                let e = base.rotation * Vector3::ith(j, 1.0);
+                let lin = e.cross(&(p - base.translation.vector));
+                cols[j] = [e.x, e.y, e.z, 0.0, 0.0, 0.0];
+                cols[3 + j] = [lin.x, lin.y, lin.z, e.x, e.y, e.z];
+            }
+        }
+        let mut at = link;
+        while let Some(k) = self.above[at] {
+            let j = &self.joints[k];
+            if self.on_path[k] {
+                let (v, m, _) = self.drive(j);
+                let (z, o) = axes[k];
+                let (lin, ang) = if j.kind == Kind::Revolute { (z.cross(&(p - o)), z) } else { (z, Vector3::zeros()) };
+                for (slot, x) in cols[shift + v].iter_mut().zip([lin.x, lin.y, lin.z, ang.x, ang.y, ang.z]) {
+                    *slot += m * x;
+                }
+            }
+            at = j.parent;
+        }
+        cols
+    }
+
+    /// Whether link `l` counts for the mass: every link with a floating base, else those
+    /// with a variable above them.
+    fn counted(&self, l: usize) -> bool {
+        let mut at = l;
+        while let Some(k) = self.above[at] {
+            if self.on_path[k] {
+                return true;
+            }
+            at = self.joints[k].parent;
+        }
+        self.floating
+    }
+
+    fn total_mass(&self) -> f64 {
+        (0..self.links.len()).filter(|&l| self.counted(l)).map(|l| self.inertial[l].0).sum()
+    }
+
+    /// (CoM, CoM Jacobian's 3 x V columns, gravity torques).
+    fn mass_properties(&self, base: &IsometryMatrix3<f64>, q: &[f64], g: &Vector3<f64>) -> (Vector3<f64>, Vec<Vector3<f64>>, Vec<f64>) {
+        let (poses, axes) = self.poses(base, q);
+        let total = self.total_mass();
+        let mut c = Vector3::zeros();
+        let mut jc = vec![Vector3::zeros(); self.columns()];
+        let mut tau = vec![0.0; self.columns()];
+        for l in (0..self.links.len()).filter(|&l| self.counted(l)) {
+            let (m, local) = self.inertial[l];
+            let p = (poses[l] * Point3::from(local)).coords;
+            c += m * p;
+            for (i, col) in self.point_jacobian(base, &axes, l, &p).iter().enumerate() {
+                let v = Vector3::new(col[0], col[1], col[2]);
+                jc[i] += m * v;
+                tau[i] -= m * v.dot(g);
+            }
+        }
+        (c / total, jc.into_iter().map(|v| v / total).collect(), tau)
+    }
+}
+
+
+/// max |a - b| against the larger of 1 and |b|.
+fn close(what: &str, a: &[f64], b: &[f64]) {
+    assert_eq!(a.len(), b.len(), "{what}: sizes");
+    let scale = b.iter().fold(1.0_f64, |m, x| m.max(x.abs()));
+    let error = a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
+    assert!(error <= TOLERANCE * scale, "{what}: off the evaluator's by {error:e} (scale {scale})");
+}
+
+fn pose_entries(p: &IsometryMatrix3<f64>) -> Vec<f64> {
+    let mut out: Vec<f64> = p.translation.vector.iter().copied().collect();
+    out.extend(p.rotation.matrix().iter().copied());
+    out
+}
+
+fn matrix_columns<const R: usize, const C: usize>(m: &SMatrix<f64, R, C>) -> Vec<f64> {
+    m.iter().copied().collect()
+}
+
+fn random_base(rng: &mut Rng) -> IsometryMatrix3<f64> {
+    let axis = Unit::new_normalize(Vector3::new(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0)));
+    let rotation = UnitQuaternion::from_axis_angle(&axis, rng.uniform(-PI, PI)).to_rotation_matrix();
+    IsometryMatrix3::from_parts(Translation3::new(rng.uniform(-2.0, 2.0), rng.uniform(-2.0, 2.0), rng.uniform(0.0, 1.0)), rotation)
+}
+
+/// The evaluator's own Jacobians are the derivatives of its poses and CoM.
+fn check_evaluator(tree: &EvalTree, base: &IsometryMatrix3<f64>, q: &[f64]) {
+    let h = 1e-6;
+    let (poses, axes) = tree.poses(base, q);
+    let g = Vector3::new(0.0, 0.0, -9.81);
+    let with_mass = tree.total_mass() > 0.0;
+    let (_, jc, _) = if with_mass { tree.mass_properties(base, q, &g) } else { (Vector3::zeros(), vec![], vec![]) };
+    let shift = if tree.floating { 6 } else { 0 };
+    for v in 0..tree.variables.len() {
+        let (mut plus, mut minus) = (q.to_vec(), q.to_vec());
+        plus[v] += h;
+        minus[v] -= h;
+        let (a, b) = (tree.poses(base, &plus).0, tree.poses(base, &minus).0);
+        for &t in &tree.tips {
+            let col = tree.point_jacobian(base, &axes, t, &poses[t].translation.vector)[shift + v];
+            let dv = (a[t].translation.vector - b[t].translation.vector) / (2.0 * h);
+            let skew: Matrix3<f64> = (a[t].rotation.matrix() - b[t].rotation.matrix()) / (2.0 * h) * poses[t].rotation.matrix().transpose();
+            let w = Vector3::new(skew[(2, 1)] - skew[(1, 2)], skew[(0, 2)] - skew[(2, 0)], skew[(1, 0)] - skew[(0, 1)]) / 2.0;
+            let numeric = [dv.x, dv.y, dv.z, w.x, w.y, w.z];
+            let error = numeric.iter().zip(col).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
+            assert!(error < 1e-6, "{}: the evaluator's column {v} is off its derivative by {error:e}", tree.file);
+        }
+        if with_mass {
+            let (cp, _, _) = tree.mass_properties(base, &plus, &g);
+            let (cm, _, _) = tree.mass_properties(base, &minus, &g);
+            let error = ((cp - cm) / (2.0 * h) - jc[shift + v]).amax();
+            assert!(error < 1e-6, "{}: the evaluator's CoM column {v} is off its derivative by {error:e}", tree.file);
+        }
+    }
+}
+
+/// Every method of one tree robot against the evaluator, over random configurations (and
+/// base poses).
+macro_rules! check_tree {
+    ($robot:ty, $file:expr, $base:expr, [$($tip:ident = $link:expr),*], floating = $floating:tt, mass = $mass:tt) => {{
+        let robot = <$robot>::new();
+        let tree = EvalTree::load(concat!(env!("CARGO_MANIFEST_DIR"), "/", $file), $base, &[$($link),*], $floating);
+        const N: usize = <$robot>::DOF;
+        assert_eq!(N, tree.variables.len(), "{}: DOF", $file);
+        let names: Vec<&str> = tree.variables.iter().map(|(n, _)| n.as_str()).collect();
+        assert_eq!(<$robot>::JOINTS.to_vec(), names, "{}: JOINTS", $file);
+        assert_eq!(<$robot>::FRAMES.to_vec(), vec![$(stringify!($tip)),*], "{}: FRAMES", $file);
+        for (i, (_, limits)) in tree.variables.iter().enumerate() {
+            assert_eq!(<$robot>::JOINT_LIMITS[i], *limits, "{}: JOINT_LIMITS[{i}]", $file);
+        }
+        let mut rng = Rng::new(0x7ee5 ^ $file.len() as u64);
+        for sample in 0..SAMPLES {
+            let values = tree.sample(&mut rng);
+            let q: [f64; N] = std::array::from_fn(|i| values[i]);
+            let base = if $floating { random_base(&mut rng) } else { IsometryMatrix3::identity() };
+            if sample < 3 {
+                check_evaluator(&tree, &base, &values);
+            }
+            let (poses, axes) = tree.poses(&base, &values);
+            check_tree!(@call robot, base, q, $floating, frame_poses, got_poses);
+            check_tree!(@call robot, base, q, $floating, frame_jacobians, got_jacobians);
+            for (k, &t) in tree.tips.iter().enumerate() {
+                let what = format!("{} frame {} sample {sample}", $file, <$robot>::FRAMES[k]);
+                close(&format!("{what}: frame_poses"), &pose_entries(&got_poses[k]), &pose_entries(&poses[t]));
+                let columns: Vec<f64> = tree.point_jacobian(&base, &axes, t, &poses[t].translation.vector).into_iter().flatten().collect();
+                close(&format!("{what}: frame_jacobians"), &matrix_columns(&got_jacobians[k]), &columns);
+            }
+            if $mass {
+                let g = Vector3::new(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), -9.81);
+                let (c, jc, tau) = tree.mass_properties(&base, &values, &g);
+                let what = format!("{} sample {sample}", $file);
+                assert!((<$robot>::TOTAL_MASS - tree.total_mass()).abs() <= 1e-12 * tree.total_mass(), "{what}: TOTAL_MASS");
+                check_tree!(@call robot, base, q, $floating, center_of_mass, got_c);
+                close(&format!("{what}: center_of_mass"), got_c.as_slice(), c.as_slice());
+                check_tree!(@call robot, base, q, $floating, com_jacobian, got_jc);
+                let expected: Vec<f64> = jc.iter().flat_map(|v| v.iter().copied()).collect();
+                close(&format!("{what}: com_jacobian"), &matrix_columns(&got_jc), &expected);
+                check_tree!(@call robot, base, q, $floating, gravity_torques, got_tau, &g);
+                close(&format!("{what}: gravity_torques"), got_tau.as_slice(), &tau);
+            }
+        }
+    }};
+    (@call $robot:ident, $base:ident, $q:ident, true, $method:ident, $out:ident $(, $extra:expr)*) => { let $out = $robot.$method(&$base, &$q $(, $extra)*); };
+    (@call $robot:ident, $base:ident, $q:ident, false, $method:ident, $out:ident $(, $extra:expr)*) => { let $out = $robot.$method(&$q $(, $extra)*); };
+}
+
+robot! {
+    /// Solo-12 standing on its four feet, its body free.
+    pub struct Solo;
+    urdf: "tests/trees/solo12.urdf", base: "base_link";
+    tips: [fl = "FL_FOOT", fr = "FR_FOOT", hl = "HL_FOOT", hr = "HR_FOOT"];
+    floating_base;
+}
+
+robot! {
+    /// The same with the body fixed.
+    pub struct SoloFixed;
+    urdf: "tests/trees/solo12.urdf", base: "base_link";
+    tips: [fl = "FL_FOOT", fr = "FR_FOOT", hl = "HL_FOOT", hr = "HR_FOOT"];
+}
+
+#[test]
+fn solo12_floating() {
+    check_tree!(Solo, "tests/trees/solo12.urdf", "base_link", [fl = "FL_FOOT", fr = "FR_FOOT", hl = "HL_FOOT", hr = "HR_FOOT"], floating = true, mass = true);
+}
+
+#[test]
+fn solo12_fixed() {
+    check_tree!(SoloFixed, "tests/trees/solo12.urdf", "base_link", [fl = "FL_FOOT", fr = "FR_FOOT", hl = "HL_FOOT", hr = "HR_FOOT"], floating = false, mass = true);
+}
