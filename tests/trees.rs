@@ -419,3 +419,121 @@ fn solo12_floating() {
 fn solo12_fixed() {
     check_tree!(SoloFixed, "tests/trees/solo12.urdf", "base_link", [fl = "FL_FOOT", fr = "FR_FOOT", hl = "HL_FOOT", hr = "HR_FOOT"], floating = false, mass = true);
 }
+
+robot! {
+    pub struct Anymal;
+    urdf: "tests/trees/anymal_b.urdf", base: "base";
+    tips: [lf = "LF_FOOT", rf = "RF_FOOT", lh = "LH_FOOT", rh = "RH_FOOT"];
+    floating_base;
+}
+
+robot! {
+    pub struct Go1;
+    urdf: "tests/trees/go1.urdf", base: "base";
+    tips: [fr = "FR_foot", fl = "FL_foot", rr = "RR_foot", rl = "RL_foot"];
+    floating_base;
+}
+
+robot! {
+    /// Unitree G1: 29 joints, two feet and two hands.
+    pub struct G1;
+    urdf: "tests/trees/g1_29dof.urdf", base: "pelvis";
+    tips: [left_foot = "left_ankle_roll_link", right_foot = "right_ankle_roll_link", left_hand = "left_rubber_hand", right_hand = "right_rubber_hand"];
+    floating_base;
+}
+
+robot! {
+    /// TALOS: two soles and two grippers.
+    pub struct Talos;
+    urdf: "tests/trees/talos_reduced.urdf", base: "base_link";
+    tips: [left_sole = "left_sole_link", right_sole = "right_sole_link", left_gripper = "gripper_left_base_link", right_gripper = "gripper_right_base_link"];
+    floating_base;
+}
+
+robot! {
+    /// TALOS's arms on a fixed torso, to two fingertips each moved by a mimic joint.
+    pub struct TalosFingers;
+    urdf: "tests/trees/talos_reduced.urdf", base: "torso_2_link";
+    tips: [left_tip = "gripper_left_fingertip_1_link", left_tip2 = "gripper_left_fingertip_2_link", right_tip = "gripper_right_fingertip_3_link"];
+}
+
+robot! {
+    /// Baxter's two arms on its fixed torso.
+    pub struct Baxter;
+    urdf: "tests/trees/baxter.urdf", base: "base";
+    tips: [left = "left_gripper", right = "right_gripper"];
+}
+
+robot! {
+    /// TIAGo with two arms: a wheeled base (floating), its lift (prismatic) and both hands.
+    pub struct TiagoDual;
+    urdf: "tests/trees/tiago_dual.urdf", base: "base_footprint";
+    tips: [left_wheel = "wheel_left_link", right_wheel = "wheel_right_link", left_hand = "hand_left_grasping_frame", right_hand = "hand_right_grasping_frame"];
+    floating_base;
+}
+
+robot! {
+    /// ANYmal with a Kinova arm: four feet and the arm's end effector.
+    pub struct AnymalKinova;
+    urdf: "tests/trees/anymal_kinova.urdf", base: "base";
+    tips: [lf = "LF_FOOT", rf = "RF_FOOT", lh = "LH_FOOT", rh = "RH_FOOT", hand = "j2s6s200_end_effector"];
+    floating_base;
+}
+
+#[test]
+fn anymal_floating() {
+    check_tree!(Anymal, "tests/trees/anymal_b.urdf", "base", [lf = "LF_FOOT", rf = "RF_FOOT", lh = "LH_FOOT", rh = "RH_FOOT"], floating = true, mass = true);
+}
+
+#[test]
+fn go1_floating() {
+    check_tree!(Go1, "tests/trees/go1.urdf", "base", [fr = "FR_foot", fl = "FL_foot", rr = "RR_foot", rl = "RL_foot"], floating = true, mass = true);
+}
+
+#[test]
+fn g1_humanoid_floating() {
+    check_tree!(G1, "tests/trees/g1_29dof.urdf", "pelvis", [left_foot = "left_ankle_roll_link", right_foot = "right_ankle_roll_link", left_hand = "left_rubber_hand", right_hand = "right_rubber_hand"], floating = true, mass = true);
+}
+
+#[test]
+fn talos_humanoid_floating() {
+    check_tree!(Talos, "tests/trees/talos_reduced.urdf", "base_link", [left_sole = "left_sole_link", right_sole = "right_sole_link", left_gripper = "gripper_left_base_link", right_gripper = "gripper_right_base_link"], floating = true, mass = true);
+}
+
+#[test]
+fn talos_fingers_with_mimic_joints() {
+    check_tree!(TalosFingers, "tests/trees/talos_reduced.urdf", "torso_2_link", [left_tip = "gripper_left_fingertip_1_link", left_tip2 = "gripper_left_fingertip_2_link", right_tip = "gripper_right_fingertip_3_link"], floating = false, mass = true);
+}
+
+#[test]
+fn baxter_dual_arm() {
+    check_tree!(Baxter, "tests/trees/baxter.urdf", "base", [left = "left_gripper", right = "right_gripper"], floating = false, mass = true);
+}
+
+#[test]
+fn tiago_dual_mobile_manipulator() {
+    check_tree!(TiagoDual, "tests/trees/tiago_dual.urdf", "base_footprint", [left_wheel = "wheel_left_link", right_wheel = "wheel_right_link", left_hand = "hand_left_grasping_frame", right_hand = "hand_right_grasping_frame"], floating = true, mass = true);
+}
+
+#[test]
+fn anymal_with_an_arm() {
+    check_tree!(AnymalKinova, "tests/trees/anymal_kinova.urdf", "base", [lf = "LF_FOOT", rf = "RF_FOOT", lh = "LH_FOOT", rh = "RH_FOOT", hand = "j2s6s200_end_effector"], floating = true, mass = true);
+}
+
+/// Each frame's own methods are the matching entries of the all-frames ones.
+#[test]
+fn per_frame_methods_match_the_all_frames_ones() {
+    let robot = Solo::new();
+    let mut rng = Rng::new(7);
+    for _ in 0..10 {
+        let q: [f64; 12] = std::array::from_fn(|_| rng.uniform(-PI, PI));
+        let base = random_base(&mut rng);
+        let (poses, jacobians) = (robot.frame_poses(&base, &q), robot.frame_jacobians(&base, &q));
+        let own = [robot.forward_fl(&base, &q), robot.forward_fr(&base, &q), robot.forward_hl(&base, &q), robot.forward_hr(&base, &q)];
+        let own_j = [robot.jacobian_fl(&base, &q), robot.jacobian_fr(&base, &q), robot.jacobian_hl(&base, &q), robot.jacobian_hr(&base, &q)];
+        for k in 0..4 {
+            close("forward_<frame>", &pose_entries(&own[k]), &pose_entries(&poses[k]));
+            close("jacobian_<frame>", &matrix_columns(&own_j[k]), &matrix_columns(&jacobians[k]));
+        }
+    }
+}

@@ -200,6 +200,52 @@ fn operand(robot: &Robot, dag: &Dag, id: Id, inputs: &[Ident]) -> TokenStream {
     }
 }
 
+/// The most `let` statements emitted in one scope. Each `let` opens a debug-info scope nested
+/// in the previous one, and LLVM walks them recursively: about 5,000 in one function overflow
+/// its stack in a plain debug build. Beyond this, the statements go in blocks of this many,
+/// each returning the values later ones use, so that the nesting stays shallow.
+const CHUNK: usize = 400;
+
+/// `let x<id>: T = <value>;` for each statement, in blocks of [`CHUNK`] when there are more.
+fn chunked(dag: &Dag, roots: &[Id], lets: Vec<(usize, TokenStream)>) -> TokenStream {
+    let name = |id: usize| format_ident!("x{}", id);
+    if lets.len() <= 2 * CHUNK {
+        return lets.into_iter().map(|(id, value)| {
+            let x = name(id);
+            quote!(let #x: T = #value;)
+        }).collect();
+    }
+    // The chunk each node is defined in, and the last chunk (or the roots) that reads it.
+    let mut chunk_of = vec![usize::MAX; dag.nodes.len()];
+    for (k, (id, _)) in lets.iter().enumerate() {
+        chunk_of[*id] = k / CHUNK;
+    }
+    let mut needed_after = vec![false; dag.nodes.len()];
+    for (id, _) in &lets {
+        for c in dag.nodes[*id].children() {
+            if chunk_of[c.index()] != usize::MAX && chunk_of[c.index()] < chunk_of[*id] {
+                needed_after[c.index()] = true;
+            }
+        }
+    }
+    for r in roots {
+        if chunk_of[r.index()] != usize::MAX {
+            needed_after[r.index()] = true;
+        }
+    }
+    let mut out = TokenStream::new();
+    for block in lets.chunks(CHUNK) {
+        let exports: Vec<Ident> = block.iter().filter(|(id, _)| needed_after[*id]).map(|(id, _)| name(*id)).collect();
+        let body = block.iter().map(|(id, value)| {
+            let x = name(*id);
+            quote!(let #x: T = #value;)
+        });
+        let types = exports.iter().map(|_| quote!(T));
+        out.extend(quote!(let (#(#exports,)*): (#(#types,)*) = { #(#body)* (#(#exports,)*) };));
+    }
+    out
+}
+
 /// Emits the nodes reachable from `roots` (trig bases whose sin_cos the caller already has
 /// are listed in `given_trig` and skipped in the prologue).
 pub fn body(robot: &Robot, dag: &Dag, roots: &[Id], inputs: &[Ident], given_trig: bool) -> Body {
@@ -220,6 +266,7 @@ pub fn body(robot: &Robot, dag: &Dag, roots: &[Id], inputs: &[Ident], given_trig
     if !given_trig {
         statements.extend(sin_cos_prologue(robot, &bases));
     }
+    let mut lets: Vec<(usize, TokenStream)> = Vec::new();
     for (id, node) in dag.nodes.iter().enumerate() {
         if !live[id] {
             continue;
@@ -256,9 +303,9 @@ pub fn body(robot: &Robot, dag: &Dag, roots: &[Id], inputs: &[Ident], given_trig
             }
             _ => continue,
         };
-        let x = format_ident!("x{}", id);
-        statements.extend(quote!(let #x: T = #value;));
+        lets.push((id, value));
     }
+    statements.extend(chunked(dag, roots, lets));
     let outputs = roots.iter().map(|&r| operand(robot, dag, r, inputs)).collect();
     let mut ops = dag.count_ops(&live);
     if given_trig {

@@ -52,7 +52,7 @@ impl std::ops::IndexMut<Id> for Vec<bool> {
 
 impl Node {
     /// The node's children.
-    fn children(&self) -> impl Iterator<Item = Id> {
+    pub fn children(&self) -> impl Iterator<Item = Id> {
         let (a, b) = match *self {
             Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) | Node::Div(a, b) => (Some(a), Some(b)),
             Node::Neg(a) | Node::Abs(a) | Node::Sqrt(a) => (Some(a), None),
