@@ -195,8 +195,9 @@ fn outputs(generate: Option<&[Ident]>) -> syn::Result<TreeOutputs> {
 pub fn size(input: &UrdfInput, tips: &TipsInput) -> Option<usize> {
     let doc = input.document.as_ref().ok()?;
     let mut movable: Vec<&RawJoint> = Vec::new();
+    // A tip in error (the error being reported) adds no joints; the others keep their API.
     for (_, lit) in &tips.tips {
-        for j in chain(&doc.joints, &doc.links, &input.base, lit, "").ok()? {
+        for j in chain(&doc.joints, &doc.links, &input.base, lit, "").unwrap_or_default() {
             if j.kind != "fixed" && !movable.iter().any(|m| m.name == j.name) {
                 movable.push(j);
             }

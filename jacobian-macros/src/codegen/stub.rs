@@ -86,7 +86,13 @@ fn tree_outline(input: &RobotInput) -> Option<TreeShape> {
         outputs.com_jacobian = false;
         outputs.gravity_torques = false;
     }
-    let frames = tips.tips.iter().map(|(n, _)| n.to_string()).collect();
+    // Each name once: two tips with one name are the error being reported.
+    let mut frames: Vec<String> = Vec::new();
+    for (n, _) in &tips.tips {
+        if !frames.contains(&n.to_string()) {
+            frames.push(n.to_string());
+        }
+    }
     Some(TreeShape { dof, frames, floating, outputs })
 }
 
