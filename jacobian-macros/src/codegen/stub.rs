@@ -265,6 +265,12 @@ mod tests {
         .collect();
         out.push(urdf("P", "panda_hand", "task: [vx, vy, vz] in base;"));
         out.push(urdf("Q", "panda_rightfinger", "generate: link_poses, jacobian_dot;"));
+        // Trees: floating with masses, fixed, and with `generate:`.
+        let solo = concat!(env!("CARGO_MANIFEST_DIR"), "/../tests/trees/solo12.urdf");
+        let tips = "tips: [fl = \"FL_FOOT\", hr = \"HR_FOOT\"];";
+        out.push(format!("pub struct S; urdf: \"{solo}\", base: \"base_link\"; {tips} floating_base;"));
+        out.push(format!("pub struct T; urdf: \"{solo}\", base: \"base_link\"; {tips}"));
+        out.push(format!("pub struct U; urdf: \"{solo}\", base: \"base_link\"; {tips} generate: com_jacobian; floating_base;"));
         out
     }
 
