@@ -376,20 +376,24 @@ macro_rules! check_tree {
                 let columns: Vec<f64> = tree.point_jacobian(&base, &axes, t, &poses[t].translation.vector).into_iter().flatten().collect();
                 close(&format!("{what}: frame_jacobians"), &matrix_columns(&got_jacobians[k]), &columns);
             }
-            if $mass {
-                let g = Vector3::new(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), -9.81);
-                let (c, jc, tau) = tree.mass_properties(&base, &values, &g);
-                let what = format!("{} sample {sample}", $file);
-                assert!((<$robot>::TOTAL_MASS - tree.total_mass()).abs() <= 1e-12 * tree.total_mass(), "{what}: TOTAL_MASS");
-                check_tree!(@call robot, base, q, $floating, center_of_mass, got_c);
-                close(&format!("{what}: center_of_mass"), got_c.as_slice(), c.as_slice());
-                check_tree!(@call robot, base, q, $floating, com_jacobian, got_jc);
-                let expected: Vec<f64> = jc.iter().flat_map(|v| v.iter().copied()).collect();
-                close(&format!("{what}: com_jacobian"), &matrix_columns(&got_jc), &expected);
-                check_tree!(@call robot, base, q, $floating, gravity_torques, got_tau, &g);
-                close(&format!("{what}: gravity_torques"), got_tau.as_slice(), &tau);
-            }
+            check_tree!(@mass $mass, robot, tree, base, values, q, rng, sample, $floating, $file, $robot);
         }
+    }};
+    (@mass false, $($rest:tt)*) => {};
+    (@mass true, $robot_v:ident, $tree:ident, $base:ident, $values:ident, $q:ident, $rng:ident, $sample:ident, $floating:tt, $file:expr, $robot:ty) => {{
+        let (robot, tree, base, values, q, sample) = (&$robot_v, &$tree, &$base, &$values, &$q, $sample);
+        let rng = &mut $rng;
+        let g = Vector3::new(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), -9.81);
+        let (c, jc, tau) = tree.mass_properties(&base, &values, &g);
+        let what = format!("{} sample {sample}", $file);
+        assert!((<$robot>::TOTAL_MASS - tree.total_mass()).abs() <= 1e-12 * tree.total_mass(), "{what}: TOTAL_MASS");
+        check_tree!(@call robot, base, q, $floating, center_of_mass, got_c);
+        close(&format!("{what}: center_of_mass"), got_c.as_slice(), c.as_slice());
+        check_tree!(@call robot, base, q, $floating, com_jacobian, got_jc);
+        let expected: Vec<f64> = jc.iter().flat_map(|v| v.iter().copied()).collect();
+        close(&format!("{what}: com_jacobian"), &matrix_columns(&got_jc), &expected);
+        check_tree!(@call robot, base, q, $floating, gravity_torques, got_tau, &g);
+        close(&format!("{what}: gravity_torques"), got_tau.as_slice(), &tau);
     }};
     (@call $robot:ident, $base:ident, $q:ident, true, $method:ident, $out:ident $(, $extra:expr)*) => { let $out = $robot.$method(&$base, &$q $(, $extra)*); };
     (@call $robot:ident, $base:ident, $q:ident, false, $method:ident, $out:ident $(, $extra:expr)*) => { let $out = $robot.$method(&$q $(, $extra)*); };
@@ -451,7 +455,7 @@ robot! {
 }
 
 robot! {
-    /// TALOS's arms on a fixed torso, to two fingertips each moved by a mimic joint.
+    /// TALOS's arms on a fixed torso, to three of the grippers' fingertips.
     pub struct TalosFingers;
     urdf: "tests/trees/talos_reduced.urdf", base: "torso_2_link";
     tips: [left_tip = "gripper_left_fingertip_1_link", left_tip2 = "gripper_left_fingertip_2_link", right_tip = "gripper_right_fingertip_3_link"];
@@ -501,7 +505,7 @@ fn talos_humanoid_floating() {
 }
 
 #[test]
-fn talos_fingers_with_mimic_joints() {
+fn talos_arms_to_the_fingertips() {
     check_tree!(TalosFingers, "tests/trees/talos_reduced.urdf", "torso_2_link", [left_tip = "gripper_left_fingertip_1_link", left_tip2 = "gripper_left_fingertip_2_link", right_tip = "gripper_right_fingertip_3_link"], floating = false, mass = true);
 }
 
@@ -536,4 +540,18 @@ fn per_frame_methods_match_the_all_frames_ones() {
             close("jacobian_<frame>", &matrix_columns(&own_j[k]), &matrix_columns(&jacobians[k]));
         }
     }
+}
+
+robot! {
+    /// Mimic joints of every kind on the tips' paths: a revolute joint following another at
+    /// a ratio and an offset, a prismatic one following a prismatic one, and one following
+    /// the finger of the second tip.
+    pub struct MimicTree;
+    urdf: "tests/urdf/mimic.urdf", base: "base";
+    tips: [tip = "tip", finger = "finger"];
+}
+
+#[test]
+fn mimic_joints_on_the_paths() {
+    check_tree!(MimicTree, "tests/urdf/mimic.urdf", "base", [tip = "tip", finger = "finger"], floating = false, mass = false);
 }

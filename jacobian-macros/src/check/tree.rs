@@ -54,9 +54,15 @@ pub fn check(input: &UrdfInput, tips: &TipsInput, floating: bool, generate: Opti
         return Err(error(tips.bracket_span, &file, format!("the tips' paths move {} joints: the macro supports trees of at most {} (name fewer tips, or split the robot)", movable.len(), symbol::MAX_TREE_JOINTS)));
     }
     let (joints, variables, limits) = drives(doc, &movable, span, &file)?;
+    let mut outputs = outputs;
     if outputs.mass() {
         masses(doc, &mut links, floating)?;
-        if links.iter().all(|l| l.mass == 0.0) {
+        if links.iter().all(|l| l.mass == 0.0) && generate.is_none() {
+            // Without `generate:`, a file without masses has no mass properties.
+            outputs.center_of_mass = false;
+            outputs.com_jacobian = false;
+            outputs.gravity_torques = false;
+        } else if links.iter().all(|l| l.mass == 0.0) {
             let counted = if floating { "below" } else { "moved by the joints below" };
             let at = generate.and_then(|g| g.iter().find(|i| [symbol::CENTER_OF_MASS, symbol::COM_JACOBIAN, symbol::GRAVITY_TORQUES].contains(&i.to_string().as_str()))).map_or(span, |i| i.span());
             return Err(error(at, &file, format!("the mass properties need the links' masses, and no link {counted} `{}` has an <inertial> with a mass: add them to the file, or leave `center_of_mass`, `com_jacobian` and `gravity_torques` out of `generate:`", input.base.value())));
