@@ -64,6 +64,9 @@ struct EvalTree {
     floating: bool,
 }
 
+/// A joint's axis and origin in the world.
+type Axis = (Vector3<f64>, Vector3<f64>);
+
 fn numbers(text: &str) -> Vec<f64> {
     text.split_whitespace().map(|t| t.parse::<f64>().expect("a number")).collect()
 }
@@ -202,7 +205,7 @@ impl EvalTree {
     }
 
     /// Every link's pose in the world (the base at `base`), and each joint's world axis and origin.
-    fn poses(&self, base: &IsometryMatrix3<f64>, q: &[f64]) -> (Vec<IsometryMatrix3<f64>>, Vec<(Vector3<f64>, Vector3<f64>)>) {
+    fn poses(&self, base: &IsometryMatrix3<f64>, q: &[f64]) -> (Vec<IsometryMatrix3<f64>>, Vec<Axis>) {
         let mut poses = vec![*base; self.links.len()];
         let mut axes = vec![(Vector3::zeros(), Vector3::zeros()); self.joints.len()];
         for (k, j) in self.joints.iter().enumerate() {
@@ -224,7 +227,7 @@ impl EvalTree {
     }
 
     /// The 6 x V Jacobian (columns [v; w]) of the point `p` on link `link`.
-    fn point_jacobian(&self, base: &IsometryMatrix3<f64>, axes: &[(Vector3<f64>, Vector3<f64>)], link: usize, p: &Vector3<f64>) -> Vec<[f64; 6]> {
+    fn point_jacobian(&self, base: &IsometryMatrix3<f64>, axes: &[Axis], link: usize, p: &Vector3<f64>) -> Vec<[f64; 6]> {
         let mut cols = vec![[0.0; 6]; self.columns()];
         let shift = if self.floating { 6 } else { 0 };
         if self.floating {

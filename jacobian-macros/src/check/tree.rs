@@ -69,7 +69,7 @@ pub fn check(input: &UrdfInput, tips: &TipsInput, floating: bool, generate: Opti
         }
     }
     let tips = tips.tips.iter().zip(&paths).map(|((name, lit), _)| (name.clone(), links.iter().position(|l| l.name == lit.value()).unwrap_or(0))).collect();
-    let joint_names = variables.iter().map(|v| doc.joints.iter().find(|j| rust_name(&j.name) == v.name.to_string()).map_or_else(|| v.name.to_string(), |j| j.name.clone())).collect();
+    let joint_names = variables.iter().map(|v| doc.joints.iter().find(|j| v.name == rust_name(&j.name)).map_or_else(|| v.name.to_string(), |j| j.name.clone())).collect();
     Ok((joints, variables, TreePath { file: doc.path.clone(), links, tips, floating, limits, joint_names, snapped, outputs }))
 }
 
