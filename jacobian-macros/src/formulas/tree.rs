@@ -9,6 +9,12 @@
 //! velocity in its own frame. Their columns are Whitney's too, for "joints" along and about
 //! the base's axes R e_j through its origin: [R e_j; 0] and [R e_j x (p - p_base); R e_j].
 //! The base's pose is input 0 ([r00, r01, .., r22, px, py, pz]), gravity input 1.
+//!
+//! With a floating base each method is built two ways, and the cheaper is kept: composing the
+//! frames from the base's pose (everything in the world at once), or in the base's frame,
+//! where the constant transforms fold into sparse products, rotating only the results into
+//! the world (the gravity torques need no rotation of their columns at all: g . (R w) is
+//! (R^T g) . w).
 
 use super::dag::{Dag, Id, Node, Signed};
 use super::staged::{add, compose, constant, from_frame, mul, neg, resolve, rotate, StagedFrame, S};
@@ -41,8 +47,11 @@ const GRAVITY: u16 = 1;
 struct Builder<'m> {
     model: &'m TreeModel<'m>,
     dag: Dag,
-    /// The base's frame: the input pose, or the identity.
-    root: StagedFrame,
+    /// The floating base's pose (the input).
+    base: Option<StagedFrame>,
+    /// Whether the frames are composed from the base's pose (in the world) rather than from
+    /// the identity (in the base's frame).
+    in_world: bool,
     /// A_i of every link.
     frames: Vec<StagedFrame>,
 }
@@ -70,15 +79,20 @@ fn scale(dag: &mut Dag, v: &[S; 3], k: f64) -> [S; 3] {
 }
 
 impl<'m> Builder<'m> {
-    fn new(model: &'m TreeModel<'m>) -> Builder<'m> {
+    /// The link frames, composed in the world (`in_world`, a floating base only) or in the
+    /// base's frame.
+    fn new(model: &'m TreeModel<'m>, in_world: bool) -> Builder<'m> {
         let mut dag = Dag::default();
-        let root = if model.tree.floating {
+        let base = model.tree.floating.then(|| {
             let input = |dag: &mut Dag, i: u16| signed(dag.add_node(Node::Input(BASE_POSE, i)));
             let r = std::array::from_fn(|a| std::array::from_fn(|b| input(&mut dag, (3 * a + b) as u16)));
             let p = std::array::from_fn(|a| input(&mut dag, 9 + a as u16));
             StagedFrame { r, p }
-        } else {
-            from_frame(&mut dag, &Frame::identity())
+        });
+        let in_world = in_world && base.is_some();
+        let root = match base {
+            Some(b) if in_world => b,
+            _ => from_frame(&mut dag, &Frame::identity()),
         };
         let mut frames: Vec<StagedFrame> = Vec::with_capacity(model.tree.links.len());
         for link in &model.tree.links {
@@ -90,7 +104,29 @@ impl<'m> Builder<'m> {
             };
             frames.push(moved);
         }
-        Builder { model, dag, root, frames }
+        Builder { model, dag, base, in_world, frames }
+    }
+
+    /// The rotation that takes the composed frames' vectors into the world: the base's, when
+    /// they were composed in its frame.
+    fn outer(&self) -> Option<StagedFrame> {
+        self.base.filter(|_| !self.in_world)
+    }
+
+    /// R v for the outer rotation (or v).
+    fn rotated(&mut self, v: &[S; 3]) -> [S; 3] {
+        let Some(b) = self.outer() else { return *v };
+        std::array::from_fn(|a| (0..3).fold(None, |acc, k| {
+            let t = mul(&mut self.dag, b.r[a][k], v[k]);
+            add(&mut self.dag, acc, t)
+        }))
+    }
+
+    /// p_base + R p for the outer pose (or p).
+    fn placed(&mut self, p: &[S; 3]) -> [S; 3] {
+        let Some(b) = self.outer() else { return *p };
+        let r = self.rotated(p);
+        std::array::from_fn(|a| add(&mut self.dag, b.p[a], r[a]))
     }
 
     /// Frame `k`'s URDF link frame F = A U.
@@ -99,25 +135,37 @@ impl<'m> Builder<'m> {
         compose(&mut self.dag, &self.frames[link], unturn, None)
     }
 
-    /// [px, py, pz, r00 .. r22] of frame `tip`.
+    /// [px, py, pz, r00 .. r22] of frame `tip`, in the world.
     fn pose(&mut self, tip: usize) -> Vec<S> {
         let link = self.model.tree.tips[tip].1;
         let f = self.link_frame(link);
-        let mut out = f.p.to_vec();
-        out.extend(f.r.iter().flatten().copied());
+        let mut out = self.placed(&f.p).to_vec();
+        let columns: [[S; 3]; 3] = std::array::from_fn(|c| {
+            let column = std::array::from_fn(|a| f.r[a][c]);
+            self.rotated(&column)
+        });
+        out.extend((0..3).flat_map(|a| (0..3).map(move |c| columns[c][a])));
         out
     }
 
-    /// The 6 x V Jacobian of the point `x` moved by the joints of `path` (row-major).
+    /// The 6 x V Jacobian (row-major) of the point `x` (in the frames' coordinates) moved by
+    /// the joints of `path`, in the world.
     fn point_jacobian(&mut self, x: &[S; 3], path: &[usize]) -> Vec<S> {
         let v = self.model.columns();
         let mut cols: Vec<[S; 6]> = vec![[None; 6]; v];
-        if self.model.tree.floating {
-            let base = self.root;
-            let lever = std::array::from_fn(|a| sub(&mut self.dag, x[a], base.p[a]));
+        if let Some(base) = self.base {
+            // The lever from the base's origin: x - p_base in the world, or x itself (in the
+            // base's frame), where e_j x x is x's components moved, and R (e_j x x) its column.
+            let lever: [S; 3] = if self.in_world { std::array::from_fn(|a| sub(&mut self.dag, x[a], base.p[a])) } else { *x };
             for j in 0..3 {
                 let axis: [S; 3] = std::array::from_fn(|a| base.r[a][j]);
-                let lin = cross(&mut self.dag, &axis, &lever);
+                let lin = if self.in_world {
+                    cross(&mut self.dag, &axis, &lever)
+                } else {
+                    let e: [S; 3] = std::array::from_fn(|a| constant(&mut self.dag, Number::int(i128::from(a == j))));
+                    let local = cross(&mut self.dag, &e, &lever);
+                    self.rotated(&local)
+                };
                 cols[j] = [axis[0], axis[1], axis[2], None, None, None];
                 cols[3 + j] = [lin[0], lin[1], lin[2], axis[0], axis[1], axis[2]];
             }
@@ -126,14 +174,15 @@ impl<'m> Builder<'m> {
             let Some(j) = self.model.tree.links[k].joint else { continue };
             let f = self.frames[k];
             let z: [S; 3] = std::array::from_fn(|a| f.r[a][2]);
-            let col: [S; 6] = match self.model.robot.joints[j].kind {
+            let (lin, ang) = match self.model.robot.joints[j].kind {
                 JointKind::Revolute => {
                     let lever = std::array::from_fn(|a| sub(&mut self.dag, x[a], f.p[a]));
-                    let lin = cross(&mut self.dag, &z, &lever);
-                    [lin[0], lin[1], lin[2], z[0], z[1], z[2]]
+                    (cross(&mut self.dag, &z, &lever), z)
                 }
-                JointKind::Prismatic => [z[0], z[1], z[2], None, None, None],
+                JointKind::Prismatic => (z, [None; 3]),
             };
+            let (lin, ang) = (self.rotated(&lin), self.rotated(&ang));
+            let col = [lin[0], lin[1], lin[2], ang[0], ang[1], ang[2]];
             self.add_column(&mut cols, j, &col);
         }
         (0..6).flat_map(|r| cols.iter().map(move |c| c[r])).collect()
@@ -165,15 +214,15 @@ impl<'m> Builder<'m> {
         let mut out: Vec<[S; 3]> = vec![[None; 3]; links.len()];
         for i in (0..links.len()).rev() {
             if links[i].mass > 0.0 {
+                // m (p + R c) as m p + R (m c): the product m c is a constant.
                 let f = self.frames[i];
-                let com = links[i].com.map(crate::symbolic::poly::Poly::constant);
-                let point: [S; 3] = std::array::from_fn(|a| {
-                    let offset = rotate(&mut self.dag, &f, a, &com);
-                    add(&mut self.dag, f.p[a], offset)
-                });
-                let weighted = scale(&mut self.dag, &point, links[i].mass);
+                let m = Number::approx(links[i].mass, 0.0);
+                let mc = links[i].com.map(|c| crate::symbolic::poly::Poly::constant(m * c));
+                let mp = scale(&mut self.dag, &f.p, links[i].mass);
                 for a in 0..3 {
-                    out[i][a] = add(&mut self.dag, out[i][a], weighted[a]);
+                    let offset = rotate(&mut self.dag, &f, a, &mc);
+                    let point = add(&mut self.dag, mp[a], offset);
+                    out[i][a] = add(&mut self.dag, out[i][a], point);
                 }
             }
             if let Some(p) = links[i].parent {
@@ -187,19 +236,26 @@ impl<'m> Builder<'m> {
     }
 
     /// M J_com, column by column (3 rows each): z_k x (S_k - M_k o_k) for a revolute joint,
-    /// M_k z_k for a prismatic one, and the base's columns.
-    fn weighted_columns(&mut self) -> Vec<[S; 3]> {
+    /// M_k z_k for a prismatic one, and the base's columns. In the frames' coordinates
+    /// (`rotate` false, composed in the base's frame: then the base's columns are M e_j and
+    /// e_j x S_base) or in the world.
+    fn weighted_columns(&mut self, rotate: bool) -> Vec<[S; 3]> {
         let moments = self.moments();
         let mut cols: Vec<[S; 3]> = vec![[None; 3]; self.model.columns()];
         let total = self.model.total_mass;
-        if self.model.tree.floating {
-            let base = self.root;
-            let m_p = scale(&mut self.dag, &base.p, total);
-            let w: [S; 3] = std::array::from_fn(|a| sub(&mut self.dag, moments[0][a], m_p[a]));
+        if let Some(base) = self.base {
             for j in 0..3 {
-                let axis: [S; 3] = std::array::from_fn(|a| base.r[a][j]);
-                cols[j] = scale(&mut self.dag, &axis, total);
-                cols[3 + j] = cross(&mut self.dag, &axis, &w);
+                let e: [S; 3] = std::array::from_fn(|a| constant(&mut self.dag, Number::int(i128::from(a == j))));
+                if self.in_world {
+                    let m_p = scale(&mut self.dag, &base.p, total);
+                    let w: [S; 3] = std::array::from_fn(|a| sub(&mut self.dag, moments[0][a], m_p[a]));
+                    let axis: [S; 3] = std::array::from_fn(|a| base.r[a][j]);
+                    cols[j] = scale(&mut self.dag, &axis, total);
+                    cols[3 + j] = cross(&mut self.dag, &axis, &w);
+                } else {
+                    cols[j] = scale(&mut self.dag, &e, total);
+                    cols[3 + j] = cross(&mut self.dag, &e, &moments[0]);
+                }
             }
         }
         for (k, link) in self.model.tree.links.iter().enumerate() {
@@ -218,6 +274,9 @@ impl<'m> Builder<'m> {
                 JointKind::Prismatic => scale(&mut self.dag, &z, mass),
             };
             self.add_column(&mut cols, j, &col);
+        }
+        if rotate && !self.in_world && self.base.is_some() {
+            cols = cols.iter().map(|c| self.rotated(c)).collect();
         }
         cols
     }
@@ -257,57 +316,64 @@ fn motion(dag: &mut Dag, model: &TreeModel, joint: usize, f: StagedFrame) -> Sta
     }
 }
 
-/// The tree's formulas, each with its negations folded where that is cheaper.
+/// The cheaper of a method built in the world and in the base's frame (the same without a
+/// floating base), with its negations folded where that is cheaper.
+fn cheaper(model: &TreeModel, build: &dyn Fn(&mut Builder) -> Vec<S>) -> Formula {
+    let variant = |in_world: bool| {
+        let mut b = Builder::new(model, in_world);
+        let outputs = build(&mut b);
+        b.formula(outputs).with_free_negations()
+    };
+    let cost = |f: &Formula| f.dag.count_ops(&f.dag.reachable(&f.roots())).total();
+    let local = variant(false);
+    if !model.tree.floating {
+        return local;
+    }
+    let world = variant(true);
+    if cost(&world) < cost(&local) { world } else { local }
+}
+
+/// The tree's formulas.
 pub fn formulas(model: &TreeModel) -> TreeFormulas {
     let wanted = model.tree.outputs;
     let frames = model.tree.tips.len();
-    let all = |f: &dyn Fn(&mut Builder, usize) -> Vec<S>| {
-        let mut b = Builder::new(model);
-        let outputs = (0..frames).flat_map(|t| f(&mut b, t)).collect();
-        b.formula(outputs)
-    };
-    let each = |f: &dyn Fn(&mut Builder, usize) -> Vec<S>| {
-        (0..frames)
-            .map(|t| {
-                let mut b = Builder::new(model);
-                let outputs = f(&mut b, t);
-                b.formula(outputs).with_free_negations()
-            })
-            .collect()
-    };
     let mass = model.total_mass > 0.0;
     TreeFormulas {
-        frame_poses: wanted.frame_poses.then(|| all(&|b, t| b.pose(t)).with_free_negations()),
-        frame_jacobians: wanted.frame_jacobians.then(|| all(&|b, t| b.jacobian(t)).with_free_negations()),
-        forward: each(&|b, t| b.pose(t)),
-        jacobian: each(&|b, t| b.jacobian(t)),
-        center_of_mass: (wanted.center_of_mass && mass).then(|| center_of_mass(model)),
-        com_jacobian: (wanted.com_jacobian && mass).then(|| com_jacobian(model)),
-        gravity_torques: (wanted.gravity_torques && mass).then(|| gravity_torques(model)),
+        frame_poses: wanted.frame_poses.then(|| cheaper(model, &|b| (0..frames).flat_map(|t| b.pose(t)).collect())),
+        frame_jacobians: wanted.frame_jacobians.then(|| cheaper(model, &|b| (0..frames).flat_map(|t| b.jacobian(t)).collect())),
+        forward: (0..frames).map(|t| cheaper(model, &|b| b.pose(t))).collect(),
+        jacobian: (0..frames).map(|t| cheaper(model, &|b| b.jacobian(t))).collect(),
+        center_of_mass: (wanted.center_of_mass && mass).then(|| cheaper(model, &center_of_mass)),
+        com_jacobian: (wanted.com_jacobian && mass).then(|| cheaper(model, &com_jacobian)),
+        gravity_torques: (wanted.gravity_torques && mass).then(|| cheaper(model, &gravity_torques)),
     }
 }
 
-fn center_of_mass(model: &TreeModel) -> Formula {
-    let mut b = Builder::new(model);
+fn center_of_mass(b: &mut Builder) -> Vec<S> {
     let moments = b.moments();
-    let c = scale(&mut b.dag, &moments[0], 1.0 / model.total_mass);
-    b.formula(c.to_vec()).with_free_negations()
+    let c = scale(&mut b.dag, &moments[0], 1.0 / b.model.total_mass);
+    b.placed(&c).to_vec()
 }
 
-fn com_jacobian(model: &TreeModel) -> Formula {
-    let mut b = Builder::new(model);
-    let cols = b.weighted_columns();
-    let cols: Vec<[S; 3]> = cols.iter().map(|c| scale(&mut b.dag, c, 1.0 / model.total_mass)).collect();
-    let outputs = (0..3).flat_map(|r| cols.iter().map(move |c| c[r])).collect();
-    b.formula(outputs).with_free_negations()
+fn com_jacobian(b: &mut Builder) -> Vec<S> {
+    let cols = b.weighted_columns(true);
+    let cols: Vec<[S; 3]> = cols.iter().map(|c| scale(&mut b.dag, c, 1.0 / b.model.total_mass)).collect();
+    (0..3).flat_map(|r| cols.iter().map(move |c| c[r])).collect()
 }
 
-fn gravity_torques(model: &TreeModel) -> Formula {
-    let mut b = Builder::new(model);
-    let cols = b.weighted_columns();
-    let g: [S; 3] = std::array::from_fn(|a| signed(b.dag.add_node(Node::Input(GRAVITY, a as u16))));
-    let outputs = cols
-        .iter()
+/// -g . w for each weighted column w, with g in the columns' frame (R^T g when they are in
+/// the base's frame).
+fn gravity_torques(b: &mut Builder) -> Vec<S> {
+    let cols = b.weighted_columns(false);
+    let world: [S; 3] = std::array::from_fn(|a| signed(b.dag.add_node(Node::Input(GRAVITY, a as u16))));
+    let g: [S; 3] = match b.outer() {
+        None => world,
+        Some(base) => std::array::from_fn(|a| (0..3).fold(None, |acc, k| {
+            let t = mul(&mut b.dag, base.r[k][a], world[k]);
+            add(&mut b.dag, acc, t)
+        })),
+    };
+    cols.iter()
         .map(|c| {
             let dot = (0..3).fold(None, |acc, a| {
                 let t = mul(&mut b.dag, g[a], c[a]);
@@ -315,6 +381,5 @@ fn gravity_torques(model: &TreeModel) -> Formula {
             });
             neg(dot)
         })
-        .collect();
-    b.formula(outputs).with_free_negations()
+        .collect()
 }
