@@ -119,5 +119,12 @@ fn expand_stages(input: TokenStream, budget: &symbolic::budget::Budget) -> syn::
     }
     let model = derive::derive(&robot, budget)?;
     let formulas = formulas::formulas(&model);
-    Ok(codegen::generate(&model, &formulas))
+    let mut out = codegen::generate(&model, &formulas);
+    // A DH table's named frames and masses: the tree methods beside the chain's.
+    if let Some(tree) = &robot.frames_tree {
+        let model = derive::tree::derive(&robot, tree)?;
+        let formulas = formulas::tree::formulas(&model);
+        out.extend(codegen::tree::table_items(&model, &formulas));
+    }
+    Ok(out)
 }

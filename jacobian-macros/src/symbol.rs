@@ -21,7 +21,14 @@ pub const SNAP: &str = "snap";
 pub const TIPS: &str = "tips";
 /// `floating_base;`: the tree's base is a free body, whose pose the methods take first.
 pub const FLOATING_BASE: &str = "floating_base";
-pub const KEYS: [&str; 12] = [CONVENTION, PARAMS, LINKS, TOOL, BASE, TASK, GENERATE, URDF, LIMITS, SNAP, TIPS, FLOATING_BASE];
+/// A DH table's named frames, each rigidly attached to a link: `frames: [camera = 4 xyz(..) rpy(..)];`.
+pub const FRAMES: &str = "frames";
+/// Names a DH table's frame may not have: `forward_<name>` or `jacobian_<name>` would be a
+/// method the chain already has (`jacobian_tool`, `jacobian_sin_cos`, `jacobian_dot`, ..).
+pub const RESERVED_FRAME_NAMES: [&str; 5] = ["tool", "sin_cos", "dot", "dot_qd", "dot_qd_sin_cos"];
+/// A DH table's link masses and centres: `masses: [(2.0, 0, 0, 0.1), ...];`, one per link.
+pub const MASSES: &str = "masses";
+pub const KEYS: [&str; 14] = [CONVENTION, PARAMS, LINKS, TOOL, BASE, TASK, GENERATE, URDF, LIMITS, SNAP, TIPS, FLOATING_BASE, FRAMES, MASSES];
 
 pub const MODIFIED: &str = "modified";
 pub const STANDARD: &str = "standard";

@@ -20,6 +20,7 @@ use syn::Ident;
 pub mod cell;
 mod frames;
 pub mod model;
+mod named;
 pub mod snap;
 pub mod tree;
 pub mod urdf;
@@ -98,6 +99,8 @@ struct Entries<'a> {
     snap: Option<&'a Cell>,
     tips: Option<&'a crate::parse::ast::TipsInput>,
     floating_base: Option<Span>,
+    frames: Option<(&'a [crate::parse::ast::FrameInput], Span)>,
+    masses: Option<(&'a [Row], Span)>,
     /// Keys whose entry did not parse (already reported).
     broken: Vec<&'static str>,
 }
@@ -131,6 +134,8 @@ fn collect_entries<'a>(input: &'a RobotInput, cx: &mut Ctxt) -> Entries<'a> {
             Value::Snap(c) => out.snap = Some(c),
             Value::Tips(t) => out.tips = Some(t),
             Value::FloatingBase(span) => out.floating_base = Some(*span),
+            Value::Frames(frames, span) => out.frames = Some((frames, *span)),
+            Value::Masses(rows, span) => out.masses = Some((rows, *span)),
         }
     }
     out
@@ -326,6 +331,8 @@ fn check_not_table(entries: &Entries, cx: &mut Ctxt) {
         (entries.tool.map(|r| r.span), symbol::TOOL),
         (entries.base.map(|r| r.span), symbol::BASE),
         (entries.limits.map(|l| l.1), symbol::LIMITS),
+        (entries.frames.map(|f| f.1), symbol::FRAMES),
+        (entries.masses.map(|m| m.1), symbol::MASSES),
     ];
     for (span, key) in table_only {
         if let Some(span) = span {
@@ -392,6 +399,8 @@ fn check_urdf(input: &RobotInput, entries: &Entries, urdf: &crate::parse::urdf::
         limits: None,
         geometry: Geometry::Urdf(path),
         snapped,
+        frames: Vec::new(),
+        masses: None,
     })
 }
 
@@ -421,6 +430,8 @@ fn check_tree(input: &RobotInput, entries: &Entries, urdf: &crate::parse::urdf::
         limits: None,
         geometry: Geometry::Tree(path),
         snapped,
+        frames: Vec::new(),
+        masses: None,
     })
 }
 
@@ -467,6 +478,9 @@ pub fn check(input: &RobotInput) -> syn::Result<Checked> {
         check_range(&b.lengths, t, &mut cx, || input.name.span());
     }
     let limits = entries.limits.and_then(|(rows, span)| check_limits(rows, span, entries.links.map(|t| t.rows.len()), &b.joints, &mut cx));
+    let rows = entries.links.map_or(0, |t| t.rows.len());
+    let frames = entries.frames.map(|(f, _)| named::check_frames(f, rows, &mut b, &mut cx)).unwrap_or_default();
+    let masses = entries.masses.and_then(|(m, span)| named::check_masses(m, span, rows, &mut cx));
     let outputs = match entries.generate {
         Some(generate) => {
             // No task, or one that checked: `generate:` can be checked against it.
@@ -490,6 +504,8 @@ pub fn check(input: &RobotInput) -> syn::Result<Checked> {
         limits,
         geometry: Geometry::Table { links: built.links, tool: built.tool, base: built.base },
         snapped: b.snapped,
+        frames,
+        masses,
     })
 }
 

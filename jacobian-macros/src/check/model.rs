@@ -229,6 +229,10 @@ pub struct Checked {
     pub geometry: Geometry,
     /// What the snapping rule (`snap.rs`) changed, as text for `SYMBOLIC.snapped`.
     pub snapped: Vec<String>,
+    /// A DH table's named frames (`frames:`): name, link frame {i}, origin in {i}.
+    pub frames: Vec<(Ident, usize, FrameCells)>,
+    /// A DH table's `masses:`: each link's (mass, centre in its frame).
+    pub masses: Option<Vec<(f64, [Number; 3])>>,
 }
 
 #[derive(Clone, Copy, PartialEq, Eq, Debug)]

@@ -20,6 +20,8 @@ struct Stub {
     shape: Option<Shape>,
     /// A tree's shape (`tips:`), when the input tells it.
     tree: Option<TreeShape>,
+    /// A DH table's named frames and masses, beside its chain's methods.
+    table_frames: Option<TreeShape>,
 }
 
 /// The stub's outline from the parsed input.
@@ -51,7 +53,35 @@ fn outline(input: &RobotInput) -> Stub {
     }
     let shape = size.filter(|&(dof, _)| dof > 0 && dof <= symbol::MAX_JOINTS).map(|(dof, links)| Shape { dof, links, task, outputs });
     let tree = tree_outline(input);
-    Stub { vis, name: input.name.clone(), params, shape: shape.filter(|_| tree.is_none()), tree }
+    let table_frames = table_frames_outline(input, shape.as_ref());
+    Stub { vis, name: input.name.clone(), params, shape: shape.filter(|_| tree.is_none()), tree, table_frames }
+}
+
+/// A DH table's named frames and masses (`frames:`, `masses:`): the tree methods beside the
+/// chain's.
+fn table_frames_outline(input: &RobotInput, chain: Option<&Shape>) -> Option<TreeShape> {
+    let chain = chain?;
+    let (mut frames, mut masses) = (None, false);
+    for entry in &input.entries {
+        match &entry.value {
+            Value::Frames(f, _) => frames = Some(f),
+            Value::Masses(..) => masses = true,
+            Value::Urdf(_) => return None,
+            _ => {}
+        }
+    }
+    if frames.is_none() && !masses {
+        return None;
+    }
+    let mut names: Vec<String> = Vec::new();
+    // Each name once, and none the chain's methods have: those are the errors reported.
+    for f in frames.into_iter().flatten() {
+        if !names.contains(&f.name.to_string()) && !symbol::RESERVED_FRAME_NAMES.contains(&f.name.to_string().as_str()) {
+            names.push(f.name.to_string());
+        }
+    }
+    let outputs = crate::check::model::TreeOutputs { frame_poses: true, frame_jacobians: true, center_of_mass: masses, com_jacobian: masses, gravity_torques: masses };
+    Some(TreeShape { dof: chain.dof, frames: names, floating: false, outputs })
 }
 
 /// A tree's shape from what parsed: its variables counted from the file, its frames as
@@ -127,7 +157,7 @@ fn raw_outline(input: &TokenStream) -> Option<Stub> {
         Some(TokenTree::Ident(p)) if p == "pub" => quote!(pub),
         _ => TokenStream::new(),
     };
-    Some(Stub { vis, name: name.clone(), params: Vec::new(), shape: None, tree: None })
+    Some(Stub { vis, name: name.clone(), params: Vec::new(), shape: None, tree: None, table_frames: None })
 }
 
 /// On bad input, a struct of the same name, fields and (where the input tells the shape)
@@ -140,7 +170,7 @@ pub fn stub(input: &TokenStream) -> TokenStream {
             None => return TokenStream::new(),
         },
     };
-    let Stub { vis, name, params, shape, tree } = &outline;
+    let Stub { vis, name, params, shape, tree, table_frames } = &outline;
     let fields = if params.is_empty() {
         quote!({ _scalar: ::core::marker::PhantomData<T> })
     } else {
@@ -193,8 +223,25 @@ pub fn stub(input: &TokenStream) -> TokenStream {
             }
         }
     });
+    let table_items = table_frames.as_ref().map(|shape| {
+        let signatures = shape.methods().into_iter().filter(|m| m != "within_limits").filter_map(|m| shape.signature(&m));
+        let k = Literal::usize_unsuffixed(shape.frames.len());
+        let frames = &shape.frames;
+        quote! {
+            #[allow(dead_code)]
+            impl #name<f64> {
+                pub const FRAMES: [&'static str; #k] = [#(#frames),*];
+                pub const TOTAL_MASS: f64 = 0.0;
+            }
+            #[allow(dead_code, unused_variables)]
+            impl<T: #p::Real> #name<T> {
+                #( #signatures { #unreachable } )*
+            }
+        }
+    });
     quote! {
         #tree_items
+        #table_items
 
         #[allow(dead_code)]
         #[derive(::core::clone::Clone, ::core::marker::Copy, ::core::fmt::Debug, ::core::cmp::PartialEq)]
@@ -265,6 +312,8 @@ mod tests {
         .collect();
         out.push(urdf("P", "panda_hand", "task: [vx, vy, vz] in base;"));
         out.push(urdf("Q", "panda_rightfinger", "generate: link_poses, jacobian_dot;"));
+        // A DH table with named frames and masses.
+        out.push("pub struct V; convention: standard; links: [(theta, d, a, alpha), (q1, 0.3, 0, 90deg), (q2, 0, 0.4, 0)]; frames: [cam = 1 xyz(0, 0.1, 0)]; masses: [(1, 0, 0, 0), (2, 0.2, 0, 0)];".to_string());
         // Trees: floating with masses, fixed, and with `generate:`.
         let solo = concat!(env!("CARGO_MANIFEST_DIR"), "/../tests/trees/solo12.urdf");
         let tips = "tips: [fl = \"FL_FOOT\", hr = \"HR_FOOT\"];";

@@ -64,7 +64,9 @@ fn cost_text(o: Ops) -> String {
 
 /// What the frames' Jacobians and poses are, for the docs.
 fn frame_convention(model: &TreeModel) -> &'static str {
-    if model.tree.floating {
+    if model.tree.composed.is_some() {
+        "in the base frame {B}. The Jacobian's columns are the joints, its rows vx, vy, vz, wx, wy, wz the velocity of the frame's origin and the angular velocity, in {B}; a joint after the frame's link has a zero column"
+    } else if model.tree.floating {
         "in the world, given the base's pose `base` (the base link's frame in the world). The Jacobian's columns are first the base's linear and angular velocity, both in the base's own frame (Pinocchio's free-flyer convention), then the joints (`JOINTS`); its rows vx, vy, vz, wx, wy, wz are the velocity of the frame's origin and the angular velocity, in the world's axes"
     } else {
         "in the base link's frame. The Jacobian's columns are the joints (`JOINTS`), its rows vx, vy, vz, wx, wy, wz the velocity of the frame's origin and the angular velocity, in the base's axes; a joint off the frame's path has a zero column"
@@ -269,4 +271,40 @@ pub fn generate(model: &TreeModel, f: &TreeFormulas) -> TokenStream {
 fn lit_f64(x: f64) -> TokenStream {
     let l = Literal::f64_suffixed(x);
     quote!(#l)
+}
+
+/// A DH table's named frames and mass properties: the tree methods, in an `impl` of their
+/// own beside the chain's, with `FRAMES` and `TOTAL_MASS`.
+pub fn table_items(model: &TreeModel, f: &TreeFormulas) -> TokenStream {
+    let robot = model.robot;
+    let name = &robot.name;
+    let shape = shape(model);
+    let mut methods = frame_methods(model, &shape, f);
+    methods.extend(mass_methods(model, &shape, f));
+    let method_tokens = methods.iter().map(|m| {
+        let doc = &m.doc;
+        let t = hygiene::absolute_paths(m.tokens.clone());
+        quote!(#[doc = #doc] #[inline] #t)
+    });
+    let (_, cfgs, _) = split_attributes(&robot.attrs);
+    let k = Literal::usize_unsuffixed(model.tree.tips.len());
+    let frames = &shape.frames;
+    let total = lit_f64(model.total_mass);
+    let mass_doc = format!("The links' masses from `masses:`, in kg: {}.", model.total_mass);
+    quote! {
+        #(#cfgs)*
+        #[allow(clippy::approx_constant)]
+        impl<T: ::jacobian::__private::Real> #name<T> {
+            #(#method_tokens)*
+        }
+
+        #(#cfgs)*
+        impl #name<f64> {
+            /// The frames `frames:` names, in the order of `frame_poses` and `frame_jacobians`.
+            pub const FRAMES: [&'static str; #k] = [#(#frames),*];
+
+            #[doc = #mass_doc]
+            pub const TOTAL_MASS: f64 = #total;
+        }
+    }
 }

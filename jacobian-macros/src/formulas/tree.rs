@@ -98,13 +98,24 @@ impl<'m> Builder<'m> {
         for link in &model.tree.links {
             let parent = link.parent.and_then(|p| frames.get(p)).copied().unwrap_or(root);
             let placed = compose(&mut dag, &parent, &link.fixed, None);
+            // A DH table's link transform holds its joint's motion already.
             let moved = match link.joint {
-                Some(j) => motion(&mut dag, model, j, placed),
-                None => placed,
+                Some(j) if model.tree.composed.is_none() => motion(&mut dag, model, j, placed),
+                _ => placed,
             };
             frames.push(moved);
         }
         Builder { model, dag, base, in_world, frames }
+    }
+
+    /// The frame whose z axis is link `k`'s joint axis (through its origin): the link's own,
+    /// or with a standard DH table its parent's.
+    fn axis_frame(&self, k: usize) -> StagedFrame {
+        let parent = self.model.tree.links[k].parent.unwrap_or(k);
+        match self.model.tree.composed {
+            Some(crate::check::model::Convention::Standard) => self.frames[parent],
+            _ => self.frames[k],
+        }
     }
 
     /// The rotation that takes the composed frames' vectors into the world: the base's, when
@@ -172,7 +183,7 @@ impl<'m> Builder<'m> {
         }
         for &k in path {
             let Some(j) = self.model.tree.links[k].joint else { continue };
-            let f = self.frames[k];
+            let f = self.axis_frame(k);
             let z: [S; 3] = std::array::from_fn(|a| f.r[a][2]);
             let (lin, ang) = match self.model.robot.joints[j].kind {
                 JointKind::Revolute => {
@@ -188,10 +199,11 @@ impl<'m> Builder<'m> {
         (0..6).flat_map(|r| cols.iter().map(move |c| c[r])).collect()
     }
 
-    /// Adds joint `j`'s column to its variable's (times a mimic joint's multiplier).
+    /// Adds joint `j`'s column to its variable's, times a mimic joint's multiplier (and a DH
+    /// joint's sign, -1 for a `-q` cell).
     fn add_column<const R: usize>(&mut self, cols: &mut [[S; R]], j: usize, col: &[S; R]) {
         let drive = self.model.robot.joints[j].drive;
-        let k = constant(&mut self.dag, drive.multiplier);
+        let k = constant(&mut self.dag, drive.multiplier * self.model.robot.joint_scale(j));
         let at = self.model.column(drive.variable);
         let Some(slot) = cols.get_mut(at) else { return };
         for r in 0..R {
@@ -263,7 +275,7 @@ impl<'m> Builder<'m> {
             if mass == 0.0 {
                 continue;
             }
-            let f = self.frames[k];
+            let f = self.axis_frame(k);
             let z: [S; 3] = std::array::from_fn(|a| f.r[a][2]);
             let col = match self.model.robot.joints[j].kind {
                 JointKind::Revolute => {

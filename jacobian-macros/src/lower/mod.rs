@@ -33,6 +33,9 @@ pub fn lower(checked: Checked) -> Robot {
         (None, Convention::Standard) => merge_dh(&mut robot, false),
         (None, _) => merge_dh(&mut robot, true),
     }
+    if !robot.named_frames.is_empty() || robot.masses.is_some() {
+        robot.frames_tree = Some(tree::of_table(&robot));
+    }
     robot
 }
 
@@ -41,11 +44,13 @@ pub fn lower(checked: Checked) -> Robot {
 fn in_algebra(c: Checked) -> Robot {
     let mut angles = Vec::new();
     let mut lowered_tree = None;
+    let mut named = Vec::new();
     let (links, tool, base, urdf) = match c.geometry {
         Geometry::Table { links, tool, base } => {
             let links: Vec<Link> = links.iter().enumerate().map(|(i, cells)| table::link(cells, c.joints.get(i).map(|j| (i, j)), &mut angles)).collect();
             let tool = tool.iter().map(|part| table::fixed(part, &mut angles)).collect();
             let base = base.iter().map(|part| table::fixed(part, &mut angles)).collect();
+            named = c.frames.iter().map(|(name, link, part)| (name.clone(), *link, table::fixed(part, &mut angles))).collect();
             (links, tool, base, None)
         }
         Geometry::Urdf(path) => (Vec::new(), Vec::new(), Vec::new(), Some(urdf::steps(path, &c.joints, &mut angles))),
@@ -74,6 +79,9 @@ fn in_algebra(c: Checked) -> Robot {
         urdf,
         snapped: c.snapped,
         tree: lowered_tree,
+        named_frames: named,
+        masses: c.masses,
+        frames_tree: None,
     }
 }
 

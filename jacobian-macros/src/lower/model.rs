@@ -141,6 +141,9 @@ pub struct Tree {
     /// Each frame `tips:` names, and its link.
     pub tips: Vec<(Ident, usize)>,
     pub floating: bool,
+    /// A DH table's tree: each link's `fixed` holds its joint's motion (in the table's
+    /// cells), and with the standard convention the joint's axis is its parent frame's z.
+    pub composed: Option<crate::check::model::Convention>,
     pub limits: Vec<Option<(f64, f64)>>,
     /// Each variable's URDF joint name.
     pub joint_names: Vec<String>,
@@ -151,7 +154,8 @@ pub struct TreeLink {
     /// The URDF link's name.
     pub name: String,
     pub parent: Option<usize>,
-    /// U_parent Trans(xyz) Rz(yaw) Ry(pitch) Rx(roll) C, constant.
+    /// U_parent Trans(xyz) Rz(yaw) Ry(pitch) Rx(roll) C, constant; for a DH table the whole
+    /// link transform T_{i-1,i}, its joint's motion included (`Tree::composed`).
     pub fixed: crate::symbolic::frame::Frame,
     /// The joint that moves it (index into `Robot::joints`), or `None` where locked.
     pub joint: Option<usize>,
@@ -195,6 +199,13 @@ pub struct Robot {
     /// Set when the robot is a tree (`tips:`): then `links`, `tool`, `base` and `urdf` are
     /// empty, `joints` are the tree's moving joints and every angle is a joint's own.
     pub tree: Option<Tree>,
+    /// A DH table's named frames (`frames:`): name, link frame {i}, its place in {i}.
+    pub named_frames: Vec<(Ident, usize, FixedFrame)>,
+    /// A DH table's `masses:`, each link's (mass, centre in its frame).
+    pub masses: Option<Vec<(f64, [Number; 3])>>,
+    /// A DH table with named frames or masses, as a tree ({B}, {0}, {1}..{N}, then the named
+    /// frames): its tree methods beside the chain's.
+    pub frames_tree: Option<Tree>,
 }
 
 impl Robot {

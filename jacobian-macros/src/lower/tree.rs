@@ -39,5 +39,35 @@ pub fn lower(path: TreePath, joints: &[Joint], angles: &mut Vec<BaseAngle>) -> T
         let com = turned.map(|p| p.as_constant().unwrap_or_default());
         links.push(TreeLink { name: link.name, parent, fixed, joint, unturn, mass: link.mass, com });
     }
-    Tree { file: path.file, links, tips: path.tips, floating: path.floating, limits: path.limits, joint_names: path.joint_names, outputs: path.outputs }
+    Tree { file: path.file, links, tips: path.tips, floating: path.floating, composed: None, limits: path.limits, joint_names: path.joint_names, outputs: path.outputs }
+}
+
+/// A DH table with named frames or masses as a tree: {B}, {0} (the `base:` transform), the
+/// link frames {1}..{N} (each `fixed` the row's whole transform, its motion included), and
+/// one link per named frame, rigidly attached to its link frame.
+pub fn of_table(robot: &crate::lower::model::Robot) -> Tree {
+    use crate::lower::transform::{fixed_transform, link_transform};
+    let link = |name: String, parent: Option<usize>, fixed: Frame, joint: Option<usize>, mass: (f64, [crate::symbolic::number::Number; 3])| TreeLink { name, parent, fixed, joint, unturn: Frame::identity(), mass: mass.0, com: mass.1 };
+    let none = (0.0, [crate::symbolic::number::Number::ZERO; 3]);
+    let mut links = vec![link("{B}".into(), None, Frame::identity(), None, none), link("{0}".into(), Some(0), fixed_transform(robot.convention, &robot.base), None, none)];
+    for (i, l) in robot.links.iter().enumerate() {
+        let mass = robot.masses.as_ref().and_then(|m| m.get(i).copied()).unwrap_or(none);
+        links.push(link(format!("{{{}}}", i + 1), Some(i + 1), link_transform(robot.convention, l), Some(i), mass));
+    }
+    let mut tips = Vec::new();
+    for (name, on, part) in &robot.named_frames {
+        tips.push((name.clone(), links.len()));
+        links.push(link(name.to_string(), Some(on + 1), fixed_transform(robot.convention, std::slice::from_ref(part)), None, none));
+    }
+    let outputs = crate::check::model::TreeOutputs { frame_poses: true, frame_jacobians: true, center_of_mass: robot.masses.is_some(), com_jacobian: robot.masses.is_some(), gravity_torques: robot.masses.is_some() };
+    Tree {
+        file: String::new(),
+        links,
+        tips,
+        floating: false,
+        composed: Some(robot.convention),
+        limits: robot.limits.clone().unwrap_or_default(),
+        joint_names: robot.variables.iter().map(|v| v.name.to_string()).collect(),
+        outputs,
+    }
 }

@@ -39,6 +39,18 @@ pub enum Value {
     Tips(TipsInput),
     /// `floating_base;` (the keyword's span).
     FloatingBase(Span),
+    /// `frames: [camera = 4 xyz(..) rpy(..), ...];`: a DH table's named frames.
+    Frames(Vec<FrameInput>, Span),
+    /// `masses: [(mass, cx, cy, cz), ...];`: each link's mass and centre in its frame.
+    Masses(Vec<Row>, Span),
+}
+
+/// `camera = 4 xyz(0.05, 0, 0.1) rpy(0, 0, 90deg)`: a frame rigidly attached to link frame {4}.
+pub struct FrameInput {
+    pub name: Ident,
+    /// The link frame's number ({0} the table's base, {N} the last link's), and its token.
+    pub link: syn::LitInt,
+    pub fixed: FixedInput,
 }
 
 /// `tips: [name = "link", ...];`
@@ -65,6 +77,8 @@ impl Entry {
             Value::Snap(_) => SNAP,
             Value::Tips(_) => TIPS,
             Value::FloatingBase(_) => FLOATING_BASE,
+            Value::Frames(..) => FRAMES,
+            Value::Masses(..) => MASSES,
         }
     }
 }

@@ -101,6 +101,8 @@ fn parse_entry(input: ParseStream) -> syn::Result<Entry> {
         symbol::LIMITS => parse_limits(input)?,
         symbol::SNAP => Value::Snap(parse_value_cell(input)?),
         symbol::TIPS => Value::Tips(parse_tips(input)?),
+        symbol::FRAMES => parse_frames(input)?,
+        symbol::MASSES => parse_masses(input)?,
         _ => Value::Generate(parse_list(input, &key, "`generate: det, joint_rates;`")?),
     };
     if !input.peek(Token![;]) {
@@ -155,6 +157,45 @@ fn parse_fixed(input: ParseStream, key: &str) -> syn::Result<crate::parse::ast::
         Some(span) => Ok(FixedInput { form: Fixed::Origin { xyz, rpy }, span }),
         None => Err(input.error(format!("expected a constant transform: {example}"))),
     }
+}
+
+/// `[camera = 4 xyz(0.05, 0, 0.1) rpy(0, 0, 90deg), ...]`
+fn parse_frames(input: ParseStream) -> syn::Result<Value> {
+    let example = "write `frames: [camera = 4 xyz(0.05, 0, 0.1) rpy(0, 0, 90deg)];`: each frame's name, the number of the link frame it is attached to, and its origin in that frame";
+    let content;
+    let bracket = bracketed!(content in input);
+    let mut frames = Vec::new();
+    while !content.is_empty() {
+        let name: Ident = content.call(Ident::parse_any).map_err(|e| syn::Error::new(e.span(), format!("expected a frame's name: {example}")))?;
+        content.parse::<Token![=]>().map_err(|e| syn::Error::new(e.span(), format!("expected `=` after `{name}`: {example}")))?;
+        let link: syn::LitInt = content.parse().map_err(|e| syn::Error::new(e.span(), format!("expected the number of a link frame (0 for the table's base): {example}")))?;
+        let fixed = parse_fixed(&content, symbol::FRAMES)?;
+        frames.push(crate::parse::ast::FrameInput { name, link, fixed });
+        if content.is_empty() {
+            break;
+        }
+        content.parse::<Token![,]>().map_err(|e| syn::Error::new(e.span(), format!("expected `,` between the frames: {example}")))?;
+    }
+    Ok(Value::Frames(frames, bracket.span.join()))
+}
+
+/// `[(2.0, 0, 0, 0.1), ...]`: one (mass, cx, cy, cz) row per link.
+fn parse_masses(input: ParseStream) -> syn::Result<Value> {
+    let example = "`masses: [(2.0, 0, 0, 0.1), ...];`, one (mass [kg], centre x, y, z in the link's frame) per link";
+    if !input.peek(syn::token::Bracket) {
+        return Err(input.error(format!("expected the masses in brackets: {example}")));
+    }
+    let content;
+    let bracket = bracketed!(content in input);
+    let mut rows = Vec::new();
+    while !content.is_empty() {
+        rows.push(parse_row(&content, example)?);
+        if content.is_empty() {
+            break;
+        }
+        content.parse::<Token![,]>()?;
+    }
+    Ok(Value::Masses(rows, bracket.span.join()))
 }
 
 /// `[(-170deg, 170deg), (-2, 2), ...]`: one (lower, upper) row per joint.
