@@ -73,6 +73,29 @@ fn cross(dag: &mut Dag, a: &[S; 3], b: &[S; 3]) -> [S; 3] {
     })
 }
 
+/// x k, folded into one literal when x is one.
+fn times(dag: &mut Dag, x: S, k: f64) -> S {
+    let k = Number::approx(k, 0.0);
+    match x {
+        Some(Signed { id, negated }) => match dag.nodes[id] {
+            Node::Lit(v) => constant(dag, if negated { -(v * k) } else { v * k }),
+            _ => {
+                let c = constant(dag, k);
+                mul(dag, x, c)
+            }
+        },
+        None => None,
+    }
+}
+
+/// Row `a` of `f.r v` for a staged vector `v`.
+fn rotate_staged(dag: &mut Dag, f: &StagedFrame, a: usize, v: &[S; 3]) -> S {
+    (0..3).fold(None, |acc, k| {
+        let t = mul(dag, f.r[a][k], v[k]);
+        add(dag, acc, t)
+    })
+}
+
 fn scale(dag: &mut Dag, v: &[S; 3], k: f64) -> [S; 3] {
     let k = constant(dag, Number::approx(k, 0.0));
     v.map(|x| mul(dag, x, k))
@@ -293,6 +316,258 @@ impl<'m> Builder<'m> {
         cols
     }
 
+    /// The gravity torques by a recursion in each link's own frame, where a joint's axis is
+    /// the constant z: gravity carried down, g_i = R_i^T g_parent (R_i the link's rotation in
+    /// its parent: a constant turn and Rz(q), 4 multiplications for the latter), and the
+    /// subtree moments carried up, S_i = m_i c_i + sum over the children of R_c S_c + M_c p_c
+    /// (about the link's origin, in its frame; M_c p_c is a constant). A revolute joint's
+    /// torque is then -g . (z x S) = g_x S_y - g_y S_x, a prismatic one's -M g_z; with a
+    /// floating base the base's wrench is -M g_b and -(S_b x g_b), g_b = R^T g.
+    fn gravity_local(&mut self) -> Vec<S> {
+        let links = &self.model.tree.links;
+        let n = links.len();
+        let relative = self.relative_frames();
+        let world: [S; 3] = std::array::from_fn(|a| signed(self.dag.add_node(Node::Input(GRAVITY, a as u16))));
+        let mut g: Vec<[S; 3]> = vec![[None; 3]; n];
+        for i in 0..n {
+            let above = match links[i].parent {
+                Some(p) => g[p],
+                None => match self.base {
+                    // R^T g: the world's gravity in the base's frame.
+                    Some(b) => std::array::from_fn(|a| (0..3).fold(None, |acc, k| {
+                        let t = mul(&mut self.dag, b.r[k][a], world[k]);
+                        add(&mut self.dag, acc, t)
+                    })),
+                    None => world,
+                },
+            };
+            let r = relative[i];
+            g[i] = std::array::from_fn(|a| (0..3).fold(None, |acc, k| {
+                let t = mul(&mut self.dag, r.r[k][a], above[k]);
+                add(&mut self.dag, acc, t)
+            }));
+        }
+        let (moments, shares) = self.local_moments(&relative, 1.0);
+        let mut cols: Vec<[S; 1]> = vec![[None]; self.model.columns()];
+        if self.base.is_some() {
+            let (gb, sb, total) = (g[0], moments[0], self.model.total_mass);
+            for j in 0..3 {
+                cols[j] = [neg(times(&mut self.dag, gb[j], total))];
+                let (u, v) = ((j + 1) % 3, (j + 2) % 3);
+                // -(S x g)_j = -(S_u g_v - S_v g_u)
+                let x = mul(&mut self.dag, sb[u], gb[v]);
+                let y = mul(&mut self.dag, sb[v], gb[u]);
+                cols[3 + j] = [sub(&mut self.dag, y, x)];
+            }
+        }
+        for (k, link) in links.iter().enumerate() {
+            let (Some(j), mass) = (link.joint, self.model.subtree_mass[k]) else { continue };
+            if mass == 0.0 {
+                continue;
+            }
+            let standard = self.model.tree.composed == Some(crate::check::model::Convention::Standard);
+            let (w, gk) = match link.parent {
+                Some(p) if standard => (shares[k], g[p]),
+                _ => (moments[k], g[k]),
+            };
+            let tau = match self.model.robot.joints[j].kind {
+                JointKind::Revolute => {
+                    let x = mul(&mut self.dag, gk[0], w[1]);
+                    let y = mul(&mut self.dag, gk[1], w[0]);
+                    sub(&mut self.dag, x, y)
+                }
+                JointKind::Prismatic => neg(times(&mut self.dag, gk[2], mass)),
+            };
+            self.add_column(&mut cols, j, &[tau]);
+        }
+        cols.into_iter().map(|c| c[0]).collect()
+    }
+
+    /// Each link's transform in its parent's frame (its joint's motion included).
+    fn relative_frames(&mut self) -> Vec<StagedFrame> {
+        let identity = from_frame(&mut self.dag, &Frame::identity());
+        let mut out = Vec::with_capacity(self.model.tree.links.len());
+        for l in &self.model.tree.links {
+            let placed = compose(&mut self.dag, &identity, &l.fixed, None);
+            out.push(match l.joint {
+                Some(j) if self.model.tree.composed.is_none() => motion(&mut self.dag, self.model, j, placed),
+                _ => placed,
+            });
+        }
+        out
+    }
+
+    /// The subtree moments about each link's origin, in its frame, with every mass times
+    /// `weight`, and each link's share of its parent's (what a standard DH joint, whose axis
+    /// is its parent's z, needs): S_i = m_i c_i + sum over the children of R_c S_c + M_c p_c.
+    fn local_moments(&mut self, relative: &[StagedFrame], weight: f64) -> (Vec<[S; 3]>, Vec<[S; 3]>) {
+        let links = &self.model.tree.links;
+        let n = links.len();
+        let mut moments: Vec<[S; 3]> = vec![[None; 3]; n];
+        let mut shares: Vec<[S; 3]> = vec![[None; 3]; n];
+        for i in (0..n).rev() {
+            if links[i].mass > 0.0 {
+                let m = Number::approx(links[i].mass * weight, 0.0);
+                for a in 0..3 {
+                    let mc = constant(&mut self.dag, m * links[i].com[a]);
+                    moments[i][a] = add(&mut self.dag, moments[i][a], mc);
+                }
+            }
+            let mass = self.model.subtree_mass[i] * weight;
+            if let (Some(p), true) = (links[i].parent, mass > 0.0) {
+                let r = relative[i];
+                let share: [S; 3] = std::array::from_fn(|a| {
+                    let rotated = rotate_staged(&mut self.dag, &r, a, &moments[i]);
+                    let mp = times(&mut self.dag, r.p[a], mass);
+                    add(&mut self.dag, rotated, mp)
+                });
+                shares[i] = share;
+                for a in 0..3 {
+                    moments[p][a] = add(&mut self.dag, moments[p][a], share[a]);
+                }
+            }
+        }
+        (moments, shares)
+    }
+
+    /// The centre of mass and its Jacobian from the moments in the links' own frames: c is
+    /// p_base + R S_base / M, and joint k's column R_k (z x S_k) / M, with R_k the joint
+    /// frame's rotation (composed without the positions, which this needs nowhere).
+    fn com_local(&mut self, jacobian: bool) -> Vec<S> {
+        let links = &self.model.tree.links;
+        let relative = self.relative_frames();
+        let (moments, shares) = self.local_moments(&relative, 1.0 / self.model.total_mass);
+        let root = match self.base {
+            Some(b) => b,
+            None => from_frame(&mut self.dag, &Frame::identity()),
+        };
+        let s_root = moments[0];
+        if !jacobian {
+            return std::array::from_fn::<S, 3, _>(|a| {
+                let r = rotate_staged(&mut self.dag, &root, a, &s_root);
+                add(&mut self.dag, root.p[a], r)
+            })
+            .to_vec();
+        }
+        let rotations = self.rotations(&relative, &root.r);
+        let mut cols: Vec<[S; 3]> = vec![[None; 3]; self.model.columns()];
+        if self.base.is_some() {
+            for j in 0..3 {
+                let axis: [S; 3] = std::array::from_fn(|a| root.r[a][j]);
+                let e: [S; 3] = std::array::from_fn(|a| constant(&mut self.dag, Number::int(i128::from(a == j))));
+                let local = cross(&mut self.dag, &e, &s_root);
+                cols[j] = axis;
+                cols[3 + j] = std::array::from_fn(|a| rotate_staged(&mut self.dag, &root, a, &local));
+            }
+        }
+        let standard = self.model.tree.composed == Some(crate::check::model::Convention::Standard);
+        for (k, link) in links.iter().enumerate() {
+            let (Some(j), mass) = (link.joint, self.model.subtree_mass[k]) else { continue };
+            if mass == 0.0 {
+                continue;
+            }
+            let (w, r) = match link.parent {
+                Some(p) if standard => (shares[k], rotations[p]),
+                _ => (moments[k], rotations[k]),
+            };
+            let col: [S; 3] = match self.model.robot.joints[j].kind {
+                // R (z x w) = w_x R e_y - w_y R e_x
+                JointKind::Revolute => std::array::from_fn(|a| {
+                    let x = mul(&mut self.dag, r[a][1], w[0]);
+                    let y = mul(&mut self.dag, r[a][0], w[1]);
+                    sub(&mut self.dag, x, y)
+                }),
+                JointKind::Prismatic => std::array::from_fn(|a| times(&mut self.dag, r[a][2], mass / self.model.total_mass)),
+            };
+            self.add_column(&mut cols, j, &col);
+        }
+        (0..3).flat_map(|r| cols.iter().map(move |c| c[r])).collect()
+    }
+
+    /// Every link frame's rotation in the world (from `root`), composed without positions.
+    fn rotations(&mut self, relative: &[StagedFrame], root: &[[S; 3]; 3]) -> Vec<[[S; 3]; 3]> {
+        let mut out: Vec<[[S; 3]; 3]> = Vec::with_capacity(relative.len());
+        for (i, l) in self.model.tree.links.iter().enumerate() {
+            let above = l.parent.map_or(*root, |p| out[p]);
+            let r = relative[i].r;
+            out.push(std::array::from_fn(|a| std::array::from_fn(|b| (0..3).fold(None, |acc, k| {
+                let t = mul(&mut self.dag, above[a][k], r[k][b]);
+                add(&mut self.dag, acc, t)
+            }))));
+        }
+        out
+    }
+
+    /// Frame `tip`'s Jacobian (row-major 6 x V) from levers carried up its path in the links'
+    /// own frames, r_parent = p_i + R_i r_i from the frame's origin, so that joint k's column is
+    /// [R_k (z x r_k); R_k z] and no link's position in the world is needed.
+    fn jacobian_local(&mut self, tip: usize, relative: &[StagedFrame], rotations: &[[[S; 3]; 3]]) -> Vec<S> {
+        let links = &self.model.tree.links;
+        let link = self.model.tree.tips[tip].1;
+        let standard = self.model.tree.composed == Some(crate::check::model::Convention::Standard);
+        let mut cols: Vec<[S; 6]> = vec![[None; 6]; self.model.columns()];
+        // The frame's origin in link `at`'s frame.
+        let mut lever: [S; 3] = std::array::from_fn(|a| super::staged::small(&mut self.dag, &links[link].unturn.p[a]));
+        let mut at = link;
+        loop {
+            let above = links[at].parent;
+            let lever_above: Option<[S; 3]> = above.map(|_| {
+                let r = relative[at];
+                std::array::from_fn(|a| {
+                    let rotated = rotate_staged(&mut self.dag, &r, a, &lever);
+                    add(&mut self.dag, r.p[a], rotated)
+                })
+            });
+            if let Some(j) = links[at].joint {
+                let (r, w) = match (above, lever_above) {
+                    (Some(p), Some(l)) if standard => (rotations[p], l),
+                    _ => (rotations[at], lever),
+                };
+                let col: [S; 6] = match self.model.robot.joints[j].kind {
+                    JointKind::Revolute => {
+                        let lin: [S; 3] = std::array::from_fn(|a| {
+                            let x = mul(&mut self.dag, r[a][1], w[0]);
+                            let y = mul(&mut self.dag, r[a][0], w[1]);
+                            sub(&mut self.dag, x, y)
+                        });
+                        [lin[0], lin[1], lin[2], r[0][2], r[1][2], r[2][2]]
+                    }
+                    JointKind::Prismatic => [r[0][2], r[1][2], r[2][2], None, None, None],
+                };
+                self.add_column(&mut cols, j, &col);
+            }
+            match (above, lever_above) {
+                (Some(p), Some(l)) => {
+                    at = p;
+                    lever = l;
+                }
+                _ => break,
+            }
+        }
+        if let Some(base) = self.base {
+            for j in 0..3 {
+                let axis: [S; 3] = std::array::from_fn(|a| base.r[a][j]);
+                let e: [S; 3] = std::array::from_fn(|a| constant(&mut self.dag, Number::int(i128::from(a == j))));
+                let local = cross(&mut self.dag, &e, &lever);
+                let lin: [S; 3] = std::array::from_fn(|a| rotate_staged(&mut self.dag, &base, a, &local));
+                cols[j] = [axis[0], axis[1], axis[2], None, None, None];
+                cols[3 + j] = [lin[0], lin[1], lin[2], axis[0], axis[1], axis[2]];
+            }
+        }
+        (0..6).flat_map(|r| cols.iter().map(move |c| c[r])).collect()
+    }
+
+    /// `jacobian_local` of each of `tips`, sharing the rotations.
+    fn jacobians_local(&mut self, tips: &[usize]) -> Vec<S> {
+        let relative = self.relative_frames();
+        let root = match self.base {
+            Some(b) => b.r,
+            None => from_frame(&mut self.dag, &Frame::identity()).r,
+        };
+        let rotations = self.rotations(&relative, &root);
+        tips.iter().flat_map(|&t| self.jacobian_local(t, &relative, &rotations)).collect()
+    }
+
     fn formula(mut self, outputs: Vec<S>) -> Formula {
         let roots = outputs.into_iter().map(|s| resolve(&mut self.dag, s)).collect();
         Formula::new(self.dag, roots)
@@ -345,6 +620,19 @@ fn cheaper(model: &TreeModel, build: &dyn Fn(&mut Builder) -> Vec<S>) -> Formula
     if cost(&world) < cost(&local) { world } else { local }
 }
 
+/// A method by the recursions in the links' own frames.
+fn local(model: &TreeModel, build: &dyn Fn(&mut Builder) -> Vec<S>) -> Formula {
+    let mut b = Builder::new(model, false);
+    let outputs = build(&mut b);
+    b.formula(outputs).with_free_negations()
+}
+
+/// The one with fewer operations.
+fn cheapest(a: Formula, b: Formula) -> Formula {
+    let cost = |f: &Formula| f.dag.count_ops(&f.dag.reachable(&f.roots())).total();
+    if cost(&b) < cost(&a) { b } else { a }
+}
+
 /// The tree's formulas.
 pub fn formulas(model: &TreeModel) -> TreeFormulas {
     let wanted = model.tree.outputs;
@@ -352,12 +640,15 @@ pub fn formulas(model: &TreeModel) -> TreeFormulas {
     let mass = model.total_mass > 0.0;
     TreeFormulas {
         frame_poses: wanted.frame_poses.then(|| cheaper(model, &|b| (0..frames).flat_map(|t| b.pose(t)).collect())),
-        frame_jacobians: wanted.frame_jacobians.then(|| cheaper(model, &|b| (0..frames).flat_map(|t| b.jacobian(t)).collect())),
+        frame_jacobians: wanted.frame_jacobians.then(|| {
+            let all: Vec<usize> = (0..frames).collect();
+            cheapest(cheaper(model, &|b| (0..frames).flat_map(|t| b.jacobian(t)).collect()), local(model, &|b| b.jacobians_local(&all)))
+        }),
         forward: (0..frames).map(|t| cheaper(model, &|b| b.pose(t))).collect(),
-        jacobian: (0..frames).map(|t| cheaper(model, &|b| b.jacobian(t))).collect(),
-        center_of_mass: (wanted.center_of_mass && mass).then(|| cheaper(model, &center_of_mass)),
-        com_jacobian: (wanted.com_jacobian && mass).then(|| cheaper(model, &com_jacobian)),
-        gravity_torques: (wanted.gravity_torques && mass).then(|| cheaper(model, &gravity_torques)),
+        jacobian: (0..frames).map(|t| cheapest(cheaper(model, &|b| b.jacobian(t)), local(model, &|b| b.jacobians_local(&[t])))).collect(),
+        center_of_mass: (wanted.center_of_mass && mass).then(|| cheapest(cheaper(model, &center_of_mass), local(model, &|b| b.com_local(false)))),
+        com_jacobian: (wanted.com_jacobian && mass).then(|| cheapest(cheaper(model, &com_jacobian), local(model, &|b| b.com_local(true)))),
+        gravity_torques: (wanted.gravity_torques && mass).then(|| cheapest(cheaper(model, &gravity_torques), local(model, &|b| b.gravity_local()))),
     }
 }
 
