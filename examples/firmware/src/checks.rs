@@ -10,6 +10,29 @@ use jacobian::nalgebra::{ComplexField, Matrix3, SMatrix, SVector};
 pub fn run(report: &mut Report) {
     run_two_link(report);
     run_puma(report);
+    run_solo(report);
+}
+
+/// Solo-12's four feet's Jacobians and gravity torques in f32 against the same code in f64
+/// on the chip: the f32 error, normwise, relative to the result's magnitude (the host tests
+/// hold the f64 code to the URDF specification and to Pinocchio).
+fn run_solo(report: &mut Report) {
+    use crate::methods::solo;
+    use crate::robots::Solo;
+    const NAME: &str = "Solo";
+    report.comment("Solo: Solo-12 (a quadruped), floating base: four feet's Jacobians and gravity torques, f32 against f64 on the chip");
+    let (r32, r64) = (Solo::<f32>::new(), Solo::<f64>::new());
+    let (g32, g64) = (SVector::<f32, 3>::new(0.0, 0.0, -9.81), SVector::<f64, 3>::new(0.0, 0.0, -9.81));
+    for (case, (q, b)) in (0u32..).zip(solo::CASES) {
+        let q64 = q.map(f64::from);
+        let (j32, j64) = (solo::frame_jacobians(&r32, &solo::base(b), &q), solo::frame_jacobians_f64(&r64, &solo::base(b), &q64));
+        let scale = j64.iter().map(|m| m.amax()).fold(1.0, f64::max);
+        let error = j32.iter().zip(&j64).map(|(a, b)| (a.map(f64::from) - b).amax()).fold(0.0, f64::max);
+        report.within(NAME, case, "frame_jacobians f32 vs f64", (error / scale) as f32, 1e-6);
+        let (t32, t64) = (solo::gravity_torques(&r32, &solo::base(b), &q, &g32), solo::gravity_torques_f64(&r64, &solo::base(b), &q64, &g64));
+        let error = (t32.map(f64::from) - t64).amax() / t64.amax().max(1.0);
+        report.within(NAME, case, "gravity_torques f32 vs f64", error as f32, 1e-6);
+    }
 }
 
 fn run_two_link(report: &mut Report) {

@@ -190,3 +190,39 @@ pub fn call_all() {
     let arm = Puma560::new(a2, a3, d3, d4);
     black_box(puma::call(&arm, &PUMA_CASES[0].0, &SVector::from(PUMA_V), SINGULAR_TOL));
 }
+
+/// Solo-12's tree methods behind calls that are never inlined, in f32 and (for the check on
+/// the chip) f64, at two configurations of the legs and the body.
+#[cfg(feature = "report")]
+pub mod solo {
+    use crate::robots::Solo;
+    use jacobian::nalgebra::{IsometryMatrix3, RealField, SMatrix, SVector, Translation3, UnitQuaternion};
+
+    /// Legs bent (hip, knee) and the body's (x, y, z, roll, pitch, yaw).
+    pub const CASES: [([f32; 12], [f32; 6]); 2] = [
+        ([0.0, 0.8, -1.6, 0.0, 0.8, -1.6, 0.0, -0.8, 1.6, 0.0, -0.8, 1.6], [0.1, -0.05, 0.24, 0.0, 0.0, 0.2]),
+        ([0.3, 0.5, -1.2, -0.2, 1.1, -2.0, 0.1, -0.4, 1.0, -0.3, -1.2, 2.1], [-0.4, 0.7, 0.31, 0.15, -0.1, 2.5]),
+    ];
+
+    pub fn base<T: RealField + Copy + From<f32>>(b: [f32; 6]) -> IsometryMatrix3<T> {
+        let t = b.map(T::from);
+        IsometryMatrix3::from_parts(Translation3::new(t[0], t[1], t[2]), UnitQuaternion::from_euler_angles(t[3], t[4], t[5]).to_rotation_matrix())
+    }
+
+    #[inline(never)]
+    pub fn frame_jacobians(r: &Solo<f32>, base: &IsometryMatrix3<f32>, q: &[f32; 12]) -> [SMatrix<f32, 6, 18>; 4] {
+        r.frame_jacobians(base, q)
+    }
+    #[inline(never)]
+    pub fn gravity_torques(r: &Solo<f32>, base: &IsometryMatrix3<f32>, q: &[f32; 12], g: &SVector<f32, 3>) -> SVector<f32, 18> {
+        r.gravity_torques(base, q, g)
+    }
+    #[inline(never)]
+    pub fn frame_jacobians_f64(r: &Solo<f64>, base: &IsometryMatrix3<f64>, q: &[f64; 12]) -> [SMatrix<f64, 6, 18>; 4] {
+        r.frame_jacobians(base, q)
+    }
+    #[inline(never)]
+    pub fn gravity_torques_f64(r: &Solo<f64>, base: &IsometryMatrix3<f64>, q: &[f64; 12], g: &SVector<f64, 3>) -> SVector<f64, 18> {
+        r.gravity_torques(base, q, g)
+    }
+}

@@ -69,3 +69,14 @@ jacobian::robot! {
     ];
     task: [vx, vy, vz, wx, wy, wz] in base;
 }
+
+jacobian::robot! {
+    /// Solo-12, a quadruped, its body free: the four feet's Jacobians in one call, as a legged
+    /// controller needs them, and the gravity torques (the test firmware only).
+    #[cfg(feature = "report")]
+    pub struct Solo;
+    urdf: "../../tests/trees/solo12.urdf", base: "base_link";
+    tips: [fl = "FL_FOOT", fr = "FR_FOOT", hl = "HL_FOOT", hr = "HR_FOOT"];
+    floating_base;
+    generate: frame_jacobians, gravity_torques;
+}

@@ -116,4 +116,9 @@ pub fn run(report: &mut Report) {
     time!("Puma560", puma, singularity(&arm, &q, SINGULAR_TOL));
     let (target, seed) = (puma::forward(&arm, &q), q.map(|x| x + 0.2));
     time!("Puma560", puma, inverse_kinematics(&arm, &target, &seed));
+    use crate::methods::solo;
+    let (solo_robot, (q, b)) = (crate::robots::Solo::<f32>::new(), solo::CASES[1]);
+    let (base, g) = (solo::base::<f32>(b), SVector::<f32, 3>::new(0.0, 0.0, -9.81));
+    time!("Solo", solo, frame_jacobians(&solo_robot, &base, &q));
+    time!("Solo", solo, gravity_torques(&solo_robot, &base, &q, &g));
 }
