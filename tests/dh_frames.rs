@@ -81,9 +81,9 @@ fn mass_properties<const N: usize>(chain: &DhChain<f64, N>, masses: &[(f64, [f64
     let point = |q: &[f64; N], i: usize| (frame(chain, q, i + 1) * Point3::from(masses[i].1)).coords;
     let com = |q: &[f64; N]| (0..N).map(|i| masses[i].0 * point(q, i)).sum::<Vector3<f64>>() / total;
     let mut tau = SMatrix::<f64, N, 1>::zeros();
-    for i in 0..N {
+    for (i, &(m, _)) in masses.iter().enumerate() {
         let j = numeric_jacobian(q, |q| IsometryMatrix3::from_parts(Translation3::from(point(q, i)), Default::default()));
-        tau -= masses[i].0 * j.fixed_rows::<3>(0).transpose() * g;
+        tau -= m * j.fixed_rows::<3>(0).transpose() * g;
     }
     let jc = numeric_jacobian(q, |q| IsometryMatrix3::from_parts(Translation3::from(com(q)), Default::default())).fixed_rows::<3>(0).into_owned();
     (com(q), jc, tau)
