@@ -1,0 +1,164 @@
+//! What a user's crate gets: the gallery's PUMA 560 (Craig's numbers) and Panda tables
+//! expanded by `robot!` here, in the binary that times them, beside SymForce 0.12's generated
+//! Jacobians of the same robots (`bench/symforce/`) and the platform's per-joint `sin_cos`.
+//!
+//! Every figure is ns per call: the median over rounds of a pass over the configurations, one
+//! call per configuration, inputs and outputs through `black_box`. Two sets of
+//! configurations: 256 uniform in [-pi, pi) per joint, and one fixed configuration repeated.
+//! The harness floor is a function that only copies its input into a matrix of the same
+//! shape: what the loop, `black_box` and returning the matrix cost by themselves.
+//! `run.sh` builds it four ways (with and without fat LTO, baseline x86-64 and x86-64-v3) and
+//! prints one table.
+
+use jacobian::nalgebra::SMatrix;
+use std::hint::black_box;
+use std::time::Instant;
+
+#[path = "../../symforce/puma560_jacobian.rs"]
+#[allow(unused_variables)] // the last joint does not move the tool origin
+mod puma_sf;
+#[path = "../../symforce/panda_jacobian.rs"]
+#[allow(unused_variables)]
+mod panda_sf;
+
+jacobian::robot! {
+    /// The PUMA 560 with Craig's numbers (the gallery's `Puma560Numeric`).
+    pub struct Puma;
+    convention: modified;
+    links: [
+        (alpha,  a,      d,       theta),
+        (0,      0,      0,       q1),
+        (-90deg, 0,      0,       q2),
+        (0,      0.4318, 0.15005, q3),
+        (-90deg, 0.0203, 0.4318,  q4),
+        (90deg,  0,      0,       q5),
+        (-90deg, 0,      0,       q6),
+    ];
+    generate: ;
+}
+
+jacobian::robot! {
+    /// The Franka Emika Panda to its flange (the gallery's `Panda`).
+    pub struct Panda;
+    convention: modified;
+    links: [
+        (a,       d,     alpha,  theta),
+        (0,       0.333, 0,      q1),
+        (0,       0,     -90deg, q2),
+        (0,       0.316, 90deg,  q3),
+        (0.0825,  0,     90deg,  q4),
+        (-0.0825, 0.384, -90deg, q5),
+        (0,       0,     90deg,  q6),
+        (0.088,   0,     90deg,  q7),
+    ];
+    tool: (0, 0.107, 0, 0);
+    generate: ;
+}
+
+const ROUNDS: usize = 41;
+const CONFIGS: usize = 256;
+
+/// ns per call of `f` over `inputs`: the median over rounds of one pass each.
+fn time<I: Copy, O>(inputs: &[I], mut f: impl FnMut(I) -> O) -> f64 {
+    let reps = (200_000 / inputs.len()).max(1);
+    let mut rounds: Vec<f64> = (0..ROUNDS)
+        .map(|_| {
+            let start = Instant::now();
+            for _ in 0..reps {
+                for &x in inputs {
+                    black_box(f(black_box(x)));
+                }
+            }
+            start.elapsed().as_secs_f64() * 1e9 / (reps * inputs.len()) as f64
+        })
+        .collect();
+    rounds.sort_by(f64::total_cmp);
+    rounds[ROUNDS / 2]
+}
+
+/// xorshift64*, uniform in [-pi, pi).
+fn configs<const N: usize>(seed: u64) -> Vec<[f64; N]> {
+    let mut s = seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1;
+    let mut next = move || {
+        s ^= s >> 12;
+        s ^= s << 25;
+        s ^= s >> 27;
+        let x = s.wrapping_mul(0x2545_F491_4F6C_DD1D);
+        ((x >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0) * std::f64::consts::PI
+    };
+    (0..CONFIGS).map(|_| std::array::from_fn(|_| next())).collect()
+}
+
+/// Ours behind a call the optimiser may not inline (diagnostic: the cost of inlining the
+/// method into the timing loop).
+#[inline(never)]
+fn puma_called(r: &Puma<f64>, q: [f64; 6]) -> SMatrix<f64, 6, 6> {
+    r.jacobian(&q)
+}
+
+/// `jacobian_sin_cos` behind a call the optimiser may not inline (its assembly is easy to find).
+#[inline(never)]
+fn puma_given(r: &Puma<f64>, q: [f64; 6], s: [(f64, f64); 6]) -> SMatrix<f64, 6, 6> {
+    r.jacobian_sin_cos(&q, &s)
+}
+
+#[inline(never)]
+fn panda_called(r: &Panda<f64>, q: [f64; 7]) -> SMatrix<f64, 6, 7> {
+    r.jacobian(&q)
+}
+
+fn puma_sf(q: [f64; 6]) -> SMatrix<f64, 6, 6> {
+    let mut j = SMatrix::zeros();
+    puma_sf::sym::puma560_jacobian(q[0], q[1], q[2], q[3], q[4], q[5], Some(&mut j));
+    j
+}
+
+fn panda_sf(q: [f64; 7]) -> SMatrix<f64, 6, 7> {
+    let mut j = SMatrix::zeros();
+    panda_sf::sym::panda_jacobian(q[0], q[1], q[2], q[3], q[4], q[5], q[6], Some(&mut j));
+    j
+}
+
+/// One robot's row: ours, SymForce's, the trig floors and `jacobian_sin_cos`, f32.
+fn row<const N: usize>(name: &str, inputs: &[[f64; N]], ours: impl Fn([f64; N]) -> SMatrix<f64, 6, N>, peer: impl Fn([f64; N]) -> SMatrix<f64, 6, N>, with_sin_cos: impl Fn([f64; N], [(f64, f64); N]) -> SMatrix<f64, 6, N>, ours_f32: impl Fn([f32; N]) -> SMatrix<f32, 6, N>) {
+    for (q, p) in inputs.iter().take(16).map(|&q| (ours(q), peer(q))) {
+        assert!((q - p).amax() < 1e-12, "{name}: ours and SymForce's differ");
+    }
+    let floor = time(inputs, |q: [f64; N]| SMatrix::<f64, 6, N>::from_fn(|r, c| if r == 0 { q[c] } else { 0.0 }));
+    let ours_ns = time(inputs, &ours);
+    let peer_ns = time(inputs, &peer);
+    let glibc = time(inputs, |q: [f64; N]| q.map(f64::sin_cos));
+    let lanes = time(inputs, jacobian::trig::sin_cos_f64::<N>);
+    let sc: Vec<([f64; N], [(f64, f64); N])> = inputs.iter().map(|&q| (q, jacobian::trig::sin_cos_f64(q))).collect();
+    let given = time(&sc, |(q, s)| with_sin_cos(q, s));
+    let inputs32: Vec<[f32; N]> = inputs.iter().map(|q| q.map(|x| x as f32)).collect();
+    let ours32 = time(&inputs32, &ours_f32);
+    let floor32 = time(&inputs32, jacobian::trig::sin_cos_f32s::<N>);
+    println!(
+        "| {name} | {floor:.1} | {ours_ns:.1} | {peer_ns:.1} | {:.2}x | {glibc:.1} | {lanes:.1} | {given:.1} | {:.2}x | {ours32:.1} | {floor32:.1} | {:.2}x |",
+        peer_ns / ours_ns,
+        ours_ns / (lanes + given),
+        ours32 / floor32
+    );
+}
+
+fn main() {
+    let label = std::env::args().nth(1).unwrap_or_else(|| "this build".into());
+    let (puma, panda) = (Puma::<f64>::new(), Panda::<f64>::new());
+    let (puma32, panda32) = (Puma::<f32>::new(), Panda::<f32>::new());
+    println!("## {label}");
+    println!("| robot, configurations | harness floor [ns] | ours [ns] | SymForce [ns] | SymForce / ours | glibc sin_cos | lanes sin_cos_f64 | jacobian_sin_cos | ours / (lanes + sin_cos) | f32 ours | f32 sin_cos floor | f32 ours / floor |");
+    println!("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
+    let fixed6 = vec![[0.3, -0.7, 0.4, 1.1, -0.9, 0.6]; CONFIGS];
+    let fixed7 = vec![[0.3, -0.7, 0.4, -1.9, -0.9, 1.6, 0.6]; CONFIGS];
+    for (what, inputs) in [("256 random", configs::<6>(1)), ("fixed", fixed6.clone())] {
+        row(&format!("PUMA 560, {what}"), &inputs, |q| puma.jacobian(&q), puma_sf, |q, s| puma.jacobian_sin_cos(&q, &s), |q| puma32.jacobian(&q));
+    }
+    for (what, inputs) in [("256 random", configs::<7>(2)), ("fixed", fixed7.clone())] {
+        row(&format!("Panda, {what}"), &inputs, |q| panda.jacobian(&q), panda_sf, |q, s| panda.jacobian_sin_cos(&q, &s), |q| panda32.jacobian(&q));
+    }
+    let (p6, p7) = (configs::<6>(1), configs::<7>(2));
+    let s6: Vec<([f64; 6], [(f64, f64); 6])> = p6.iter().map(|&q| (q, jacobian::trig::sin_cos_f64(q))).collect();
+    println!("jacobian_sin_cos behind a non-inlined call: PUMA {:.1} ns", time(&s6, |(q, s)| puma_given(&puma, q, s)));
+    println!("ours behind a non-inlined call: PUMA {:.1} ns (random), {:.1} (fixed); Panda {:.1}, {:.1}", time(&p6, |q| puma_called(&puma, q)), time(&fixed6, |q| puma_called(&puma, q)), time(&p7, |q| panda_called(&panda, q)), time(&fixed7, |q| panda_called(&panda, q)));
+}
