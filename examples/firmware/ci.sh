@@ -77,7 +77,7 @@ echo "ok: the canary's panicking path is rejected at link time"
 # Every generated method of both arms (the size probe's calls), the UR5's triangular solve and
 # a calibrated arm's run-time LU (feature lu-path),
 # without the test firmware's printing and checks (which are not written for "z").
-step "panic-free at every opt-level: the generated methods, the UR5's triangular solve and a run-time LU (Calibrated6)"
+step "panic-free at every opt-level: the generated methods, the UR5's triangular solve, a run-time LU (Calibrated6) and the IK solver"
 for level in 3 s z; do
     CARGO_PROFILE_RELEASE_OPT_LEVEL=$level CARGO_TARGET_DIR="$FW_TARGET_DIR/opt-$level" \
         cargo build --quiet --release --no-default-features --features lu-path

@@ -177,6 +177,12 @@ pub fn lu_path() {
     black_box(arm.inverse(&q));
     black_box(arm.joint_rates(&q, &v));
     black_box(arm.det(&q));
+    // The IK solver, so that its link is checked at every opt-level too (ci.sh builds this
+    // feature at 3, "s" and "z").
+    let [a2, a3, d3, d4] = PUMA_PARAMS;
+    let arm = black_box(Puma560::<f32>::new(a2, a3, d3, d4));
+    let target = black_box(puma::forward(&arm, &q));
+    let _ = black_box(puma::inverse_kinematics(&arm, &target, &black_box(q.map(|x| x + 0.2))));
 }
 
 /// The size probe: every method of both arms called once, on inputs the optimiser cannot

@@ -23,8 +23,29 @@ pub(crate) fn pose_error<T: Real>(
     current: &IsometryMatrix3<T>,
 ) -> Vector6<T> {
     let dp = target.translation.vector - current.translation.vector;
-    let rotation = target.rotation.matrix() * current.rotation.matrix().transpose();
+    let rotation = mul_transpose(target.rotation.matrix(), current.rotation.matrix());
     stack(&dp, &log_rotation(&rotation))
+}
+
+// The solver's 3 x 3 products by their entries: nalgebra's `*` walks the columns by a
+// run-time index whose bounds check survives at opt-level "z" on Thumb, and the firmware's
+// panic-free link refuses it.
+
+/// a b^T.
+pub(crate) fn mul_transpose<T: Real>(a: &Matrix3<T>, b: &Matrix3<T>) -> Matrix3<T> {
+    let row = |r: [T; 3], s: [T; 3]| r[0] * s[0] + r[1] * s[1] + r[2] * s[2];
+    let (a1, a2, a3) = ([a.m11, a.m12, a.m13], [a.m21, a.m22, a.m23], [a.m31, a.m32, a.m33]);
+    let (b1, b2, b3) = ([b.m11, b.m12, b.m13], [b.m21, b.m22, b.m23], [b.m31, b.m32, b.m33]);
+    Matrix3::new(row(a1, b1), row(a1, b2), row(a1, b3), row(a2, b1), row(a2, b2), row(a2, b3), row(a3, b1), row(a3, b2), row(a3, b3))
+}
+
+/// a^T v.
+pub(crate) fn transpose_mul<T: Real>(a: &Matrix3<T>, v: &Vector3<T>) -> Vector3<T> {
+    Vector3::new(
+        a.m11 * v.x + a.m21 * v.y + a.m31 * v.z,
+        a.m12 * v.x + a.m22 * v.y + a.m32 * v.z,
+        a.m13 * v.x + a.m23 * v.y + a.m33 * v.z,
+    )
 }
 
 /// The rotation vector of `r` (its unit axis times its angle in \[0, pi\]), SO(3)'s log map.
@@ -83,7 +104,8 @@ pub(crate) fn is_valid_pose<T: Real>(pose: &IsometryMatrix3<T>, tol: T) -> bool 
         .iter()
         .chain(pose.translation.vector.iter())
         .all(|x| x.is_finite());
-    let gram = r.transpose() * r - Matrix3::identity();
+    let rt = r.transpose();
+    let gram = mul_transpose(&rt, &rt) - Matrix3::identity();
     let orthonormal = gram.iter().all(|x| x.abs() <= tol);
     finite && orthonormal && r.determinant() > T::zero()
 }

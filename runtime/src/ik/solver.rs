@@ -5,7 +5,7 @@
 //! Frames and units as in [`super`]; errors, Jacobians and the damping are in the task's
 //! weighted rows (position \[m\], orientation scaled to metres by the tolerances' ratio).
 
-use nalgebra::{IsometryMatrix3, SMatrix, SVector, Vector6};
+use nalgebra::{IsometryMatrix3, SMatrix, SVector, Vector3, Vector6};
 
 use super::joints::{Range, SplitMix};
 use super::{pose, step, IkError, IkOptions, IkRobot, IkSolution, TaskFrame};
@@ -319,16 +319,16 @@ impl<'a, T: Real, R: IkRobot<T, N> + ?Sized, const N: usize> Problem<'a, T, R, N
         }
         let error = &mut out.error;
         let cost = if self.weighted {
-            let masked = error.component_mul(&self.mask);
-            out.position_error = masked.fixed_rows::<3>(0).norm();
-            out.orientation_error = masked.fixed_rows::<3>(3).norm();
+            let (position, orientation) = squares(&error.component_mul(&self.mask));
+            out.position_error = position.sqrt();
+            out.orientation_error = orientation.sqrt();
             error.component_mul_assign(&self.weights);
             scale_rows(jacobian, &self.weights);
-            error.norm_squared()
+            let (position, orientation) = squares(error);
+            position + orientation
         } else {
             // The full pose at unit weights, the common case: nothing to scale.
-            let position = error.fixed_rows::<3>(0).norm_squared();
-            let orientation = error.fixed_rows::<3>(3).norm_squared();
+            let (position, orientation) = squares(error);
             out.position_error = position.sqrt();
             out.orientation_error = orientation.sqrt();
             position + orientation
@@ -446,8 +446,10 @@ fn to_tool<T: Real, const N: usize>(
     jacobian: &mut SMatrix<T, 6, N>,
     error: &mut Vector6<T>,
 ) {
-    let r_t = rotation.transpose();
-    let turn = |v: &Vector6<T>| stack(&(r_t * v.fixed_rows::<3>(0)), &(r_t * v.fixed_rows::<3>(3)));
+    let turn = |v: &Vector6<T>| {
+        let (lin, ang) = (Vector3::new(v.x, v.y, v.z), Vector3::new(v.w, v.a, v.b));
+        stack(&pose::transpose_mul(rotation, &lin), &pose::transpose_mul(rotation, &ang))
+    };
     *error = turn(error);
     for c in 0..N {
         // SAFETY (both blocks): r < 6 and c < N, the Jacobian's size. Unchecked, and not by
@@ -462,6 +464,13 @@ fn to_tool<T: Real, const N: usize>(
 }
 
 /// Each row r of `jacobian` times `weights[r]`.
+/// The squared norms of a pose error's linear and angular halves, by their entries
+/// (nalgebra's norms of a view walk its columns by a run-time index whose bounds check
+/// survives at opt-level "z" on Thumb).
+fn squares<T: Real>(v: &Vector6<T>) -> (T, T) {
+    (v.x * v.x + v.y * v.y + v.z * v.z, v.w * v.w + v.a * v.a + v.b * v.b)
+}
+
 fn scale_rows<T: Real, const N: usize>(jacobian: &mut SMatrix<T, 6, N>, weights: &Vector6<T>) {
     for c in 0..N {
         for (r, w) in weights.iter().enumerate() {
