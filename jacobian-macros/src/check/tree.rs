@@ -209,16 +209,5 @@ pub fn size(input: &UrdfInput, tips: &TipsInput) -> Option<usize> {
             }
         }
     }
-    let mut owners: Vec<&str> = Vec::new();
-    for j in &movable {
-        let name = match j.mimic.as_ref().and_then(|m| m.as_ref().ok()) {
-            None => j.name.as_str(),
-            Some(m) if movable.iter().any(|k| k.name == m.leader) => continue,
-            Some(m) => m.leader.as_str(),
-        };
-        if !owners.contains(&name) {
-            owners.push(name);
-        }
-    }
-    Some(owners.len())
+    Some(super::urdf::variable_count(&movable))
 }

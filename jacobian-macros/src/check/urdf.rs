@@ -228,8 +228,14 @@ pub fn check(input: &UrdfInput, tip: &LitStr, snap: Snap) -> syn::Result<(Vec<Jo
 pub fn size(input: &UrdfInput) -> Option<(usize, usize)> {
     let doc = input.document.as_ref().ok()?;
     let movable: Vec<&RawJoint> = chain(&doc.joints, &doc.links, &input.base, input.tip.as_ref()?, "").ok()?.into_iter().filter(|j| j.kind != "fixed").collect();
+    Some((variable_count(&movable), movable.len()))
+}
+
+/// How many variables move `movable`: one per joint, but a mimic joint moves with its
+/// leader's (counted once, and only if the leader is not itself among them).
+pub(super) fn variable_count(movable: &[&RawJoint]) -> usize {
     let mut owners: Vec<&str> = Vec::new();
-    for j in &movable {
+    for j in movable {
         let name = match j.mimic.as_ref().and_then(|m| m.as_ref().ok()) {
             None => j.name.as_str(),
             Some(m) if movable.iter().any(|k| k.name == m.leader) => continue,
@@ -239,7 +245,7 @@ pub fn size(input: &UrdfInput) -> Option<(usize, usize)> {
             owners.push(name);
         }
     }
-    Some((owners.len(), movable.len()))
+    owners.len()
 }
 
 /// Rule: a chain's joints are revolute, continuous, prismatic or fixed (`None`).

@@ -50,11 +50,7 @@ pub fn generate(model: &Model, formulas: &Formulas) -> TokenStream {
     };
     let methods = model.all_methods(formulas);
     // The emitters' own tokens get ::core paths; the user's (attributes, names) stay as written.
-    let method_tokens = methods.iter().map(|m| {
-        let doc = &m.doc;
-        let t = hygiene::absolute_paths(m.tokens.clone());
-        quote!(#[doc = #doc] #[inline] #t)
-    });
+    let method_tokens = method_items(&methods);
     let costs: Vec<(String, Ops)> = methods.iter().filter_map(|m| m.ops.map(|o| (m.name.clone(), o))).collect();
     let lu = formulas.square.as_ref().is_some_and(|sq| matches!(sq.solve, crate::formulas::Solve::Lu { .. }));
     let symbolic = hygiene::absolute_paths(describe::symbolic(model, &costs, lu));
@@ -137,6 +133,18 @@ pub fn generate(model: &Model, formulas: &Formulas) -> TokenStream {
 
         #urdf_dependency
     }
+}
+
+/// Each method with its rustdoc, `#[inline]`, and the emitters' own paths made absolute.
+pub(crate) fn method_items(methods: &[Method]) -> Vec<TokenStream> {
+    methods
+        .iter()
+        .map(|m| {
+            let doc = &m.doc;
+            let t = hygiene::absolute_paths(m.tokens.clone());
+            quote!(#[doc = #doc] #[inline] #t)
+        })
+        .collect()
 }
 
 /// `impl IkRobot`: what the runtime's solver needs, from the methods the robot has: the pose

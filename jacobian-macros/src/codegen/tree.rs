@@ -5,7 +5,7 @@
 use super::emit::body;
 use super::methods::{matrix_tokens, pose_tokens, vector_tokens, within_limits_method};
 use super::table::TreeShape;
-use super::{hygiene, joint_limits_const, split_attributes, Method, Ops};
+use super::{hygiene, joint_limits_const, method_items, split_attributes, Method, Ops};
 use crate::derive::tree::TreeModel;
 use crate::formulas::dag::Node;
 use crate::formulas::tree::TreeFormulas;
@@ -195,11 +195,7 @@ pub fn generate(model: &TreeModel, f: &TreeFormulas) -> TokenStream {
     let mut methods = frame_methods(model, &shape, f);
     methods.extend(mass_methods(model, &shape, f));
     methods.push(within_limits_method(robot, shape.signature("within_limits").unwrap_or_default()));
-    let method_tokens = methods.iter().map(|m| {
-        let doc = &m.doc;
-        let t = hygiene::absolute_paths(m.tokens.clone());
-        quote!(#[doc = #doc] #[inline] #t)
-    });
+    let method_tokens = method_items(&methods);
     let costs: Vec<(String, Ops)> = methods.iter().filter_map(|m| m.ops.map(|o| (m.name.clone(), o))).collect();
     let symbolic = hygiene::absolute_paths(symbolic(model, &costs));
     let (attrs, cfgs, derives) = split_attributes(&robot.attrs);
@@ -281,11 +277,7 @@ pub fn table_items(model: &TreeModel, f: &TreeFormulas) -> TokenStream {
     let shape = shape(model);
     let mut methods = frame_methods(model, &shape, f);
     methods.extend(mass_methods(model, &shape, f));
-    let method_tokens = methods.iter().map(|m| {
-        let doc = &m.doc;
-        let t = hygiene::absolute_paths(m.tokens.clone());
-        quote!(#[doc = #doc] #[inline] #t)
-    });
+    let method_tokens = method_items(&methods);
     let (_, cfgs, _) = split_attributes(&robot.attrs);
     let k = Literal::usize_unsuffixed(model.tree.tips.len());
     let frames = &shape.frames;
