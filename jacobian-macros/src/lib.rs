@@ -118,6 +118,11 @@ fn expand_stages(input: TokenStream, budget: &symbolic::budget::Budget) -> syn::
         return Ok(codegen::tree::generate(&model, &formulas));
     }
     let model = derive::derive(&robot, budget)?;
+    if let Some(outputs) = robot.expressions.as_ref().and_then(|e| e.outputs.as_ref()) {
+        let polys: Vec<_> = outputs.iter().map(|(_, p)| p.clone()).collect();
+        let formulas = formulas::expr::outputs(&model, &polys);
+        return Ok(codegen::expr::generate(&model, &formulas));
+    }
     let formulas = formulas::formulas(&model);
     let mut out = codegen::generate(&model, &formulas);
     // A DH table's named frames and masses: the tree methods beside the chain's.

@@ -28,7 +28,16 @@ pub const FRAMES: &str = "frames";
 pub const RESERVED_FRAME_NAMES: [&str; 5] = ["tool", "sin_cos", "dot", "dot_qd", "dot_qd_sin_cos"];
 /// A DH table's link masses and centres: `masses: [(2.0, 0, 0, 0.1), ...];`, one per link.
 pub const MASSES: &str = "masses";
-pub const KEYS: [&str; 14] = [CONVENTION, PARAMS, LINKS, TOOL, BASE, TASK, GENERATE, URDF, LIMITS, SNAP, TIPS, FLOATING_BASE, FRAMES, MASSES];
+/// Forward kinematics given as expressions instead of a table: the variables, then either the
+/// outputs (`forward: [px = .., phi = ..];`) or the tool's 4 x 4 pose (`transform: [[..], ..];`).
+pub const JOINTS: &str = "joints";
+pub const FORWARD: &str = "forward";
+pub const TRANSFORM: &str = "transform";
+pub const REVOLUTE: &str = "revolute";
+pub const PRISMATIC: &str = "prismatic";
+/// The functions an expression may call, each with its number of arguments.
+pub const FUNCTIONS: [(&str, usize); 5] = [("sin", 1), ("cos", 1), ("tan", 1), ("sqrt", 1), ("atan2", 2)];
+pub const KEYS: [&str; 17] = [CONVENTION, PARAMS, LINKS, TOOL, BASE, TASK, GENERATE, URDF, LIMITS, SNAP, TIPS, FLOATING_BASE, FRAMES, MASSES, JOINTS, FORWARD, TRANSFORM];
 
 pub const MODIFIED: &str = "modified";
 pub const STANDARD: &str = "standard";

@@ -22,7 +22,7 @@ pub mod transform;
 pub mod trig;
 
 pub use real::Real;
-pub use symbolic::{Cost, Singularity, Symbolic, SymbolicFrame, SymbolicSingularity, SymbolicTask, SymbolicTree};
+pub use symbolic::{Cost, Singularity, Symbolic, SymbolicFrame, SymbolicOutputs, SymbolicSingularity, SymbolicTask, SymbolicTree};
 
 #[doc(hidden)]
 #[path = "private.rs"]

@@ -42,6 +42,9 @@ pub struct Symbolic {
     pub jacobian_dot: Rows,
     /// The declared task, if any.
     pub task: Option<SymbolicTask>,
+    /// What the derivation noticed about the input, e.g. a joint that appears in none of the
+    /// expressions of a `transform:` (its Jacobian column is zero).
+    pub notes: &'static [&'static str],
     /// What each generated closed-form method costs per call.
     pub costs: &'static [Cost],
 }
@@ -64,6 +67,7 @@ impl Symbolic {
         joint_torques_tool: &[],
         jacobian_dot: &[],
         task: None,
+        notes: &[],
         costs: &[],
     };
 
@@ -158,7 +162,10 @@ const SIX: [&str; 6] = ["vx", "vy", "vz", "wx", "wy", "wz"];
 
 impl fmt::Display for Symbolic {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{} ({} DH, joints ", self.name, self.convention)?;
+        match self.convention {
+            "transform" => write!(f, "{} (given as a transform, joints ", self.name)?,
+            convention => write!(f, "{} ({convention} DH, joints ", self.name)?,
+        }
         write_joined(f, self.joints, ", ")?;
         writeln!(f, ")")?;
         write!(f, "angles: ")?;
@@ -194,6 +201,60 @@ impl fmt::Display for Symbolic {
         }
         if let Some(task) = &self.task {
             write!(f, "{task}")?;
+        }
+        for note in self.notes {
+            writeln!(f, "note: {note}")?;
+        }
+        Ok(())
+    }
+}
+
+/// What the macro derived for kinematics given as output expressions (`forward:`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct SymbolicOutputs {
+    /// The robot's struct name.
+    pub name: &'static str,
+    /// The joint variables, in the order of `q`.
+    pub joints: &'static [&'static str],
+    /// The outputs' names, e.g. `["px", "py", "phi"]`.
+    pub outputs: &'static [&'static str],
+    /// Each output as the engine normalised it (`c12` for cos(th1 + th2)).
+    pub forward: &'static [&'static str],
+    /// The M x N Jacobian of the outputs, dy_i/dq_j.
+    pub jacobian: Rows,
+    /// With as many outputs as joints: the determinant, the adjugate and the singular
+    /// conditions (`rows` are the outputs); with fewer, up to three: the manipulability.
+    pub task: Option<SymbolicTask>,
+    /// What the derivation noticed, e.g. a joint that appears in no output (its column is
+    /// zero).
+    pub notes: &'static [&'static str],
+    /// The closed-form methods' operation counts.
+    pub costs: &'static [Cost],
+}
+
+impl SymbolicOutputs {
+    /// The cost of the generated method `method`, if it is closed-form.
+    pub fn cost(&self, method: &str) -> Option<Cost> {
+        self.costs.iter().copied().find(|c| c.method == method)
+    }
+}
+
+impl fmt::Display for SymbolicOutputs {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{} (given as outputs, joints ", self.name)?;
+        write_joined(f, self.joints, ", ")?;
+        writeln!(f, ")")?;
+        writeln!(f, "forward:")?;
+        for (name, e) in self.outputs.iter().zip(self.forward) {
+            writeln!(f, "  {name} = {e}")?;
+        }
+        writeln!(f, "jacobian:")?;
+        write_rows(f, self.outputs, self.jacobian)?;
+        if let Some(task) = &self.task {
+            write!(f, "{task}")?;
+        }
+        for note in self.notes {
+            writeln!(f, "note: {note}")?;
         }
         Ok(())
     }

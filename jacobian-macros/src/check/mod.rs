@@ -18,6 +18,7 @@ use std::collections::BTreeMap;
 use syn::Ident;
 
 pub mod cell;
+pub mod expr;
 mod frames;
 pub mod model;
 mod named;
@@ -101,6 +102,9 @@ struct Entries<'a> {
     floating_base: Option<Span>,
     frames: Option<(&'a [crate::parse::ast::FrameInput], Span)>,
     masses: Option<(&'a [Row], Span)>,
+    joints: Option<(&'a [(Ident, Option<Ident>)], Span)>,
+    forward: Option<(&'a [crate::parse::ast::ForwardOutput], Span)>,
+    transform: Option<(&'a [(Vec<syn::Result<crate::parse::expr::Expr>>, Span)], Span)>,
     /// Keys whose entry did not parse (already reported).
     broken: Vec<&'static str>,
 }
@@ -136,6 +140,9 @@ fn collect_entries<'a>(input: &'a RobotInput, cx: &mut Ctxt) -> Entries<'a> {
             Value::FloatingBase(span) => out.floating_base = Some(*span),
             Value::Frames(frames, span) => out.frames = Some((frames, *span)),
             Value::Masses(rows, span) => out.masses = Some((rows, *span)),
+            Value::Joints(j, span) => out.joints = Some((j, *span)),
+            Value::Forward(f, span) => out.forward = Some((f, *span)),
+            Value::Transform(t, span) => out.transform = Some((t, *span)),
         }
     }
     out
@@ -440,6 +447,10 @@ fn check_tree(input: &RobotInput, entries: &Entries, urdf: &crate::parse::urdf::
 pub fn check(input: &RobotInput) -> syn::Result<Checked> {
     let mut cx = Ctxt::default();
     let entries = collect_entries(input, &mut cx);
+    let expression_keys = [symbol::JOINTS, symbol::FORWARD, symbol::TRANSFORM];
+    if entries.joints.is_some() || entries.forward.is_some() || entries.transform.is_some() || entries.broken.iter().any(|k| expression_keys.contains(k)) {
+        return check_expressions(input, &entries, cx);
+    }
     if let Some(urdf) = entries.urdf {
         return check_urdf(input, &entries, urdf, cx);
     }
@@ -507,6 +518,130 @@ pub fn check(input: &RobotInput) -> syn::Result<Checked> {
         frames,
         masses,
     })
+}
+
+/// The kinematics given as expressions (`check/expr.rs`): `joints:` and exactly one of
+/// `forward:` and `transform:`, with `params:`, `limits:`, `generate:` and (for a transform)
+/// `task:`; the table's and the URDF's entries do not apply.
+fn check_expressions(input: &RobotInput, e: &Entries, mut cx: Ctxt) -> syn::Result<Checked> {
+    let given = |key: &str| input.entries.iter().find(|en| en.key() == key).map(|en| en.key.span());
+    for key in [symbol::CONVENTION, symbol::LINKS, symbol::TOOL, symbol::BASE, symbol::URDF, symbol::SNAP, symbol::TIPS, symbol::FLOATING_BASE, symbol::FRAMES, symbol::MASSES] {
+        if let Some(span) = given(key) {
+            cx.error(span, format!("`{key}` is for a DH table or a URDF; this robot's kinematics are given as expressions (`forward:` or `transform:`): remove it"));
+        }
+    }
+    let params = check_params(e.params.unwrap_or(&[]), &mut cx);
+    let joints = match e.joints {
+        Some((list, span)) => expr::check_joints(list, span, &params, &mut cx),
+        None => {
+            if !e.broken.contains(&symbol::JOINTS) {
+                cx.error(input.name.span(), "missing the joint variables: add `joints: [th1, d2: prismatic, th3];` before the expressions");
+            }
+            Vec::new()
+        }
+    };
+    let scope = expr::Scope { params: &params, joints: &joints };
+    let form = match (e.forward, e.transform) {
+        (Some(_), Some((_, span))) => {
+            cx.error(span, "give the kinematics once: either `forward:` (the outputs) or `transform:` (the pose), not both");
+            None
+        }
+        (Some((outputs, span)), None) => expr::check_outputs(outputs, span, &scope, &mut cx).map(expr::Form::Outputs),
+        (None, Some((rows, span))) => {
+            let rows = expr::check_transform_shape(rows, span, &scope, &mut cx);
+            if let Some(r) = &rows {
+                expr::check_rotation(r, &scope, span, &mut cx);
+            }
+            rows.map(expr::Form::Transform)
+        }
+        (None, None) => {
+            if !e.broken.contains(&symbol::FORWARD) && !e.broken.contains(&symbol::TRANSFORM) {
+                cx.error(input.name.span(), "missing the kinematics: add `forward: [px = .., py = ..];` (the outputs as expressions) or `transform: [[..], [..], [..], [0, 0, 0, 1]];` (the pose)");
+            }
+            None
+        }
+    };
+    let task = match (e.task, &form) {
+        (Some(t), Some(expr::Form::Outputs(_))) => {
+            cx.error(t.bracket_span, "`task:` selects rows of a pose's Jacobian: the outputs of `forward:` are the task already (write only the ones wanted)");
+            None
+        }
+        (Some(t), _) => check_task(t, &mut cx),
+        (None, _) => None,
+    };
+    let limits = e.limits.and_then(|(rows, span)| check_limits(rows, span, Some(joints.len()), &joints, &mut cx));
+    let outputs = match e.generate {
+        Some(generate) => {
+            let square_outputs = match &form {
+                Some(expr::Form::Outputs(o)) => Some(o.len()),
+                _ => None,
+            };
+            match square_outputs {
+                // The outputs are the task: `generate:` is checked as for a task of as many rows.
+                Some(rows) => check_generate_for_rows(generate, rows, joints.len(), &mut cx),
+                None => check_generate(generate, e.task, e.task.is_none() || task.is_some(), Some(joints.len()).filter(|&n| n > 0), &mut cx),
+            }
+        }
+        None => Outputs::ALL,
+    };
+    if let Some(span) = given(symbol::GENERATE).filter(|_| outputs.second_order.link_poses || outputs.second_order.link_jacobians) {
+        if e.generate.is_some_and(|g| g.iter().any(|i| i == symbol::LINK_POSES || i == symbol::LINK_JACOBIANS)) {
+            cx.error(span, "`link_poses` and `link_jacobians` need the links of a table or a URDF; expressions give only the tool's kinematics");
+        }
+    }
+    cx.finish()?;
+    let Some(form) = form else { return Err(syn::Error::new(input.name.span(), "missing the kinematics")) };
+    let all: Vec<&expr::Checked> = match &form {
+        expr::Form::Outputs(o) => o.iter().map(|(_, c)| c).collect(),
+        expr::Form::Transform(rows) => rows.iter().flatten().collect(),
+    };
+    let unused = expr::unused_joints(&all, joints.len());
+    let mut outputs = outputs;
+    // Expressions give the tool alone: no link frames.
+    outputs.second_order.link_poses = false;
+    outputs.second_order.link_jacobians = false;
+    Ok(Checked {
+        attrs: input.attrs.clone(),
+        vis: input.vis.clone(),
+        name: input.name.clone(),
+        convention: Convention::Modified,
+        params,
+        variables: joints.iter().map(|j| Variable { name: j.name.clone(), kind: j.kind }).collect(),
+        joints,
+        task,
+        outputs,
+        limits,
+        geometry: Geometry::Expressions(expr::Expressions { form, unused }),
+        snapped: Vec::new(),
+        frames: Vec::new(),
+        masses: None,
+    })
+}
+
+/// `generate:` for `forward:`'s outputs, which are the task: the square methods when there
+/// are as many outputs as joints, the second-order ones always.
+fn check_generate_for_rows(items: &[Ident], rows: usize, joints: usize, cx: &mut Ctxt) -> Outputs {
+    let mut out = Outputs::NONE;
+    for item in items {
+        let name = item.to_string();
+        let square = [symbol::DET, symbol::INVERSE, symbol::JOINT_RATES, symbol::SINGULARITY].contains(&name.as_str());
+        match name.as_str() {
+            _ if square && rows != joints => cx.error(item.span(), format!("`{name}` needs as many outputs as joints; this robot has {rows} outputs and {joints} joints")),
+            symbol::DET => out.det = true,
+            symbol::INVERSE => out.inverse = true,
+            symbol::JOINT_RATES => out.joint_rates = true,
+            symbol::SINGULARITY => out.singularity = true,
+            symbol::JACOBIAN_DOT => out.second_order.jacobian_dot = true,
+            symbol::JACOBIAN_DOT_QD => out.second_order.jacobian_dot_qd = true,
+            symbol::HESSIAN => out.second_order.hessian = true,
+            _ => {
+                let known = [symbol::DET, symbol::INVERSE, symbol::JOINT_RATES, symbol::SINGULARITY, symbol::JACOBIAN_DOT, symbol::JACOBIAN_DOT_QD, symbol::HESSIAN];
+                let hint = symbol::nearest(&name, known).map(|k| format!("did you mean `{k}`? ")).unwrap_or_default();
+                cx.error(item.span(), format!("unknown method `{name}` for outputs given as expressions: {hint}`generate:` may name {}", list(&known)));
+            }
+        }
+    }
+    out
 }
 
 /// Rule: the closed forms stay within f64's range. Their entries are bounded by the robot's

@@ -211,6 +211,8 @@ pub enum Geometry {
     Table { links: Vec<Cells>, tool: Vec<FrameCells>, base: Vec<FrameCells> },
     Urdf(UrdfPath),
     Tree(TreePath),
+    /// `joints:` with `forward:` or `transform:`.
+    Expressions(crate::check::expr::Expressions),
 }
 
 /// What `check` produces; `lower` turns it into a [`Robot`].

@@ -48,7 +48,7 @@ fn offset_text(names: &Names, o: &Offset) -> String {
 }
 
 /// `s2, c2: th2 = q2` and the like, one per base angle.
-fn angle_definitions(model: &Model, names: &Names) -> Vec<String> {
+pub(super) fn angle_definitions(model: &Model, names: &Names) -> Vec<String> {
     model
         .robot
         .angles
@@ -82,12 +82,12 @@ fn joint_text(model: &Model, joint: usize) -> String {
     if d.offset.is_zero() { scaled } else { format!("({scaled} + {})", d.offset) }
 }
 
-fn matrix_text(names: &Names, m: &Matrix) -> Vec<Vec<String>> {
+pub(super) fn matrix_text(names: &Names, m: &Matrix) -> Vec<Vec<String>> {
     present(m).iter().map(|row| row.iter().map(|p| names.poly(p)).collect()).collect()
 }
 
 /// The task's rows as text, Euler rows over their denominator: `(r11*wx + ...)/D`.
-fn task_text(names: &Names, task: &crate::derive::task::TaskAnalysis) -> Vec<Vec<String>> {
+pub(super) fn task_text(names: &Names, task: &crate::derive::task::TaskAnalysis) -> Vec<Vec<String>> {
     matrix_text(names, &task.jacobian)
         .into_iter()
         .zip(&task.denoms)
@@ -105,7 +105,7 @@ fn task_text(names: &Names, task: &crate::derive::task::TaskAnalysis) -> Vec<Vec
 
 /// det of a task; with Euler rows, det(numerators) over the rows' denominators, with the
 /// powers of D cancelled and D printed by name.
-fn task_det_text(names: &Names, task: &crate::derive::task::TaskAnalysis, sq: &SquareTask) -> String {
+pub(super) fn task_det_text(names: &Names, task: &crate::derive::task::TaskAnalysis, sq: &SquareTask) -> String {
     let Some(set) = task.euler.as_ref().filter(|_| task.is_rational()) else {
         return factored_text(names, &sq.det);
     };
@@ -141,7 +141,7 @@ fn task_det_text(names: &Names, task: &crate::derive::task::TaskAnalysis, sq: &S
     }
 }
 
-fn rows_tokens(rows: &[Vec<String>]) -> TokenStream {
+pub(super) fn rows_tokens(rows: &[Vec<String>]) -> TokenStream {
     let rows = rows.iter().map(|r| quote!(&[#(#r),*]));
     quote!(&[#(#rows),*])
 }
@@ -159,7 +159,9 @@ pub fn symbolic(model: &Model, costs: &[(String, Ops)], lu: bool) -> TokenStream
     });
     let names = model.robot.names();
     let name = model.robot.name.to_string();
+    let notes = notes(model);
     let convention = match model.robot.convention {
+        _ if model.robot.expressions.is_some() => "transform",
         Convention::Modified => "modified",
         Convention::Standard => "standard",
         Convention::Urdf => "urdf",
@@ -232,8 +234,14 @@ pub fn symbolic(model: &Model, costs: &[(String, Ops)], lu: bool) -> TokenStream
         position: [#(#position),*], rotation: [#(#rotation),*],
         jacobian: #jacobian, jacobian_tool: #jacobian_tool,
         joint_torques: &[#(#torques),*], joint_torques_tool: &[#(#torques_tool),*], jacobian_dot: #jacobian_dot, task: #task,
-        costs: &[#(#costs),*],
+        notes: &[#(#notes),*], costs: &[#(#costs),*],
     })
+}
+
+/// What the derivation noticed about expressions: each joint that appears in none of them.
+pub(super) fn notes(model: &Model) -> Vec<String> {
+    let Some(e) = &model.robot.expressions else { return Vec::new() };
+    e.unused.iter().map(|&j| format!("joint `{}` appears in no expression: its Jacobian column is zero", model.robot.joints[j].name)).collect()
 }
 
 /// J_dot of a small arm (`Derived::jacobian_dot`) as text, the rates named after the joints
@@ -309,12 +317,12 @@ fn chain_symbolic(model: &Model, name: &str, convention: &str, joints: &[String]
         position: [#(#position),*], rotation: [#(#rotation),*],
         jacobian: #jacobian, jacobian_tool: #jacobian_tool,
         joint_torques: &[#(#torques),*], joint_torques_tool: &[#(#torques),*], jacobian_dot: &[], task: #task,
-        costs: &[#(#costs),*],
+        notes: &[], costs: &[#(#costs),*],
     })
 }
 
 /// `lu`: the formulas chose the run-time LU (over a closed form that costs more).
-fn inverse_method_text(sq: &SquareTask, lu: bool) -> String {
+pub(super) fn inverse_method_text(sq: &SquareTask, lu: bool) -> String {
     if lu {
         return LU_TEXT.to_string();
     }

@@ -176,7 +176,7 @@ impl Model<'_> {
         Method { name: "jacobian_sin_cos".into(), doc: describe::jacobian_sin_cos_doc(e.ops), tokens, ops: Some(e.ops) }
     }
 
-    fn manipulability_method(&self, f: &Formula, minors: &[crate::symbolic::matrix::Factored]) -> Method {
+    pub(super) fn manipulability_method(&self, f: &Formula, minors: &[crate::symbolic::matrix::Factored]) -> Method {
         let e = self.emit(f, &[], false);
         let (stmts, out, sig) = (&e.statements, &e.outputs[0], self.signature("manipulability"));
         let tokens = quote! {
@@ -191,7 +191,7 @@ impl Model<'_> {
     /// `manipulability` of a redundant task whose minors have no closed form (more than
     /// three rows, or beyond the budget): from the task Jacobian's singular values at run
     /// time.
-    fn run_time_manipulability(&self) -> Method {
+    pub(super) fn run_time_manipulability(&self) -> Method {
         let sig = self.signature("manipulability");
         let tokens = quote!(#sig { ::jacobian::redundancy::manipulability(&self.task_jacobian(q)) });
         let doc = "Yoshikawa's manipulability sqrt(det(J J^T)) of the task Jacobian: zero exactly where the task loses rank. This task's minors have no closed form (more than three rows, or too large to derive), so it is computed from the task Jacobian at run time (`jacobian::redundancy::manipulability`).".to_string();
@@ -211,7 +211,7 @@ impl Model<'_> {
 
     /// [det, inverse, joint_rates, singularity, singular_factors] of a square task with a
     /// closed-form det.
-    fn square_methods(&self, sq: &SquareTask, f: &SquareFormulas) -> [Method; 5] {
+    pub(super) fn square_methods(&self, sq: &SquareTask, f: &SquareFormulas) -> [Method; 5] {
         let det = self.emit(&f.det, &[], false);
         let (stmts, out, sig) = (&det.statements, &det.outputs[0], self.signature("det"));
         let det_tokens = match self.euler_task() {

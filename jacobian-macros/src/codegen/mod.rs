@@ -5,6 +5,7 @@
 
 mod describe;
 mod emit;
+pub mod expr;
 mod hygiene;
 mod methods;
 mod numeric;

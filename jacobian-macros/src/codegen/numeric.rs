@@ -16,7 +16,12 @@ pub(super) fn methods(model: &Model, task_ops: Option<Ops>) -> [Method; 5] {
     let p = quote!(::jacobian::__private);
     // An Euler-rate task's methods return `Option` (the method table's rule).
     let rational = model.euler_task();
-    let j = if rational { quote!(self.task_jacobian(q)?) } else { quote!(self.task_jacobian(q)) };
+    let j = match (rational, model.robot.task.is_none()) {
+        (true, _) => quote!(self.task_jacobian(q)?),
+        // `forward:`'s outputs are the task: their Jacobian is `jacobian`.
+        (false, true) => quote!(self.jacobian(q)),
+        (false, false) => quote!(self.task_jacobian(q)),
+    };
     let det_and_scale = quote!(let (det, scale) = #p::det_and_scale(&j););
     let sig = |name: &str| model.signature(name);
     let (det_sig, inverse_sig, rates_sig, singularity_sig) = (sig("det"), sig("inverse"), sig("joint_rates"), sig("singularity"));

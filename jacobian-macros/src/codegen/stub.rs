@@ -29,6 +29,8 @@ fn outline(input: &RobotInput) -> Stub {
     let vis = quote::ToTokens::to_token_stream(&input.vis);
     let mut params: Vec<Ident> = Vec::new();
     let (mut size, mut task, mut outputs) = (None, None, Outputs::ALL);
+    // Kinematics given as expressions: the joints, and the number of outputs of `forward:`.
+    let (mut joints, mut forward_outputs, mut transform) = (None, None, false);
     for entry in &input.entries {
         match &entry.value {
             Value::Params(list) => {
@@ -48,10 +50,22 @@ fn outline(input: &RobotInput) -> Stub {
                 task = Some(TaskShape { rows: t.rows.len(), euler }).filter(|t| (1..=6).contains(&t.rows));
             }
             Value::Generate(items) => outputs = generated(items),
+            Value::Joints(list, _) => joints = Some(list.len()),
+            Value::Forward(list, _) => forward_outputs = Some(list.len()),
+            Value::Transform(..) => transform = true,
             _ => {}
         }
     }
-    let shape = size.filter(|&(dof, _)| dof > 0 && dof <= symbol::MAX_JOINTS).map(|(dof, links)| Shape { dof, links, task, outputs });
+    if let Some(n) = joints.filter(|_| forward_outputs.is_some() || transform) {
+        size = Some((n, n));
+        // Expressions give only the tool: no link frames (the check's rule).
+        outputs.second_order.link_poses = false;
+        outputs.second_order.link_jacobians = false;
+    }
+    let forward_outputs = forward_outputs.filter(|&m| m > 0 && !transform);
+    let shape = size
+        .filter(|&(dof, _)| dof > 0 && dof <= symbol::MAX_JOINTS)
+        .map(|(dof, links)| Shape { dof, links, task: task.filter(|_| forward_outputs.is_none()).or(forward_outputs.map(|rows| TaskShape { rows, euler: false })), outputs, forward_outputs });
     let tree = tree_outline(input);
     let table_frames = table_frames_outline(input, shape.as_ref());
     Stub { vis, name: input.name.clone(), params, shape: shape.filter(|_| tree.is_none()), tree, table_frames }
@@ -179,9 +193,26 @@ pub fn stub(input: &TokenStream) -> TokenStream {
     let init = if params.is_empty() { quote!(Self { _scalar: ::core::marker::PhantomData }) } else { quote!(Self { #(#params),* }) };
     let p = quote!(::jacobian::__private);
     let unreachable = quote!(::core::unreachable!("robot! reported an error above"));
+    let (symbolic_type, symbolic_value) = match shape.as_ref().is_some_and(|s| s.forward_outputs.is_some()) {
+        true => (quote!(#p::SymbolicOutputs), quote!(#p::SymbolicOutputs { name: "", joints: &[], outputs: &[], forward: &[], jacobian: &[], task: None, notes: &[], costs: &[] })),
+        false => (quote!(#p::Symbolic), quote!(#p::Symbolic::UNAVAILABLE)),
+    };
     let items = shape.map(|shape| {
         let signatures = shape.methods().into_iter().filter_map(|m| shape.signature(m));
         let n = Literal::usize_unsuffixed(shape.dof);
+        if shape.forward_outputs.is_some() {
+            return quote! {
+                #[allow(dead_code)]
+                impl #name<f64> {
+                    pub const DOF: usize = #n;
+                    pub const JOINT_LIMITS: [Option<(f64, f64)>; #n] = [None; #n];
+                }
+                #[allow(dead_code, unused_variables)]
+                impl<T: #p::Real> #name<T> {
+                    #( #signatures { #unreachable } )*
+                }
+            };
+        }
         quote! {
             #[allow(dead_code)]
             impl #name<f64> {
@@ -254,7 +285,7 @@ pub fn stub(input: &TokenStream) -> TokenStream {
 
         #[allow(dead_code)]
         impl #name<f64> {
-            pub const SYMBOLIC: #p::Symbolic = #p::Symbolic::UNAVAILABLE;
+            pub const SYMBOLIC: #symbolic_type = #symbolic_value;
         }
 
         #items
@@ -320,6 +351,11 @@ mod tests {
         out.push(format!("pub struct S; urdf: \"{solo}\", base: \"base_link\"; {tips} floating_base;"));
         out.push(format!("pub struct T; urdf: \"{solo}\", base: \"base_link\"; {tips}"));
         out.push(format!("pub struct U; urdf: \"{solo}\", base: \"base_link\"; {tips} generate: com_jacobian; floating_base;"));
+        // Expressions: square outputs, fewer outputs, `generate:`, a transform with a task.
+        out.push("pub struct X; params: l1, l2; joints: [th1, th2]; forward: [px = l1*cos(th1) + l2*cos(th1 + th2), py = l1*sin(th1) + l2*sin(th1 + th2)];".to_string());
+        out.push("pub struct Y; joints: [a, b: prismatic, c]; forward: [x = b*cos(a + c)]; generate: hessian;".to_string());
+        out.push("pub struct Z; params: l3; joints: [th1, d2: prismatic, th3]; transform: [[cos(th1)*cos(th3), -cos(th1)*sin(th3), sin(th1), (d2 + l3)*sin(th1)], [sin(th1)*cos(th3), -sin(th1)*sin(th3), -cos(th1), -(d2 + l3)*cos(th1)], [sin(th3), cos(th3), 0, 0], [0, 0, 0, 1]]; task: [vx, phi, psi] in base;".to_string());
+        out.push("pub struct W; joints: [th1]; transform: [[cos(th1), -sin(th1), 0, 0], [sin(th1), cos(th1), 0, 0], [0, 0, 1, 0.5], [0, 0, 0, 1]]; generate: jacobian_dot;".to_string());
         out
     }
 

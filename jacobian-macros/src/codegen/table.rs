@@ -19,6 +19,10 @@ pub struct Shape {
     pub task: Option<TaskShape>,
     /// What `generate:` asks for.
     pub outputs: Outputs,
+    /// `forward:`'s number of outputs, for kinematics given as output expressions: then
+    /// `forward` returns them as a vector, `jacobian` is their M x N Jacobian and they are
+    /// the task (the square methods when M = N).
+    pub forward_outputs: Option<usize>,
 }
 
 /// The declared task: how many rows, and whether any is an Euler-angle rate (then its
@@ -31,8 +35,10 @@ pub struct TaskShape {
 
 impl Shape {
     pub fn of(robot: &Robot) -> Shape {
+        let forward_outputs = robot.expressions.as_ref().and_then(|e| e.outputs.as_ref()).map(Vec::len);
         let task = robot.task.as_ref().map(|t| TaskShape { rows: t.rows.len(), euler: t.rows.iter().any(|&r| r >= 6) });
-        Shape { dof: robot.dof(), links: robot.joints.len(), task, outputs: robot.outputs }
+        let task = task.or(forward_outputs.map(|rows| TaskShape { rows, euler: false }));
+        Shape { dof: robot.dof(), links: robot.joints.len(), task, outputs: robot.outputs, forward_outputs }
     }
 
     /// A task with as many rows as variables.
@@ -57,6 +63,9 @@ impl Shape {
     /// whose array length is the number of singular factors, is known only after derivation
     /// and is not in the table (the stub leaves it out).
     pub fn methods(&self) -> Vec<&'static str> {
+        if self.forward_outputs.is_some() {
+            return self.output_methods();
+        }
         let second = self.outputs.second_order;
         let mut out = vec!["forward", "jacobian", "jacobian_tool", self.combined(), "jacobian_sin_cos", "joint_torques", "joint_torques_tool"];
         let wanted = [
@@ -85,11 +94,42 @@ impl Shape {
         out
     }
 
+    /// The methods of `forward:`'s outputs: the outputs, their Jacobian, the square methods
+    /// when there are as many outputs as joints (the manipulability of fewer, up to three),
+    /// the second-order methods.
+    fn output_methods(&self) -> Vec<&'static str> {
+        let (second, o) = (self.outputs.second_order, self.outputs);
+        let mut out = vec!["forward", "jacobian"];
+        let wanted = [(second.jacobian_dot, symbol::JACOBIAN_DOT), (second.jacobian_dot_qd, symbol::JACOBIAN_DOT_QD), (second.hessian, symbol::HESSIAN)];
+        out.extend(wanted.iter().filter(|w| w.0).map(|w| w.1));
+        if self.redundant_geometric() {
+            out.push("manipulability");
+        }
+        if self.square().is_some() {
+            let square = [(o.det, symbol::DET), (o.inverse, symbol::INVERSE), (o.joint_rates, symbol::JOINT_RATES), (o.singularity, symbol::SINGULARITY)];
+            out.extend(square.iter().filter(|w| w.0).map(|w| w.1));
+        }
+        out.push("within_limits");
+        out
+    }
+
     /// The signature of method `name` (without its body), or `None` for a name this shape
     /// does not have.
     pub fn signature(&self, name: &str) -> Option<TokenStream> {
         if name != "singular_factors" && !self.methods().contains(&name) {
             return None;
+        }
+        if let Some(m) = self.forward_outputs {
+            let (p, n, m) = (quote!(::jacobian::__private), Literal::usize_unsuffixed(self.dof), Literal::usize_unsuffixed(m));
+            let (q, jac) = (quote!(q: &[T; #n]), quote!(#p::SMatrix<T, #m, #n>));
+            match name {
+                "forward" => return Some(quote!(pub fn forward(&self, #q) -> #p::SVector<T, #m>)),
+                "jacobian" => return Some(quote!(pub fn jacobian(&self, #q) -> #jac)),
+                "jacobian_dot" => return Some(quote!(pub fn jacobian_dot(&self, #q, qd: &[T; #n]) -> #jac)),
+                "jacobian_dot_qd" => return Some(quote!(pub fn jacobian_dot_qd(&self, #q, qd: &[T; #n]) -> #p::SVector<T, #m>)),
+                "hessian" => return Some(quote!(pub fn hessian(&self, #q) -> [#jac; #n])),
+                _ => {}
+            }
         }
         let p = quote!(::jacobian::__private);
         let n = Literal::usize_unsuffixed(self.dof);

@@ -79,7 +79,7 @@ pub struct Derived {
 pub const JACOBIAN_DOT_VARIABLES: usize = 3;
 
 /// J_dot's closed form for an arm of at most [`JACOBIAN_DOT_VARIABLES`] variables.
-fn jacobian_dot(robot: &Robot, jacobian: &Matrix, budget: &Budget) -> Result<Option<Matrix>, Spent> {
+pub(crate) fn jacobian_dot(robot: &Robot, jacobian: &Matrix, budget: &Budget) -> Result<Option<Matrix>, Spent> {
     if robot.dof() > JACOBIAN_DOT_VARIABLES {
         return Ok(None);
     }
@@ -286,7 +286,8 @@ pub fn variable_derivative(robot: &Robot, p: &Poly, v: usize) -> Poly {
     let mut out = Poly::zero();
     for (i, joint) in robot.joints.iter().enumerate().filter(|(_, j)| j.drive.variable == v) {
         let d = match joint.kind {
-            JointKind::Revolute => p.derivative(None, &robot.angle_rates(i)),
+            // The angle's own value is an atom where expressions use it outside a sine.
+            JointKind::Revolute => p.derivative(Some(crate::symbolic::poly::Atom::Slide(i as u16)), &robot.angle_rates(i)),
             JointKind::Prismatic => p.derivative(Some(crate::symbolic::poly::Atom::Slide(i as u16)), &[]),
         };
         out = &out + &d.scale(joint.drive.multiplier);

@@ -14,6 +14,7 @@
 //!   Khalil and Kleinfinger's generators do, and its cost grows linearly with the joints.
 
 pub mod euler;
+pub mod expr;
 pub mod kinematics;
 pub mod tree;
 pub mod task;
@@ -22,6 +23,7 @@ use crate::symbolic::budget::Budget;
 use crate::derive::kinematics::{Chain, Derived};
 use crate::lower::model::Robot;
 use crate::derive::task::TaskAnalysis;
+use crate::symbolic::matrix::Matrix;
 use std::time::Duration;
 
 /// Work one expansion may spend, in monomial products: the gallery's robots need from a few
@@ -43,10 +45,17 @@ pub struct Model<'a> {
     pub derived: Option<Derived>,
     /// The declared task's analysis, when it has closed forms.
     pub task: Option<TaskAnalysis>,
+    /// For kinematics given as expressions: dJ/dq_u for each variable u (J the base
+    /// Jacobian of a transform, the outputs' Jacobian of `forward:`), from which the
+    /// second-order methods are built; a chain's come from its joint axes instead.
+    pub second: Option<Vec<Matrix>>,
 }
 
 /// Derives the model of `robot` within `budget`.
 pub fn derive<'a>(robot: &'a Robot, budget: &Budget) -> syn::Result<Model<'a>> {
+    if let Some(e) = &robot.expressions {
+        return expr::derive(robot, e, budget);
+    }
     let chain = Chain::new(robot);
     let derived = budget.attempt(CLOSED_FORM_WORK, |b| Derived::new(robot, &chain, b)).ok();
     if let Some(d) = &derived {
@@ -64,7 +73,7 @@ pub fn derive<'a>(robot: &'a Robot, budget: &Budget) -> syn::Result<Model<'a>> {
     if budget.is_spent() {
         return Err(too_large(robot, budget));
     }
-    Ok(Model { robot, chain, derived, task })
+    Ok(Model { robot, chain, derived, task, second: None })
 }
 
 /// Rule: Euler-angle task rows need the closed-form rotation (their denominators are

@@ -231,6 +231,12 @@ impl TaskAnalysis {
                 }
             }
         }
+        Some(TaskAnalysis::of_rows(robot, Some(derived), jacobian, denoms, euler, budget))
+    }
+
+    /// The analysis of a task Jacobian given row by row: `forward:`'s outputs (no `derived`
+    /// kinematics, all rows plain), or the rows a declared task picks.
+    pub fn of_rows(robot: &Robot, derived: Option<&Derived>, jacobian: Matrix, denoms: Vec<Denom>, euler: Option<EulerSet>, budget: &Budget) -> TaskAnalysis {
         let geometric = euler.is_none();
         let square_rows = jacobian.len() == robot.dof();
         let square = square_rows
@@ -245,21 +251,25 @@ impl TaskAnalysis {
             (Some(m), true) => budget.attempt(TASK_WORK, |b| minor_gradients(robot, m, b)).ok(),
             _ => None,
         };
-        Some(TaskAnalysis { jacobian, denoms, euler, square, minors, minor_gradients })
+        TaskAnalysis { jacobian, denoms, euler, square, minors, minor_gradients }
     }
 }
 
-fn square_task(robot: &Robot, derived: &Derived, jacobian: &Matrix, geometric: bool, euler: Option<&EulerSet>, denoms: &[Denom], budget: &Budget) -> Result<SquareTask, Spent> {
+fn square_task(robot: &Robot, derived: Option<&Derived>, jacobian: &Matrix, geometric: bool, euler: Option<&EulerSet>, denoms: &[Denom], budget: &Budget) -> Result<SquareTask, Spent> {
     let n = robot.dof();
-    let six = jacobian.len() == 6;
-    let everywhere = if six { derived.jacobians_everywhere(robot, budget)? } else { Vec::new() };
-    let split = match euler {
-        Some(set) => euler_block_det(robot, derived, set, &everywhere, budget)?,
-        None => None,
+    // The frames to look for a sparser Jacobian in are a chain's: expressions have none.
+    let chain = derived.filter(|d| !d.links.is_empty());
+    let everywhere = match chain {
+        Some(d) if jacobian.len() == 6 => d.jacobians_everywhere(robot, budget)?,
+        _ => Vec::new(),
+    };
+    let split = match (euler, derived) {
+        (Some(set), Some(d)) => euler_block_det(robot, d, set, &everywhere, budget)?,
+        _ => None,
     };
     let (det, det_where) = if let Some(f) = split {
         (f, "computed as det(E^-1 block) * det(geometric J), the latter in the frame and about the point where J is sparsest".to_string())
-    } else if jacobian.len() == 6 && geometric {
+    } else if let (true, Some(derived)) = (jacobian.len() == 6 && geometric, derived) {
         // All six rows: det is the same in every frame and about every point, for the rows
         // in the order vx..wz; a task that lists them in another order has the sign of that
         // permutation on top.
@@ -287,9 +297,9 @@ fn square_task(robot: &Robot, derived: &Derived, jacobian: &Matrix, geometric: b
         singular.push(SingularFactor { condition: format!("D = {text} = 0: the {} angles' own singularity, {}", set.name, set.singular_when), text, factor: d });
     }
     // Six rows: the triangular solve where J splits finest; beyond its budget, LU.
-    let triangular = match geometric && adjugate.is_none() {
-        true => budget.attempt(TRIANGULAR_WORK, |b| triangular_inverse(robot, derived, &everywhere, b)).ok().flatten(),
-        false => None,
+    let triangular = match (geometric && adjugate.is_none(), derived) {
+        (true, Some(derived)) => budget.attempt(TRIANGULAR_WORK, |b| triangular_inverse(robot, derived, &everywhere, b)).ok().flatten(),
+        _ => None,
     };
     // A determinant whose coefficients left f64's range (lengths of 1e200) is left to LU.
     if !det.constant.is_finite() || det.factors.iter().any(|(p, _)| p.terms().any(|(_, c)| !c.is_finite())) {
@@ -316,9 +326,11 @@ fn singular_factor(robot: &Robot, names: &Names, f: &Poly) -> SingularFactor {
     SingularFactor { factor: f.clone(), text, condition }
 }
 
-/// What a named angle is, in the condition's words: `th2`, or a constant angle's label.
+/// What a named angle is, in the condition's words: `th2`, or a constant angle's label
+/// (for expressions, the joint's own name).
 fn angle_meaning(robot: &Robot, named: usize) -> String {
     match robot.angles.get(named).map(|a| &a.source) {
+        Some(AngleSource::Joint { joint, .. }) if robot.expressions.is_some() => robot.joints[*joint].name.to_string(),
         Some(AngleSource::Joint { .. }) => format!("th{}", robot.angles[named].label),
         _ => robot.angles.get(named).map(|a| a.label.clone()).unwrap_or_default(),
     }

@@ -14,6 +14,7 @@
 
 mod triangular;
 pub mod dag;
+pub mod expr;
 mod second_order;
 pub mod staged;
 pub mod tree;
@@ -47,7 +48,7 @@ impl Formula {
 
     /// The same values with negations pushed down to where they are free
     /// ([`dag::NegationFolder`]), when that costs fewer operations.
-    fn with_free_negations(self) -> Formula {
+    pub(crate) fn with_free_negations(self) -> Formula {
         let roots = self.roots();
         let (folded, folded_roots) = dag::NegationFolder::fold(&self.dag, &roots);
         let before = self.dag.count_ops(&self.dag.reachable(&roots)).total();
@@ -183,11 +184,22 @@ fn built(model: &Model) -> Formulas {
         task_jacobian,
         manipulability: analysis.and_then(|t| t.minors.as_deref()).map(task::manipulability).and_then(within_bound),
         square: analysis.and_then(|t| t.square.as_ref().map(|sq| task::square(model, t, sq))),
-        jacobian_dot: wanted.jacobian_dot.then(|| second_order::jacobian_dot(model, &base)),
-        jacobian_dot_qd: wanted.jacobian_dot_qd.then(|| (second_order::jacobian_dot_qd(model, &base), second_order::jacobian_dot_qd(model, &base_sin_cos))),
+        jacobian_dot: wanted.jacobian_dot.then(|| match &model.second {
+            Some(h) => expr::jacobian_dot(h),
+            None => second_order::jacobian_dot(model, &base),
+        }),
+        jacobian_dot_qd: wanted.jacobian_dot_qd.then(|| match &model.second {
+            Some(h) => (expr::jacobian_dot_qd(h), expr::jacobian_dot_qd(h)),
+            None => (second_order::jacobian_dot_qd(model, &base), second_order::jacobian_dot_qd(model, &base_sin_cos)),
+        }),
         // Beyond the bound, `hessian` is computed from the Jacobian's columns at run time,
         // which needs one column per variable (no mimic joints).
-        hessian: (wanted.hessian || gradient_needs_hessian).then(|| second_order::hessian(model, &base)).and_then(|f| if model.robot.direct() { within_bound(f) } else { Some(f) }),
+        hessian: (wanted.hessian || gradient_needs_hessian)
+            .then(|| match &model.second {
+                Some(h) => expr::hessian(h),
+                None => second_order::hessian(model, &base),
+            })
+            .and_then(|f| if model.robot.direct() { within_bound(f) } else { Some(f) }),
         link_poses: wanted.link_poses.then(|| second_order::link_poses(model)),
         link_jacobians: wanted.link_jacobians.then(|| second_order::link_jacobians(model)),
         manipulability_gradient: closed_gradient,
@@ -288,6 +300,12 @@ fn cheaper(expanded: impl Fn(&mut Dag) -> Vec<Id>, staged: impl Fn(&mut Dag) -> 
 
 /// The cheaper of the closed forms (when the model has them) and the staged chain.
 fn closed_or_staged(model: &Model, expanded: impl Fn(&mut Dag) -> Vec<Id>, staged: impl Fn(&mut Dag) -> Vec<Id>, given_trig: bool) -> Formula {
+    // Expressions have no chain to stage.
+    if model.second.is_some() {
+        let mut dag = Dag::default();
+        let roots = expanded(&mut dag);
+        return Formula::new(dag, roots);
+    }
     if model.derived.is_some() {
         return cheaper(expanded, staged, given_trig);
     }

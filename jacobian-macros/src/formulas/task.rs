@@ -180,7 +180,7 @@ pub struct SquareFormulas {
 
 impl SquareFormulas {
     /// Every formula through `f`.
-    pub(super) fn map(self, f: &impl Fn(Formula) -> Formula) -> SquareFormulas {
+    pub(crate) fn map(self, f: &impl Fn(Formula) -> Formula) -> SquareFormulas {
         let solve = match self.solve {
             Solve::Adjugate { inverse, joint_rates } => Solve::Adjugate { inverse: f(inverse), joint_rates: f(joint_rates) },
             Solve::Triangular { inverse, joint_rates } => Solve::Triangular { inverse: f(inverse), joint_rates: f(joint_rates) },
@@ -223,7 +223,13 @@ pub fn square(model: &Model, analysis: &TaskAnalysis, sq: &SquareTask) -> Square
 
 /// The closed-form det's guards and the task Jacobian, which the method then solves by LU.
 fn lu_solve(model: &Model, analysis: &TaskAnalysis, sq: &SquareTask) -> Solve {
-    let mut f = super::task_jacobian(model).unwrap_or_else(|| Formula { dag: Dag::default(), guards: Vec::new(), outputs: Vec::new() });
+    // `forward:`'s outputs are the task, with no declaration: their Jacobian as it is.
+    let mut f = super::task_jacobian(model).unwrap_or_else(|| {
+        let mut dag = Dag::default();
+        let polys: Vec<Poly> = super::present(&analysis.jacobian).into_iter().flatten().collect();
+        let outputs = super::roots_of(&mut dag, &polys);
+        Formula { dag, guards: Vec::new(), outputs }
+    });
     let mut guards = det_guards(model, analysis, sq, &mut f.dag);
     // An Euler task's D guard is in both: once is enough.
     for g in std::mem::take(&mut f.guards) {

@@ -15,6 +15,7 @@
 pub mod model;
 mod table;
 pub mod transform;
+pub mod expr;
 mod tree;
 mod urdf;
 
@@ -29,6 +30,8 @@ pub fn lower(checked: Checked) -> Robot {
     match (&robot.urdf, robot.convention) {
         // A tree's angles stay each joint's own: its frames are composed link by link.
         _ if robot.tree.is_some() => {}
+        // Expressions name their angles' sums themselves.
+        _ if robot.expressions.is_some() => {}
         (Some(_), _) => merge_urdf(&mut robot),
         (None, Convention::Standard) => merge_dh(&mut robot, false),
         (None, _) => merge_dh(&mut robot, true),
@@ -45,6 +48,7 @@ fn in_algebra(c: Checked) -> Robot {
     let mut angles = Vec::new();
     let mut lowered_tree = None;
     let mut named = Vec::new();
+    let mut expressions = None;
     let (links, tool, base, urdf) = match c.geometry {
         Geometry::Table { links, tool, base } => {
             let links: Vec<Link> = links.iter().enumerate().map(|(i, cells)| table::link(cells, c.joints.get(i).map(|j| (i, j)), &mut angles)).collect();
@@ -56,6 +60,11 @@ fn in_algebra(c: Checked) -> Robot {
         Geometry::Urdf(path) => (Vec::new(), Vec::new(), Vec::new(), Some(urdf::steps(path, &c.joints, &mut angles))),
         Geometry::Tree(path) => {
             lowered_tree = Some(tree::lower(path, &c.joints, &mut angles));
+            (Vec::new(), Vec::new(), Vec::new(), None)
+        }
+        Geometry::Expressions(e) => {
+            angles = expr::angles(&c.joints);
+            expressions = Some(expr::lower(e, &angles));
             (Vec::new(), Vec::new(), Vec::new(), None)
         }
     };
@@ -82,6 +91,7 @@ fn in_algebra(c: Checked) -> Robot {
         named_frames: named,
         masses: c.masses,
         frames_tree: None,
+        expressions,
     }
 }
 

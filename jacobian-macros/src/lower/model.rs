@@ -206,6 +206,9 @@ pub struct Robot {
     /// A DH table with named frames or masses, as a tree ({B}, {0}, {1}..{N}, then the named
     /// frames): its tree methods beside the chain's.
     pub frames_tree: Option<Tree>,
+    /// Set when the kinematics are given as expressions (`forward:` or `transform:`): then
+    /// `links`, `tool`, `base` and `urdf` are empty and every angle is a revolute joint's.
+    pub expressions: Option<crate::lower::expr::Expressions>,
 }
 
 impl Robot {

@@ -43,6 +43,20 @@ pub enum Value {
     Frames(Vec<FrameInput>, Span),
     /// `masses: [(mass, cx, cy, cz), ...];`: each link's mass and centre in its frame.
     Masses(Vec<Row>, Span),
+    /// `joints: [th1, d2: prismatic, th3];`: the variables of `forward:` or `transform:`,
+    /// each with its kind when written.
+    Joints(Vec<(Ident, Option<Ident>)>, Span),
+    /// `forward: [px = l1*cos(th1), ...];`: the outputs of the forward kinematics.
+    Forward(Vec<ForwardOutput>, Span),
+    /// `transform: [[r11, r12, r13, px], .., [0, 0, 0, 1]];`: the tool's pose, each row with
+    /// its brackets' span.
+    Transform(Vec<(Vec<syn::Result<crate::parse::expr::Expr>>, Span)>, Span),
+}
+
+/// `px = l1*cos(th1) + l2*cos(th1 + th2)`.
+pub struct ForwardOutput {
+    pub name: Ident,
+    pub expr: syn::Result<crate::parse::expr::Expr>,
 }
 
 /// `camera = 4 xyz(0.05, 0, 0.1) rpy(0, 0, 90deg)`: a frame rigidly attached to link frame {4}.
@@ -79,6 +93,9 @@ impl Entry {
             Value::FloatingBase(_) => FLOATING_BASE,
             Value::Frames(..) => FRAMES,
             Value::Masses(..) => MASSES,
+            Value::Joints(..) => JOINTS,
+            Value::Forward(..) => FORWARD,
+            Value::Transform(..) => TRANSFORM,
         }
     }
 }

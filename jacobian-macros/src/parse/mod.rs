@@ -7,6 +7,7 @@
 //! to its `;`, and a cell that does not parse is kept as an error in its row.
 
 pub mod ast;
+pub mod expr;
 pub mod urdf;
 
 use crate::parse::ast::{Cell, Entry, RobotInput, Row, Table, TaskInput, Value};
@@ -103,6 +104,9 @@ fn parse_entry(input: ParseStream) -> syn::Result<Entry> {
         symbol::TIPS => Value::Tips(parse_tips(input)?),
         symbol::FRAMES => parse_frames(input)?,
         symbol::MASSES => parse_masses(input)?,
+        symbol::JOINTS => parse_joints(input)?,
+        symbol::FORWARD => parse_forward(input)?,
+        symbol::TRANSFORM => parse_transform(input)?,
         _ => Value::Generate(parse_list(input, &key, "`generate: det, joint_rates;`")?),
     };
     if !input.peek(Token![;]) {
@@ -255,6 +259,83 @@ fn parse_urdf(input: ParseStream) -> syn::Result<crate::parse::urdf::UrdfInput> 
     // The file is part of the input: read here, so that checking it is pure.
     let document = crate::parse::urdf::read(&file);
     Ok(crate::parse::urdf::UrdfInput { file, base, tip, document })
+}
+
+/// `[th1, d2: prismatic, th3]`.
+fn parse_joints(input: ParseStream) -> syn::Result<Value> {
+    let example = "`joints: [th1, d2: prismatic, th3];`";
+    if !input.peek(syn::token::Bracket) {
+        return Err(input.error(format!("expected the joints in brackets, e.g. {example}")));
+    }
+    let content;
+    let bracket = bracketed!(content in input);
+    let mut joints = Vec::new();
+    while !content.is_empty() {
+        let name = content.call(Ident::parse_any).map_err(|e| syn::Error::new(e.span(), format!("expected a joint's name, e.g. {example}")))?;
+        let kind = match content.peek(Token![:]) {
+            true => {
+                content.parse::<Token![:]>()?;
+                Some(content.call(Ident::parse_any).map_err(|e| syn::Error::new(e.span(), "expected `revolute` or `prismatic` after the `:`"))?)
+            }
+            false => None,
+        };
+        joints.push((name, kind));
+        if content.peek(Token![,]) {
+            content.parse::<Token![,]>()?;
+        } else if !content.is_empty() {
+            return Err(content.error(format!("expected `,` between the joints, e.g. {example}")));
+        }
+    }
+    Ok(Value::Joints(joints, bracket.span.join()))
+}
+
+/// `[px = expr, py = expr]`: each output's expression is kept as an error when it does not
+/// parse, so that the others are still checked.
+fn parse_forward(input: ParseStream) -> syn::Result<Value> {
+    let example = "`forward: [px = l1*cos(th1) + l2*cos(th1 + th2), py = ..];`";
+    if !input.peek(syn::token::Bracket) {
+        return Err(input.error(format!("expected the outputs in brackets, e.g. {example}")));
+    }
+    let content;
+    let bracket = bracketed!(content in input);
+    let tokens: TokenStream = content.parse()?;
+    let mut outputs = Vec::new();
+    for (tokens, after) in crate::parse::expr::split_commas(tokens, bracket.span.close()) {
+        let mut iter = tokens.into_iter();
+        let name = match iter.next() {
+            Some(TokenTree::Ident(name)) => name,
+            other => return Err(syn::Error::new(other.map(|t| t.span()).unwrap_or(after), format!("expected an output's name, e.g. {example}"))),
+        };
+        match iter.next() {
+            Some(TokenTree::Punct(p)) if p.as_char() == '=' => {}
+            other => return Err(syn::Error::new(other.map(|t| t.span()).unwrap_or(name.span()), format!("expected `=` after `{name}`, e.g. {example}"))),
+        }
+        let expr = crate::parse::expr::parse(iter.collect(), after);
+        outputs.push(crate::parse::ast::ForwardOutput { name, expr });
+    }
+    Ok(Value::Forward(outputs, bracket.span.join()))
+}
+
+/// `[[r11, r12, r13, px], [..], [..], [0, 0, 0, 1]]` (rows in brackets or parentheses).
+fn parse_transform(input: ParseStream) -> syn::Result<Value> {
+    let example = "`transform: [[r11, r12, r13, px], [r21, r22, r23, py], [r31, r32, r33, pz], [0, 0, 0, 1]];`";
+    if !input.peek(syn::token::Bracket) {
+        return Err(input.error(format!("expected the 4 x 4 transform as rows in brackets, e.g. {example}")));
+    }
+    let content;
+    let bracket = bracketed!(content in input);
+    let tokens: TokenStream = content.parse()?;
+    let mut rows = Vec::new();
+    for (row, after) in crate::parse::expr::split_commas(tokens, bracket.span.close()) {
+        let mut iter = row.into_iter();
+        let group = match (iter.next(), iter.next()) {
+            (Some(TokenTree::Group(g)), None) if g.delimiter() != proc_macro2::Delimiter::Brace && g.delimiter() != proc_macro2::Delimiter::None => g,
+            (first, _) => return Err(syn::Error::new(first.map(|t| t.span()).unwrap_or(after), format!("expected a row in brackets, e.g. {example}"))),
+        };
+        let cells = crate::parse::expr::split_commas(group.stream(), group.span_close()).into_iter().map(|(t, after)| crate::parse::expr::parse(t, after)).collect();
+        rows.push((cells, group.span()));
+    }
+    Ok(Value::Transform(rows, bracket.span.join()))
 }
 
 /// One cell up to the entry's `;`: `snap: 1e-6;`.

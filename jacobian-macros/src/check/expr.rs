@@ -1,0 +1,431 @@
+//! Forward kinematics given as expressions (`joints:` with `forward:` or `transform:`): the
+//! rules on the names, the functions and the transform, and the checked expressions with
+//! every name resolved.
+//!
+//! Rules, each an error at its token:
+//! - every name is a parameter, a joint or `pi` (else "unknown name", with a suggestion);
+//! - every function is one the engine can differentiate, with its number of arguments;
+//! - what the engine keeps exact and closed-form: polynomials in the parameters, the joints
+//!   and the sines and cosines of angles that are integer sums of revolute joints plus a
+//!   constant (`cos(th1 + th2 - 30deg)`), divided only by constants;
+//! - a transform is 4 x 4 with last row 0 0 0 1 as written, and its rotation is orthonormal
+//!   with determinant +1, checked at sample configurations (the message names the entries).
+
+use super::Ctxt;
+use crate::check::model::{Joint, JointKind};
+use crate::parse::expr::{BinOp, Expr};
+use crate::symbol;
+use crate::symbolic::number::Number;
+use proc_macro2::Span;
+use std::collections::BTreeMap;
+use syn::Ident;
+
+/// A checked expression: names resolved, numbers exact where written so.
+#[derive(Clone, Debug)]
+pub enum Checked {
+    /// `radians + pi * pi_multiple`: degrees and `pi` stay exact multiples of pi.
+    Const { radians: Number, pi: Number },
+    Param(usize),
+    Joint(usize),
+    Neg(Box<Checked>),
+    Add(Box<Checked>, Box<Checked>),
+    Sub(Box<Checked>, Box<Checked>),
+    Mul(Box<Checked>, Box<Checked>),
+    /// Divided by a non-zero constant.
+    Scale(Box<Checked>, Number),
+    Pow(Box<Checked>, u32),
+    Sin(Angle),
+    Cos(Angle),
+}
+
+/// The argument of a sine or cosine: integer multiples of revolute joints plus a constant.
+#[derive(Clone, Debug, Default)]
+pub struct Angle {
+    pub joints: BTreeMap<usize, i8>,
+    pub radians: Number,
+    pub pi: Number,
+}
+
+/// What the expressions give.
+pub enum Form {
+    /// `forward:`: each output's name and expression.
+    Outputs(Vec<(Ident, Checked)>),
+    /// `transform:`: rows 1 to 3 of the 4 x 4 pose, 4 entries each.
+    Transform(Vec<Vec<Checked>>),
+}
+
+/// The checked expression input.
+pub struct Expressions {
+    pub form: Form,
+    /// Joints (by index) that appear in no output: their Jacobian columns are zero.
+    pub unused: Vec<usize>,
+}
+
+/// The names an expression may use.
+pub struct Scope<'a> {
+    pub params: &'a [Ident],
+    pub joints: &'a [Joint],
+}
+
+/// Rule: `joints:` names each joint once, as a field-free identifier that is no parameter,
+/// each `revolute` (the default) or `prismatic`.
+pub fn check_joints(list: &[(Ident, Option<Ident>)], span: Span, params: &[Ident], cx: &mut Ctxt) -> Vec<Joint> {
+    let mut out: Vec<Joint> = Vec::new();
+    for (name, kind) in list {
+        let kind = match kind.as_ref().map(|k| k.to_string()) {
+            None => JointKind::Revolute,
+            Some(k) if k == symbol::REVOLUTE => JointKind::Revolute,
+            Some(k) if k == symbol::PRISMATIC => JointKind::Prismatic,
+            Some(k) => {
+                let hint = symbol::nearest(&k, [symbol::REVOLUTE, symbol::PRISMATIC]).map(|s| format!("did you mean `{s}`? ")).unwrap_or_default();
+                cx.error(kind.as_ref().map_or(name.span(), Ident::span), format!("unknown joint kind `{k}`: {hint}write `{name}: revolute` or `{name}: prismatic`"));
+                JointKind::Revolute
+            }
+        };
+        if out.iter().any(|j| j.name == *name) {
+            cx.error(name.span(), format!("joint `{name}` is named twice: remove this `{name}`"));
+        } else if params.iter().any(|p| p == name) {
+            cx.error(name.span(), format!("`{name}` is both a parameter and a joint: name one of them differently"));
+        } else if *name == symbol::PI {
+            cx.error(name.span(), "`pi` is the constant 3.14159...; name the joint differently");
+        } else {
+            let index = out.len();
+            out.push(Joint { name: name.clone(), kind, sign: 1, drive: crate::check::model::Drive::own(index) });
+        }
+    }
+    if out.is_empty() && list.is_empty() {
+        cx.error(span, "`joints:` is empty: name the joint variables, e.g. `joints: [th1, d2: prismatic, th3];`");
+    }
+    if out.len() > symbol::MAX_JOINTS {
+        cx.error(span, format!("{} joints: the macro supports at most {}", out.len(), symbol::MAX_JOINTS));
+    }
+    out
+}
+
+/// The checked expression, or its errors pushed to `cx`.
+pub fn check(e: &Expr, scope: &Scope, cx: &mut Ctxt) -> Option<Checked> {
+    match resolve(e, scope) {
+        Ok(c) => Some(c),
+        Err(err) => {
+            cx.push(err);
+            None
+        }
+    }
+}
+
+fn resolve(e: &Expr, scope: &Scope) -> syn::Result<Checked> {
+    Ok(match e {
+        Expr::Number { .. } => {
+            let (radians, pi) = constant(e)?;
+            Checked::Const { radians, pi }
+        }
+        Expr::Name(name) => name_of(name, scope)?,
+        Expr::Neg(x, _) => Checked::Neg(Box::new(resolve(x, scope)?)),
+        Expr::Binary { op, left, right } => {
+            let (l, r) = (resolve(left, scope)?, resolve(right, scope)?);
+            match op {
+                BinOp::Add => Checked::Add(Box::new(l), Box::new(r)),
+                BinOp::Sub => Checked::Sub(Box::new(l), Box::new(r)),
+                BinOp::Mul => Checked::Mul(Box::new(l), Box::new(r)),
+                BinOp::Div => divide(l, &r, right)?,
+            }
+        }
+        Expr::Pow { base, exponent, .. } => {
+            let b = resolve(base, scope)?;
+            match (u32::try_from(*exponent), constant_value(&b)) {
+                (Ok(k), _) => Checked::Pow(Box::new(b), k),
+                // A constant to a negative power is a number.
+                (Err(_), Some(c)) => match pow_number(c, *exponent) {
+                    Some(v) => Checked::Const { radians: v, pi: Number::ZERO },
+                    None => return Err(e.error("this power is zero or beyond the range of f64")),
+                },
+                (Err(_), None) => return Err(e.error("a negative power divides by an expression of the joints or parameters, which the closed forms do not hold: write the expression without it")),
+            }
+        }
+        Expr::Call { func, args, .. } => call(e, func, args, scope)?,
+    })
+}
+
+/// `pi`, a parameter or a joint.
+fn name_of(name: &Ident, scope: &Scope) -> syn::Result<Checked> {
+    let text = name.to_string();
+    if text == symbol::PI {
+        return Ok(Checked::Const { radians: Number::ZERO, pi: Number::ONE });
+    }
+    if let Some(i) = scope.params.iter().position(|p| *p == text) {
+        return Ok(Checked::Param(i));
+    }
+    if let Some(j) = scope.joints.iter().position(|j| j.name == text) {
+        return Ok(Checked::Joint(j));
+    }
+    let names: Vec<String> = scope.params.iter().map(|p| p.to_string()).chain(scope.joints.iter().map(|j| j.name.to_string())).collect();
+    let hint = match symbol::nearest(&text, names.iter().map(String::as_str)) {
+        Some(n) => format!("did you mean `{n}`?"),
+        None => "declare it in `params:` (a constant of the robot) or `joints:` (a variable)".to_string(),
+    };
+    Err(syn::Error::new(name.span(), format!("unknown name `{text}`: {hint}")))
+}
+
+/// A number literal as (radians or length, multiple of pi).
+fn constant(e: &Expr) -> syn::Result<(Number, Number)> {
+    let Expr::Number { digits, suffix, span } = e else { return Ok((Number::ZERO, Number::ZERO)) };
+    let Some(value) = Number::parse_decimal(digits) else {
+        return Err(syn::Error::new(*span, "this number is beyond the range of f64 (about 1.8e308)"));
+    };
+    match suffix.as_str() {
+        "" | symbol::RAD | "f64" | "f32" => Ok((value, Number::ZERO)),
+        symbol::DEG => Ok((Number::ZERO, value * Number::one_over(180))),
+        other => Err(syn::Error::new(*span, format!("unknown unit `{other}`: write `{digits}deg` for degrees, or a plain number for radians and lengths"))),
+    }
+}
+
+/// The value of a constant expression, as a number (`pi` rounded to f64).
+fn constant_value(c: &Checked) -> Option<Number> {
+    match c {
+        Checked::Const { radians, pi } if pi.is_zero() => Some(*radians),
+        Checked::Const { radians, pi } => Some(*radians + Number::approx(pi.to_f64() * std::f64::consts::PI, pi.to_f64().abs() * f64::EPSILON * 4.0)),
+        Checked::Neg(x) => constant_value(x).map(|v| -v),
+        Checked::Add(a, b) => Some(constant_value(a)? + constant_value(b)?),
+        Checked::Sub(a, b) => Some(constant_value(a)? - constant_value(b)?),
+        Checked::Mul(a, b) => Some(constant_value(a)? * constant_value(b)?),
+        Checked::Scale(a, k) => Some(constant_value(a)? * *k),
+        Checked::Pow(a, k) => pow_number(constant_value(a)?, *k as i32),
+        _ => None,
+    }
+}
+
+fn pow_number(c: Number, k: i32) -> Option<Number> {
+    let base = if k < 0 { c.recip()? } else { c };
+    let v = (0..k.unsigned_abs()).fold(Number::ONE, |acc, _| acc * base);
+    v.is_finite().then_some(v)
+}
+
+/// Rule: division only by a non-zero constant.
+fn divide(left: Checked, right: &Checked, right_expr: &Expr) -> syn::Result<Checked> {
+    let Some(divisor) = constant_value(right) else {
+        return Err(right_expr.error("division by an expression of the joints or parameters: the closed forms divide only by numbers; multiply through, or give the kinematics as a transform"));
+    };
+    match divisor.recip() {
+        Some(r) => Ok(Checked::Scale(Box::new(left), r)),
+        None => Err(right_expr.error("division by zero")),
+    }
+}
+
+/// Rule: a known function with its number of arguments; sin and cos of an angle the closed
+/// forms hold.
+fn call(e: &Expr, func: &Ident, args: &[Expr], scope: &Scope) -> syn::Result<Checked> {
+    let name = func.to_string();
+    let Some(&(known, arity)) = symbol::FUNCTIONS.iter().find(|(f, _)| *f == name) else {
+        let list = symbol::FUNCTIONS.iter().map(|(f, _)| format!("`{f}`")).collect::<Vec<_>>().join(", ");
+        let hint = symbol::nearest(&name, symbol::FUNCTIONS.iter().map(|(f, _)| *f)).map(|f| format!("did you mean `{f}`? ")).unwrap_or_default();
+        return Err(syn::Error::new(func.span(), format!("unknown function `{name}`: the engine cannot differentiate it; {hint}the expressions may call {list}")));
+    };
+    if args.len() != arity {
+        return Err(e.error(format!("`{known}` takes {arity} argument{}, not {}", if arity == 1 { "" } else { "s" }, args.len())));
+    }
+    match known {
+        "sin" | "cos" => {
+            let angle = angle_of(&args[0], scope)?;
+            Ok(if known == "sin" { Checked::Sin(angle) } else { Checked::Cos(angle) })
+        }
+        _ => Err(syn::Error::new(
+            func.span(),
+            format!("`{known}` is not in the closed forms the engine derives exactly (polynomials in the parameters, the joints and sin/cos of joint angles): write it through `sin` and `cos` where it allows, or give the kinematics as a transform"),
+        )),
+    }
+}
+
+/// Rule: the argument of sin or cos is an integer sum of revolute joints plus a constant
+/// angle (`th1 + th2 - 30deg`, `2*th1`); a parameter or a prismatic joint in it would make
+/// the angle a new variable of the algebra.
+fn angle_of(arg: &Expr, scope: &Scope) -> syn::Result<Angle> {
+    let checked = resolve(arg, scope)?;
+    let mut angle = Angle::default();
+    linear(&checked, Number::ONE, &mut angle, scope).map_err(|why| arg.error(format!("the argument of a sine or cosine must be a sum of revolute joints (with integer multiples) and constant angles, e.g. `th1 + th2 - 30deg`: {why}")))?;
+    Ok(angle)
+}
+
+/// Adds `k * c` to `angle`, or says why `c` is not such a sum.
+fn linear(c: &Checked, k: Number, angle: &mut Angle, scope: &Scope) -> Result<(), String> {
+    match c {
+        Checked::Const { radians, pi } => {
+            angle.radians = angle.radians + *radians * k;
+            angle.pi = angle.pi + *pi * k;
+        }
+        Checked::Joint(j) => {
+            let joint = &scope.joints[*j];
+            if joint.kind == JointKind::Prismatic {
+                return Err(format!("`{}` is a prismatic joint", joint.name));
+            }
+            let Some(step) = integer(k) else { return Err(format!("`{}` has the multiple {}, not an integer", joint.name, k.to_f64())) };
+            let next = i128::from(angle.joints.get(j).copied().unwrap_or(0)) + step;
+            let Ok(next) = i8::try_from(next).map_err(|_| ()).and_then(|n| if n.unsigned_abs() <= 16 { Ok(n) } else { Err(()) }) else {
+                return Err(format!("the multiple of `{}` is beyond 16", joint.name));
+            };
+            angle.joints.insert(*j, next);
+            angle.joints.retain(|_, m| *m != 0);
+        }
+        Checked::Param(p) => return Err(format!("`{}` is a parameter", scope.params[*p])),
+        Checked::Neg(x) => linear(x, -k, angle, scope)?,
+        Checked::Add(a, b) => {
+            linear(a, k, angle, scope)?;
+            linear(b, k, angle, scope)?;
+        }
+        Checked::Sub(a, b) => {
+            linear(a, k, angle, scope)?;
+            linear(b, -k, angle, scope)?;
+        }
+        Checked::Scale(a, s) => linear(a, k * *s, angle, scope)?,
+        Checked::Mul(a, b) => match (constant_value(a), constant_value(b)) {
+            (Some(x), _) => linear(b, k * x, angle, scope)?,
+            (_, Some(x)) => linear(a, k * x, angle, scope)?,
+            _ => return Err("it multiplies two expressions of the joints".to_string()),
+        },
+        Checked::Pow(a, e) => match constant_value(a) {
+            Some(x) => linear(&Checked::Const { radians: pow_number(x, *e as i32).ok_or("a power beyond f64")?, pi: Number::ZERO }, k, angle, scope)?,
+            None => return Err("it has a power of a joint".to_string()),
+        },
+        Checked::Sin(_) | Checked::Cos(_) => return Err("it has a sine or cosine inside".to_string()),
+    }
+    Ok(())
+}
+
+fn integer(k: Number) -> Option<i128> {
+    if !k.is_integer() {
+        return None;
+    }
+    let v = k.to_f64();
+    (v.abs() < 1e6).then_some(v.round() as i128)
+}
+
+/// Whether a checked expression uses joint `j`.
+pub fn uses_joint(c: &Checked, j: usize) -> bool {
+    match c {
+        Checked::Joint(i) => *i == j,
+        Checked::Const { .. } | Checked::Param(_) => false,
+        Checked::Neg(x) | Checked::Scale(x, _) | Checked::Pow(x, _) => uses_joint(x, j),
+        Checked::Add(a, b) | Checked::Sub(a, b) | Checked::Mul(a, b) => uses_joint(a, j) || uses_joint(b, j),
+        Checked::Sin(a) | Checked::Cos(a) => a.joints.contains_key(&j),
+    }
+}
+
+/// The value in f64 at the given parameters and joints (the transform's sample check).
+pub fn eval(c: &Checked, params: &[f64], q: &[f64]) -> f64 {
+    let angle = |a: &Angle| a.radians.to_f64() + a.pi.to_f64() * std::f64::consts::PI + a.joints.iter().map(|(&j, &k)| f64::from(k) * q[j]).sum::<f64>();
+    match c {
+        Checked::Const { radians, pi } => radians.to_f64() + pi.to_f64() * std::f64::consts::PI,
+        Checked::Param(i) => params[*i],
+        Checked::Joint(j) => q[*j],
+        Checked::Neg(x) => -eval(x, params, q),
+        Checked::Add(a, b) => eval(a, params, q) + eval(b, params, q),
+        Checked::Sub(a, b) => eval(a, params, q) - eval(b, params, q),
+        Checked::Mul(a, b) => eval(a, params, q) * eval(b, params, q),
+        Checked::Scale(a, k) => eval(a, params, q) * k.to_f64(),
+        Checked::Pow(a, k) => eval(a, params, q).powi(*k as i32),
+        Checked::Sin(a) => angle(a).sin(),
+        Checked::Cos(a) => angle(a).cos(),
+    }
+}
+
+/// Rule: the transform is 4 rows of 4 entries and its last row is exactly `0, 0, 0, 1`.
+/// Returns the first three rows' checked entries when every entry checked.
+pub fn check_transform_shape(rows: &[(Vec<syn::Result<Expr>>, Span)], span: Span, scope: &Scope, cx: &mut Ctxt) -> Option<Vec<Vec<Checked>>> {
+    if rows.len() != 4 {
+        cx.error(span, format!("a transform has 4 rows of 4 entries ([R p], then [0, 0, 0, 1]); this one has {} rows", rows.len()));
+        return None;
+    }
+    let mut out = Vec::new();
+    let before = cx.count();
+    for (r, (cells, row_span)) in rows.iter().enumerate() {
+        if cells.len() != 4 {
+            cx.error(*row_span, format!("row {} of the transform has {} entries; each row has 4", r + 1, cells.len()));
+            continue;
+        }
+        let mut row = Vec::new();
+        for (c, cell) in cells.iter().enumerate() {
+            let checked = match cell {
+                Ok(e) => check(e, scope, cx),
+                Err(err) => {
+                    cx.push(err.clone());
+                    None
+                }
+            };
+            if let (3, Some(value), Ok(e)) = (r, &checked, cell) {
+                let wanted = if c == 3 { Number::ONE } else { Number::ZERO };
+                if constant_value(value) != Some(wanted) {
+                    cx.push(e.error(format!("the last row of a transform is `0, 0, 0, 1`: this entry must be {}", if c == 3 { 1 } else { 0 })));
+                }
+            }
+            row.extend(checked);
+        }
+        out.push(row);
+    }
+    if cx.count() > before {
+        return None;
+    }
+    out.truncate(3);
+    Some(out)
+}
+
+/// Rule: the rotation R (the first three rows' first three entries) is orthonormal with
+/// determinant +1: R R^T = I at sample configurations and parameter values, to 1e-9. The
+/// error names the entries whose rows fail.
+pub fn check_rotation(rows: &[Vec<Checked>], scope: &Scope, span: Span, cx: &mut Ctxt) {
+    let samples: [(f64, f64); 4] = [(0.37, 0.61), (-1.13, 1.7), (2.29, 0.83), (-0.71, 1.21)];
+    for (k, (q0, p0)) in samples.iter().enumerate() {
+        let q: Vec<f64> = (0..scope.joints.len()).map(|j| q0 + 0.53 * j as f64 * (k as f64 + 1.0)).collect();
+        let params: Vec<f64> = (0..scope.params.len()).map(|i| p0 + 0.17 * i as f64).collect();
+        let r: Vec<Vec<f64>> = rows.iter().map(|row| row[..3].iter().map(|c| eval(c, &params, &q)).collect()).collect();
+        for i in 0..3 {
+            for j in i..3 {
+                let dot: f64 = (0..3).map(|m| r[i][m] * r[j][m]).sum();
+                let wanted = if i == j { 1.0 } else { 0.0 };
+                if (dot - wanted).abs() > 1e-9 || !dot.is_finite() {
+                    let at = scope.joints.iter().zip(&q).map(|(j, v)| format!("{} = {v:.3}", j.name)).collect::<Vec<_>>().join(", ");
+                    let what = match i == j {
+                        true => format!("row {} of the rotation (r{0}1, r{0}2, r{0}3) has squared length {dot:.6}, not 1", i + 1),
+                        false => format!("rows {} and {} of the rotation (r{0}1..r{0}3 and r{1}1..r{1}3) are not orthogonal: their dot product is {dot:.6}", i + 1, j + 1),
+                    };
+                    cx.error(span, format!("the transform's rotation is not orthonormal: {what} at {at}"));
+                    return;
+                }
+            }
+        }
+        let det = r[0][0] * (r[1][1] * r[2][2] - r[1][2] * r[2][1]) - r[0][1] * (r[1][0] * r[2][2] - r[1][2] * r[2][0]) + r[0][2] * (r[1][0] * r[2][1] - r[1][1] * r[2][0]);
+        if det < 0.0 {
+            cx.error(span, "the transform's rotation has determinant -1: it is a reflection, not a rotation (swap two columns' signs or order)");
+            return;
+        }
+    }
+}
+
+/// The expression input's rules (see the module doc), with what parsed.
+pub fn check_outputs(outputs: &[crate::parse::ast::ForwardOutput], span: Span, scope: &Scope, cx: &mut Ctxt) -> Option<Vec<(Ident, Checked)>> {
+    if outputs.is_empty() {
+        cx.error(span, "`forward:` is empty: give each output as `name = expression`, e.g. `forward: [px = l1*cos(th1), py = l1*sin(th1)];`");
+        return None;
+    }
+    let before = cx.count();
+    let mut out: Vec<(Ident, Checked)> = Vec::new();
+    for o in outputs {
+        if out.iter().any(|(n, _)| *n == o.name) {
+            cx.error(o.name.span(), format!("output `{}` is given twice: remove one", o.name));
+        }
+        let checked = match &o.expr {
+            Ok(e) => check(e, scope, cx),
+            Err(err) => {
+                cx.push(err.clone());
+                None
+            }
+        };
+        if let Some(c) = checked {
+            out.push((o.name.clone(), c));
+        }
+    }
+    (cx.count() == before).then_some(out)
+}
+
+/// The joints that no expression uses.
+pub fn unused_joints(all: &[&Checked], joints: usize) -> Vec<usize> {
+    (0..joints).filter(|&j| !all.iter().any(|c| uses_joint(c, j))).collect()
+}
