@@ -370,7 +370,8 @@ pub fn check_transform_shape(rows: &[(Vec<syn::Result<Expr>>, Span)], span: Span
 /// Rule: the rotation R (the first three rows' first three entries) is orthonormal with
 /// determinant +1: R R^T = I at sample configurations and parameter values, to 1e-9. The
 /// error names the entries whose rows fail.
-pub fn check_rotation(rows: &[Vec<Checked>], scope: &Scope, span: Span, cx: &mut Ctxt) {
+pub fn check_rotation(rows: &[Vec<Checked>], scope: &Scope, row_spans: &[Span], cx: &mut Ctxt) {
+    let span = |i: usize| row_spans.get(i).copied().unwrap_or_else(Span::call_site);
     let samples: [(f64, f64); 4] = [(0.37, 0.61), (-1.13, 1.7), (2.29, 0.83), (-0.71, 1.21)];
     for (k, (q0, p0)) in samples.iter().enumerate() {
         let q: Vec<f64> = (0..scope.joints.len()).map(|j| q0 + 0.53 * j as f64 * (k as f64 + 1.0)).collect();
@@ -386,14 +387,14 @@ pub fn check_rotation(rows: &[Vec<Checked>], scope: &Scope, span: Span, cx: &mut
                         true => format!("row {} of the rotation (r{0}1, r{0}2, r{0}3) has squared length {dot:.6}, not 1", i + 1),
                         false => format!("rows {} and {} of the rotation (r{0}1..r{0}3 and r{1}1..r{1}3) are not orthogonal: their dot product is {dot:.6}", i + 1, j + 1),
                     };
-                    cx.error(span, format!("the transform's rotation is not orthonormal: {what} at {at}"));
+                    cx.push(crate::parse::expr::spanning(span(i), span(j), format!("the transform's rotation is not orthonormal: {what} at {at}")));
                     return;
                 }
             }
         }
         let det = r[0][0] * (r[1][1] * r[2][2] - r[1][2] * r[2][1]) - r[0][1] * (r[1][0] * r[2][2] - r[1][2] * r[2][0]) + r[0][2] * (r[1][0] * r[2][1] - r[1][1] * r[2][0]);
         if det < 0.0 {
-            cx.error(span, "the transform's rotation has determinant -1: it is a reflection, not a rotation (swap two columns' signs or order)");
+            cx.push(crate::parse::expr::spanning(span(0), span(2), "the transform's rotation has determinant -1: it is a reflection, not a rotation (swap two columns' signs or order)"));
             return;
         }
     }

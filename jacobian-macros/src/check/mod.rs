@@ -547,10 +547,11 @@ fn check_expressions(input: &RobotInput, e: &Entries, mut cx: Ctxt) -> syn::Resu
             None
         }
         (Some((outputs, span)), None) => expr::check_outputs(outputs, span, &scope, &mut cx).map(expr::Form::Outputs),
-        (None, Some((rows, span))) => {
-            let rows = expr::check_transform_shape(rows, span, &scope, &mut cx);
+        (None, Some((rows_in, span))) => {
+            let rows = expr::check_transform_shape(rows_in, span, &scope, &mut cx);
             if let Some(r) = &rows {
-                expr::check_rotation(r, &scope, span, &mut cx);
+                let spans: Vec<Span> = rows_in.iter().map(|(_, s)| *s).collect();
+                expr::check_rotation(r, &scope, &spans, &mut cx);
             }
             rows.map(expr::Form::Transform)
         }
