@@ -5,30 +5,25 @@
 use jacobian::nalgebra::Vector3;
 
 jacobian::robot! {
-    /// The planar 3R arm of problem 1; the task is (x, y, phi): [vx, vy, wz].
+    /// The planar 3R arm of problem 1, its forward kinematics as the problem prints them.
     pub struct Planar3R;
-    convention: modified;
     params: l1, l2, l3;
-    links: [
-        (alpha, a,  d, theta),
-        (0,     0,  0, q1),
-        (0,     l1, 0, q2),
-        (0,     l2, 0, q3),
-    ];
-    tool: (0, l3, 0, 0);
-    task: [vx, vy, wz] in base;
+    joints: [th1, th2, th3];
+    forward: [px = l1*cos(th1) + l2*cos(th1 + th2) + l3*cos(th1 + th2 + th3),
+              py = l1*sin(th1) + l2*sin(th1 + th2) + l3*sin(th1 + th2 + th3),
+              phi = th1 + th2 + th3];
 }
 
 fn main() {
     let s = Planar3R::SYMBOLIC;
-    let task = s.task.expect("task declared");
-    println!("Forward kinematics (from the DH table):");
-    println!("  px  = {}", s.position[0]);
-    println!("  py  = {}", s.position[1]);
-    println!("  phi = th1 + th2 + th3   (the rotation is [[{}, {}], [{}, {}]])", s.rotation[0][0], s.rotation[0][1], s.rotation[1][0], s.rotation[1][1]);
-    println!("\nJacobian of (px, py, phi):");
-    for (name, row) in task.rows.iter().zip(task.jacobian) {
-        println!("  {name}: [{}]", row.join(", "));
+    let task = s.task.expect("three outputs of three joints");
+    println!("Forward kinematics, as given:");
+    for (name, e) in s.outputs.iter().zip(s.forward) {
+        println!("  {name:>3} = {e}");
+    }
+    println!("\nJacobian of (px, py, phi), differentiated symbolically:");
+    for (name, row) in s.outputs.iter().zip(s.jacobian) {
+        println!("  {name:>3}: [{}]", row.join(", "));
     }
     println!("\ndet J = {}", task.det.unwrap_or("?"));
     for sing in task.singularities {
@@ -39,7 +34,7 @@ fn main() {
     let arm = Planar3R::new(1.0, 0.8, 0.3);
     let stretched = [0.4, 0.0, 0.7];
     let folded = [0.4, std::f64::consts::PI, 0.7];
-    let j = arm.task_jacobian(&stretched);
+    let j = arm.jacobian(&stretched);
     let rank = j.rank(1e-9);
     println!("\nAt theta2 = 0 (l1 = 1, l2 = 0.8, l3 = 0.3): det = {:.2e}, rank J = {rank}", arm.det(&stretched));
     println!("At theta2 = pi: det = {:.2e}; joint_rates returns {:?}", arm.det(&folded), arm.joint_rates(&folded, &Vector3::new(1.0, 0.0, 0.0)).map(|_| "Some"));

@@ -1,16 +1,38 @@
-//! The chapter's second problem: an RPR arm (theta1, d2, theta3) whose transform is
+//! The chapter's second problem: an RPR arm (theta1, d2, theta3) whose transform is given
 //!
 //!     [ c1 c3   -c1 s3    s1   (d2 + l3) s1 ]
 //!     [ s1 c3   -s1 s3   -c1  -(d2 + l3) c1 ]
 //!     [ s3       c3       0    0            ]
 //!
-//! a) the Jacobian of all three positions and the three (ZYZ) Euler angles;
-//! b) the Jacobian of px and two Euler angles only, and its singularities.
+//! a) extract the forward kinematics and the Jacobian of all three positions and the three
+//!    (ZYZ) Euler angles;
+//! b) the Jacobian of px and the Euler angles phi and psi only, and its singularities.
 //!
-//! The gallery's standard DH table (src/lib.rs: RprFull, RprPartial) reproduces that
-//! transform exactly (checked at the end).
+//! Both are the transform as printed; the macro differentiates it.
 
-use jacobian_suite::{RprFull, RprPartial};
+jacobian::robot! {
+    /// Problem 2 a: the whole pose, with ZYZ Euler-angle rates.
+    pub struct RprFull;
+    params: l3;
+    joints: [th1, d2: prismatic, th3];
+    transform: [[cos(th1)*cos(th3), -cos(th1)*sin(th3), sin(th1), (d2 + l3)*sin(th1)],
+                [sin(th1)*cos(th3), -sin(th1)*sin(th3), -cos(th1), -(d2 + l3)*cos(th1)],
+                [sin(th3), cos(th3), 0, 0],
+                [0, 0, 0, 1]];
+    task: [vx, vy, vz, phi, theta, psi] in base;
+}
+
+jacobian::robot! {
+    /// Problem 2 b: px, phi and psi.
+    pub struct RprPartial;
+    params: l3;
+    joints: [th1, d2: prismatic, th3];
+    transform: [[cos(th1)*cos(th3), -cos(th1)*sin(th3), sin(th1), (d2 + l3)*sin(th1)],
+                [sin(th1)*cos(th3), -sin(th1)*sin(th3), -cos(th1), -(d2 + l3)*cos(th1)],
+                [sin(th3), cos(th3), 0, 0],
+                [0, 0, 0, 1]];
+    task: [vx, phi, psi] in base;
+}
 
 fn print_task(title: &str, task: jacobian::SymbolicTask) {
     println!("{title}");
@@ -21,12 +43,13 @@ fn print_task(title: &str, task: jacobian::SymbolicTask) {
 
 fn main() {
     let s = RprFull::SYMBOLIC;
-    println!("Forward kinematics from the table:");
+    println!("a) Forward kinematics, extracted from the transform:");
     println!("  p = ({}, {}, {})", s.position[0], s.position[1], s.position[2]);
-    for row in s.rotation {
-        println!("  [{}]", row.join(", "));
+    println!("  geometric Jacobian in the base frame:");
+    for (name, row) in ["vx", "vy", "vz", "wx", "wy", "wz"].iter().zip(s.jacobian) {
+        println!("  {name:>5}: [{}]", row.join(", "));
     }
-    print_task("\na) Jacobian of (px, py, pz, phi, theta, psi), ZYZ Euler angles:", s.task.expect("task"));
+    print_task("\n   Jacobian of (px, py, pz, phi, theta, psi), ZYZ Euler angles:", s.task.expect("task"));
     println!("   theta = 90deg everywhere (r33 = 0): theta's rate row is zero, phi' = theta1', psi' = theta3'.");
 
     let partial = RprPartial::SYMBOLIC.task.expect("task");
@@ -43,15 +66,4 @@ fn main() {
         let q = [q1, 0.5, 0.2];
         println!("  theta1 = {q1}: det = {:?}, joint_rates for (1, 0, 0): {:?}", arm.det(&q), arm.joint_rates(&q, &jacobian::nalgebra::Vector3::new(1.0, 0.0, 0.0)).map(|r| r.transpose()));
     }
-
-    // The table reproduces the problem's transform.
-    let full = RprFull::new(0.3);
-    let q: [f64; 3] = [0.4, 0.25, -1.1];
-    let t = full.forward(&q);
-    let (s1, c1, s3, c3) = (q[0].sin(), q[0].cos(), q[2].sin(), q[2].cos());
-    let book = jacobian::nalgebra::Matrix3::new(c1 * c3, -c1 * s3, s1, s1 * c3, -s1 * s3, -c1, s3, c3, 0.0);
-    let p = jacobian::nalgebra::Vector3::new((q[1] + 0.3) * s1, -(q[1] + 0.3) * c1, 0.0);
-    let err = (t.rotation.matrix() - book).amax().max((t.translation.vector - p).amax());
-    println!("\nthe DH table's transform differs from the problem's by {err:.1e}");
-    assert!(err < 1e-12);
 }

@@ -69,7 +69,7 @@ pub struct Scope<'a> {
 
 /// Rule: `joints:` names each joint once, as a field-free identifier that is no parameter,
 /// each `revolute` (the default) or `prismatic`.
-pub fn check_joints(list: &[(Ident, Option<Ident>)], span: Span, params: &[Ident], cx: &mut Ctxt) -> Vec<Joint> {
+pub fn check_joints(list: &[crate::parse::ast::JointDecl], span: Span, params: &[Ident], cx: &mut Ctxt) -> Vec<Joint> {
     let mut out: Vec<Joint> = Vec::new();
     for (name, kind) in list {
         let kind = match kind.as_ref().map(|k| k.to_string()) {
@@ -329,7 +329,7 @@ pub fn eval(c: &Checked, params: &[f64], q: &[f64]) -> f64 {
 
 /// Rule: the transform is 4 rows of 4 entries and its last row is exactly `0, 0, 0, 1`.
 /// Returns the first three rows' checked entries when every entry checked.
-pub fn check_transform_shape(rows: &[(Vec<syn::Result<Expr>>, Span)], span: Span, scope: &Scope, cx: &mut Ctxt) -> Option<Vec<Vec<Checked>>> {
+pub fn check_transform_shape(rows: &[crate::parse::ast::TransformRow], span: Span, scope: &Scope, cx: &mut Ctxt) -> Option<Vec<Vec<Checked>>> {
     if rows.len() != 4 {
         cx.error(span, format!("a transform has 4 rows of 4 entries ([R p], then [0, 0, 0, 1]); this one has {} rows", rows.len()));
         return None;

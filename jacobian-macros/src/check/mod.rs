@@ -102,9 +102,9 @@ struct Entries<'a> {
     floating_base: Option<Span>,
     frames: Option<(&'a [crate::parse::ast::FrameInput], Span)>,
     masses: Option<(&'a [Row], Span)>,
-    joints: Option<(&'a [(Ident, Option<Ident>)], Span)>,
+    joints: Option<(&'a [crate::parse::ast::JointDecl], Span)>,
     forward: Option<(&'a [crate::parse::ast::ForwardOutput], Span)>,
-    transform: Option<(&'a [(Vec<syn::Result<crate::parse::expr::Expr>>, Span)], Span)>,
+    transform: Option<(&'a [crate::parse::ast::TransformRow], Span)>,
     /// Keys whose entry did not parse (already reported).
     broken: Vec<&'static str>,
 }

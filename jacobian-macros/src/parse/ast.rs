@@ -45,13 +45,19 @@ pub enum Value {
     Masses(Vec<Row>, Span),
     /// `joints: [th1, d2: prismatic, th3];`: the variables of `forward:` or `transform:`,
     /// each with its kind when written.
-    Joints(Vec<(Ident, Option<Ident>)>, Span),
+    Joints(Vec<JointDecl>, Span),
     /// `forward: [px = l1*cos(th1), ...];`: the outputs of the forward kinematics.
     Forward(Vec<ForwardOutput>, Span),
     /// `transform: [[r11, r12, r13, px], .., [0, 0, 0, 1]];`: the tool's pose, each row with
     /// its brackets' span.
-    Transform(Vec<(Vec<syn::Result<crate::parse::expr::Expr>>, Span)>, Span),
+    Transform(Vec<TransformRow>, Span),
 }
+
+/// A joint of `joints:` and its kind when written (`d2: prismatic`).
+pub type JointDecl = (Ident, Option<Ident>);
+
+/// A row of `transform:`: its entries and its brackets' span.
+pub type TransformRow = (Vec<syn::Result<crate::parse::expr::Expr>>, Span);
 
 /// `px = l1*cos(th1) + l2*cos(th1 + th2)`.
 pub struct ForwardOutput {
