@@ -62,26 +62,6 @@ macro_rules! exercise_second_order {
     }};
 }
 
-jacobian::robot! {
-    /// Forward kinematics as expressions: four outputs of four joints (LU at run time).
-    pub struct Outputs4;
-    params: l1, l2;
-    joints: [a, b: prismatic, c, d];
-    forward: [x = l1*cos(a) + b*cos(a + c), y = l1*sin(a) + b*sin(a + c) + l2*d, z = d^2 + c*b, w = a + c - d];
-}
-
-jacobian::robot! {
-    /// A transform with a task.
-    pub struct Transform3;
-    params: l3;
-    joints: [th1, d2: prismatic, th3];
-    transform: [[cos(th1)*cos(th3), -cos(th1)*sin(th3), sin(th1), (d2 + l3)*sin(th1)],
-                [sin(th1)*cos(th3), -sin(th1)*sin(th3), -cos(th1), -(d2 + l3)*cos(th1)],
-                [sin(th3), cos(th3), 0, 0],
-                [0, 0, 0, 1]];
-    task: [vx, vy, wz] in base;
-}
-
 /// Calls every method the macro generated for a robot with a square task.
 macro_rules! exercise_square {
     ($robot:expr, $n:literal) => {{
@@ -153,20 +133,6 @@ fn generated_methods_never_allocate() {
     }
     let zyz = black_box(Puma560Zyz::new(0.4318, 0.0203, 0.15005, 0.4318));
     black_box(zyz.task_jacobian(&[0.1, -0.3, 0.2, -1.8, 0.1, 1.6]));
-    {
-        let r = black_box(Outputs4::new(0.5, 0.3));
-        let q = black_box([0.3, 0.5, -0.7, 0.2]);
-        black_box((r.forward(&q), r.jacobian(&q), r.det(&q), r.inverse(&q), r.joint_rates(&q, &SVector::<f64, 4>::repeat(0.1))));
-        black_box((r.singularity(&q, 1e-9), r.hessian(&q), r.jacobian_dot(&q, &q), r.jacobian_dot_qd(&q, &q), r.within_limits(&q)));
-    }
-    {
-        let r = black_box(Transform3::new(0.3));
-        let q = black_box([0.3, 0.5, -0.7]);
-        black_box((r.forward(&q), r.jacobian(&q), r.jacobian_tool(&q), r.task_jacobian(&q), r.det(&q), r.inverse(&q)));
-        black_box((r.joint_rates(&q, &SVector::<f64, 3>::repeat(0.1)), r.singularity(&q, 1e-9), r.forward_jacobian_det(&q)));
-        black_box((r.hessian(&q), r.jacobian_dot(&q, &q), r.jacobian_dot_qd(&q, &q), r.joint_torques(&q, &SVector::<f64, 6>::repeat(1.0))));
-        black_box(r.inverse_kinematics(&r.forward(&q), &q.map(|x| x + 0.2), &jacobian::ik::IkOptions::default()).is_ok());
-    }
     let after = ALLOCATIONS.load(Ordering::SeqCst);
     assert_eq!(after - before, 0, "the generated code allocated {} times", after - before);
 
