@@ -58,6 +58,23 @@ jacobian::robot! {
     forward: [ax = cos(pan)*cos(tilt), ay = sin(pan)*cos(tilt)];
 }
 
+jacobian::robot! {
+    /// Functions beyond the polynomials: the polar coordinates of a point moved by a revolute
+    /// and a prismatic joint (sqrt and atan2), and a tangent.
+    pub struct Polar;
+    params: l;
+    joints: [th, x: prismatic];
+    forward: [r = sqrt((l*cos(th) + x)^2 + (l*sin(th))^2),
+              psi = atan2(l*sin(th), l*cos(th) + x) + tan(0.5*th)];
+}
+
+jacobian::robot! {
+    /// A division by an expression that vanishes: at x = 0 the output is undefined.
+    pub struct Ratio;
+    joints: [th, x: prismatic];
+    forward: [u = cos(th) / x, v = th + x];
+}
+
 const Q: [[f64; 3]; 6] = [[0.3, -0.7, 1.1], [-1.9, 0.4, 0.25], [2.6, 1.3, -2.2], [0.05, 2.9, -0.6], [-0.8, -2.4, 1.7], [1.4, 0.9, 3.0]];
 
 /// The central difference of `f` by each joint, as an M x 3 matrix.
@@ -166,4 +183,45 @@ fn a_joint_in_no_output_has_a_zero_column_and_a_note() {
     let m = g.manipulability(&[0.3, 0.5, 0.1]);
     let j = g.jacobian(&[0.3, 0.5, 0.1]);
     assert!((m - (j * j.transpose()).determinant().sqrt()).abs() < 1e-12);
+}
+
+#[test]
+fn functions_of_expressions_differentiate_by_the_chain_rule() {
+    let arm = Polar::new(0.7);
+    for q in Q {
+        let q = [q[0] / 2.0, q[1].abs() + 0.2];
+        let h = 1e-6;
+        let mut numeric = SMatrix::<f64, 2, 2>::zeros();
+        for j in 0..2 {
+            let (mut a, mut b) = (q, q);
+            a[j] += h;
+            b[j] -= h;
+            numeric.set_column(j, &((arm.forward(&a) - arm.forward(&b)) / (2.0 * h)));
+        }
+        assert!((arm.jacobian(&q) - numeric).amax() < 1e-7, "{q:?}");
+        // r is |p| and psi - tan(th/2) its angle: by the definitions.
+        let (px, py) = (0.7 * q[0].cos() + q[1], 0.7 * q[0].sin());
+        assert!((arm.forward(&q)[0] - px.hypot(py)).abs() < 1e-12);
+        assert!((arm.forward(&q)[1] - py.atan2(px) - (0.5 * q[0]).tan()).abs() < 1e-12);
+        let det = arm.jacobian(&q).determinant();
+        assert!((arm.det(&q) - det).abs() < 1e-9 * (1.0 + det.abs()), "{q:?}");
+        if let Some(inverse) = arm.inverse(&q) {
+            assert!((inverse * arm.jacobian(&q) - jacobian::nalgebra::Matrix2::identity()).amax() < 1e-8);
+        }
+    }
+    assert!(Polar::SYMBOLIC.forward[0].contains("sqrt("), "{}", Polar::SYMBOLIC.forward[0]);
+}
+
+#[test]
+fn a_division_by_a_vanishing_expression_is_a_singularity() {
+    let r = Ratio::new();
+    let task = Ratio::SYMBOLIC.task.expect("square");
+    assert!(task.singularities.iter().any(|s| s.condition.contains("x = 0: the expressions divide by it")), "{:?}", task.singularities);
+    assert!(Ratio::SYMBOLIC.notes.iter().any(|n| n.contains("divide by x")), "{:?}", Ratio::SYMBOLIC.notes);
+    // Near x = 0 `singularity` names the division; away from it the Jacobian is the derivative.
+    assert!(r.singularity(&[0.3, 1e-12], 1e-6).is_some_and(|s| s.condition.contains("divide")));
+    let q = [0.3, 0.8];
+    let j = r.jacobian(&q);
+    assert!((j[(0, 0)] + 0.3f64.sin() / 0.8).abs() < 1e-12);
+    assert!((j[(0, 1)] + 0.3f64.cos() / 0.64).abs() < 1e-12);
 }

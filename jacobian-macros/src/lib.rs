@@ -102,8 +102,10 @@ pub(crate) fn expand(input: TokenStream) -> syn::Result<TokenStream> {
 /// [`expand`] with the algebra's budget given (the tests give small ones).
 pub(crate) fn expand_within(input: TokenStream, budget: &symbolic::budget::Budget) -> syn::Result<TokenStream> {
     symbolic::trig::forget();
+    symbolic::func::forget();
     let out = expand_stages(input, budget);
     symbolic::trig::forget();
+    symbolic::func::forget();
     out
 }
 

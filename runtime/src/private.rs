@@ -102,6 +102,28 @@ pub fn sqrt<T: Real>(x: T) -> T {
     x.sqrt()
 }
 
+/// tan, atan2, sin and cos of an expression that is not a joint's angle (kinematics given as
+/// expressions: `tan(u)`, `sin(l*th)`), through nalgebra: std or libm.
+#[inline(always)]
+pub fn tan<T: Real>(x: T) -> T {
+    x.tan()
+}
+
+#[inline(always)]
+pub fn atan2<T: Real>(y: T, x: T) -> T {
+    y.atan2(x)
+}
+
+#[inline(always)]
+pub fn sin<T: Real>(x: T) -> T {
+    x.sin()
+}
+
+#[inline(always)]
+pub fn cos<T: Real>(x: T) -> T {
+    x.cos()
+}
+
 /// The relative tolerance below which a determinant counts as singular: sqrt(epsilon)
 /// (1.5e-8 for f64, 3.5e-4 for f32).
 #[inline(always)]

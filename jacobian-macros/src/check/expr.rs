@@ -4,10 +4,12 @@
 //!
 //! Rules, each an error at its token:
 //! - every name is a parameter, a joint or `pi` (else "unknown name", with a suggestion);
-//! - every function is one the engine can differentiate, with its number of arguments;
-//! - what the engine keeps exact and closed-form: polynomials in the parameters, the joints
-//!   and the sines and cosines of angles that are integer sums of revolute joints plus a
-//!   constant (`cos(th1 + th2 - 30deg)`), divided only by constants;
+//! - every function is one the engine can differentiate, with its number of arguments, and a
+//!   constant argument is in its domain (`sqrt(-1)` is an error);
+//! - a sine or cosine of an integer sum of revolute joints plus a constant angle
+//!   (`cos(th1 + th2 - 30deg)`) is the algebra's own trig, which recombines as the textbook
+//!   writes it (c12); any other argument, `tan`, `sqrt`, `atan2` and a division by an
+//!   expression are function atoms of the engine (`symbolic::func`);
 //! - a transform is 4 x 4 with last row 0 0 0 1 as written, and its rotation is orthonormal
 //!   with determinant +1, checked at sample configurations (the message names the entries).
 
@@ -36,6 +38,10 @@ pub enum Checked {
     Pow(Box<Checked>, u32),
     Sin(Angle),
     Cos(Angle),
+    /// Divided by an expression of the joints or parameters.
+    Div(Box<Checked>, Box<Checked>),
+    /// `tan`, `sqrt`, `atan2` (y, x), or `sin`/`cos` of an argument that is not an angle sum.
+    Func(crate::symbolic::func::Kind, Vec<Checked>),
 }
 
 /// The argument of a sine or cosine: integer multiples of revolute joints plus a constant.
@@ -127,7 +133,7 @@ fn resolve(e: &Expr, scope: &Scope) -> syn::Result<Checked> {
                 BinOp::Add => Checked::Add(Box::new(l), Box::new(r)),
                 BinOp::Sub => Checked::Sub(Box::new(l), Box::new(r)),
                 BinOp::Mul => Checked::Mul(Box::new(l), Box::new(r)),
-                BinOp::Div => divide(l, &r, right)?,
+                BinOp::Div => divide(l, r, right)?,
             }
         }
         Expr::Pow { base, exponent, .. } => {
@@ -139,7 +145,10 @@ fn resolve(e: &Expr, scope: &Scope) -> syn::Result<Checked> {
                     Some(v) => Checked::Const { radians: v, pi: Number::ZERO },
                     None => return Err(e.error("this power is zero or beyond the range of f64")),
                 },
-                (Err(_), None) => return Err(e.error("a negative power divides by an expression of the joints or parameters, which the closed forms do not hold: write the expression without it")),
+                (Err(_), None) => {
+                    let one = Checked::Const { radians: Number::ONE, pi: Number::ZERO };
+                    Checked::Div(Box::new(one), Box::new(Checked::Pow(Box::new(b), exponent.unsigned_abs())))
+                }
             }
         }
         Expr::Call { func, args, .. } => call(e, func, args, scope)?,
@@ -190,7 +199,27 @@ fn constant_value(c: &Checked) -> Option<Number> {
         Checked::Mul(a, b) => Some(constant_value(a)? * constant_value(b)?),
         Checked::Scale(a, k) => Some(constant_value(a)? * *k),
         Checked::Pow(a, k) => pow_number(constant_value(a)?, *k as i32),
+        Checked::Div(a, b) => constant_value(a)?.checked_div(constant_value(b)?),
+        Checked::Func(kind, args) => {
+            let values: Option<Vec<f64>> = args.iter().map(|a| constant_value(a).map(Number::to_f64)).collect();
+            let v = apply(*kind, &values?);
+            v.is_finite().then(|| Number::approx(v, 4.0 * f64::EPSILON * v.abs()))
+        }
         _ => None,
+    }
+}
+
+/// A function's value at numbers.
+fn apply(kind: crate::symbolic::func::Kind, args: &[f64]) -> f64 {
+    use crate::symbolic::func::Kind;
+    let x = args.first().copied().unwrap_or(f64::NAN);
+    match kind {
+        Kind::Sqrt => x.sqrt(),
+        Kind::Recip => 1.0 / x,
+        Kind::Tan => x.tan(),
+        Kind::Atan2 => x.atan2(args.get(1).copied().unwrap_or(f64::NAN)),
+        Kind::Sin => x.sin(),
+        Kind::Cos => x.cos(),
     }
 }
 
@@ -200,11 +229,10 @@ fn pow_number(c: Number, k: i32) -> Option<Number> {
     v.is_finite().then_some(v)
 }
 
-/// Rule: division only by a non-zero constant.
-fn divide(left: Checked, right: &Checked, right_expr: &Expr) -> syn::Result<Checked> {
-    let Some(divisor) = constant_value(right) else {
-        return Err(right_expr.error("division by an expression of the joints or parameters: the closed forms divide only by numbers; multiply through, or give the kinematics as a transform"));
-    };
+/// Rule: a constant divisor is not zero. A divisor of the joints or parameters is a function
+/// atom (its zeros are listed among the singularities).
+fn divide(left: Checked, right: Checked, right_expr: &Expr) -> syn::Result<Checked> {
+    let Some(divisor) = constant_value(&right) else { return Ok(Checked::Div(Box::new(left), Box::new(right))) };
     match divisor.recip() {
         Some(r) => Ok(Checked::Scale(Box::new(left), r)),
         None => Err(right_expr.error("division by zero")),
@@ -223,26 +251,29 @@ fn call(e: &Expr, func: &Ident, args: &[Expr], scope: &Scope) -> syn::Result<Che
     if args.len() != arity {
         return Err(e.error(format!("`{known}` takes {arity} argument{}, not {}", if arity == 1 { "" } else { "s" }, args.len())));
     }
-    match known {
+    use crate::symbolic::func::Kind;
+    let checked: Vec<Checked> = args.iter().map(|a| resolve(a, scope)).collect::<syn::Result<_>>()?;
+    let kind = match known {
         "sin" | "cos" => {
-            let angle = angle_of(&args[0], scope)?;
-            Ok(if known == "sin" { Checked::Sin(angle) } else { Checked::Cos(angle) })
+            // The algebra's own trig where the argument is an angle sum of revolute joints.
+            let mut angle = Angle::default();
+            if linear(&checked[0], Number::ONE, &mut angle, scope).is_ok() {
+                return Ok(if known == "sin" { Checked::Sin(angle) } else { Checked::Cos(angle) });
+            }
+            if known == "sin" { Kind::Sin } else { Kind::Cos }
         }
-        _ => Err(syn::Error::new(
-            func.span(),
-            format!("`{known}` is not in the closed forms the engine derives exactly (polynomials in the parameters, the joints and sin/cos of joint angles): write it through `sin` and `cos` where it allows, or give the kinematics as a transform"),
-        )),
+        "tan" => Kind::Tan,
+        "sqrt" => Kind::Sqrt,
+        _ => Kind::Atan2,
+    };
+    // Rule: a constant argument is in the function's domain.
+    let values: Option<Vec<f64>> = checked.iter().map(|c| constant_value(c).map(Number::to_f64)).collect();
+    if let Some(v) = values {
+        if !apply(kind, &v).is_finite() {
+            return Err(e.error(format!("`{known}` of {} is not a finite number", v.iter().map(|x| format!("{x}")).collect::<Vec<_>>().join(", "))));
+        }
     }
-}
-
-/// Rule: the argument of sin or cos is an integer sum of revolute joints plus a constant
-/// angle (`th1 + th2 - 30deg`, `2*th1`); a parameter or a prismatic joint in it would make
-/// the angle a new variable of the algebra.
-fn angle_of(arg: &Expr, scope: &Scope) -> syn::Result<Angle> {
-    let checked = resolve(arg, scope)?;
-    let mut angle = Angle::default();
-    linear(&checked, Number::ONE, &mut angle, scope).map_err(|why| arg.error(format!("the argument of a sine or cosine must be a sum of revolute joints (with integer multiples) and constant angles, e.g. `th1 + th2 - 30deg`: {why}")))?;
-    Ok(angle)
+    Ok(Checked::Func(kind, checked))
 }
 
 /// Adds `k * c` to `angle`, or says why `c` is not such a sum.
@@ -286,6 +317,7 @@ fn linear(c: &Checked, k: Number, angle: &mut Angle, scope: &Scope) -> Result<()
             None => return Err("it has a power of a joint".to_string()),
         },
         Checked::Sin(_) | Checked::Cos(_) => return Err("it has a sine or cosine inside".to_string()),
+        Checked::Div(..) | Checked::Func(..) => return Err("it has a function of the joints inside".to_string()),
     }
     Ok(())
 }
@@ -306,6 +338,8 @@ pub fn uses_joint(c: &Checked, j: usize) -> bool {
         Checked::Neg(x) | Checked::Scale(x, _) | Checked::Pow(x, _) => uses_joint(x, j),
         Checked::Add(a, b) | Checked::Sub(a, b) | Checked::Mul(a, b) => uses_joint(a, j) || uses_joint(b, j),
         Checked::Sin(a) | Checked::Cos(a) => a.joints.contains_key(&j),
+        Checked::Div(a, b) => uses_joint(a, j) || uses_joint(b, j),
+        Checked::Func(_, args) => args.iter().any(|a| uses_joint(a, j)),
     }
 }
 
@@ -324,6 +358,8 @@ pub fn eval(c: &Checked, params: &[f64], q: &[f64]) -> f64 {
         Checked::Pow(a, k) => eval(a, params, q).powi(*k as i32),
         Checked::Sin(a) => angle(a).sin(),
         Checked::Cos(a) => angle(a).cos(),
+        Checked::Div(a, b) => eval(a, params, q) / eval(b, params, q),
+        Checked::Func(kind, args) => apply(*kind, &args.iter().map(|a| eval(a, params, q)).collect::<Vec<_>>()),
     }
 }
 

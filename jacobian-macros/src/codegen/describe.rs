@@ -241,7 +241,10 @@ pub fn symbolic(model: &Model, costs: &[(String, Ops)], lu: bool) -> TokenStream
 /// What the derivation noticed about expressions: each joint that appears in none of them.
 pub(super) fn notes(model: &Model) -> Vec<String> {
     let Some(e) = &model.robot.expressions else { return Vec::new() };
-    e.unused.iter().map(|&j| format!("joint `{}` appears in no expression: its Jacobian column is zero", model.robot.joints[j].name)).collect()
+    let names = model.robot.names();
+    let unused = e.unused.iter().map(|&j| format!("joint `{}` appears in no expression: its Jacobian column is zero", model.robot.joints[j].name));
+    let divisors = model.divisors.iter().map(|u| format!("the expressions (or their derivatives) divide by {}: undefined where it is zero", names.poly(u)));
+    unused.chain(divisors).collect()
 }
 
 /// J_dot of a small arm (`Derived::jacobian_dot`) as text, the rates named after the joints

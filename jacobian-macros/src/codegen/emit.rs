@@ -301,6 +301,22 @@ pub fn body(robot: &Robot, dag: &Dag, roots: &[Id], inputs: &[Ident], given_trig
                 let a = op(*a);
                 quote!(::jacobian::__private::sqrt::<T>(#a))
             }
+            Node::Tan(a) => {
+                let a = op(*a);
+                quote!(::jacobian::__private::tan::<T>(#a))
+            }
+            Node::Atan2(y, x) => {
+                let (y, x) = (op(*y), op(*x));
+                quote!(::jacobian::__private::atan2::<T>(#y, #x))
+            }
+            Node::Sin(a) => {
+                let a = op(*a);
+                quote!(::jacobian::__private::sin::<T>(#a))
+            }
+            Node::Cos(a) => {
+                let a = op(*a);
+                quote!(::jacobian::__private::cos::<T>(#a))
+            }
             _ => continue,
         };
         lets.push((id, value));

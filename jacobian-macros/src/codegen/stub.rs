@@ -355,6 +355,7 @@ mod tests {
         out.push("pub struct X; params: l1, l2; joints: [th1, th2]; forward: [px = l1*cos(th1) + l2*cos(th1 + th2), py = l1*sin(th1) + l2*sin(th1 + th2)];".to_string());
         out.push("pub struct Y; joints: [a, b: prismatic, c]; forward: [x = b*cos(a + c)]; generate: hessian;".to_string());
         out.push("pub struct Z; params: l3; joints: [th1, d2: prismatic, th3]; transform: [[cos(th1)*cos(th3), -cos(th1)*sin(th3), sin(th1), (d2 + l3)*sin(th1)], [sin(th1)*cos(th3), -sin(th1)*sin(th3), -cos(th1), -(d2 + l3)*cos(th1)], [sin(th3), cos(th3), 0, 0], [0, 0, 0, 1]]; task: [vx, phi, psi] in base;".to_string());
+        out.push("pub struct K; params: l; joints: [th, x: prismatic]; forward: [r = sqrt((l*cos(th) + x)^2 + 1), psi = atan2(l*sin(th), x) / (2 + x^2)];".to_string());
         out.push("pub struct W; joints: [th1]; transform: [[cos(th1), -sin(th1), 0, 0], [sin(th1), cos(th1), 0, 0], [0, 0, 1, 0.5], [0, 0, 0, 1]]; generate: jacobian_dot;".to_string());
         out
     }

@@ -11,7 +11,7 @@
 //! methods are built (a chain's come from its joint axes; expressions have none).
 
 use super::kinematics::{variable_derivative, Chain, Derived};
-use super::task::TaskAnalysis;
+use super::task::{SingularFactor, TaskAnalysis};
 use super::{Model, ALGEBRA_TIME};
 use crate::derive::euler::Denom;
 use crate::lower::expr::Expressions;
@@ -47,7 +47,30 @@ pub fn derive<'a>(robot: &'a Robot, e: &Expressions, budget: &Budget) -> syn::Re
     if budget.is_spent() {
         return Err(too_large(robot, budget));
     }
-    Ok(Model { robot, chain, derived, task, second: Some(second) })
+    let divisors = divisors(e, source);
+    let mut task = task;
+    if let Some(sq) = task.as_mut().and_then(|t| t.square.as_mut()) {
+        let names = robot.names();
+        for u in &divisors {
+            let text = names.poly(u);
+            sq.singular.push(SingularFactor { condition: format!("{text} = 0: the expressions divide by it"), text, factor: u.clone() });
+        }
+    }
+    Ok(Model { robot, chain, derived, task, second: Some(second), divisors })
+}
+
+/// Every divisor of the expressions and their Jacobian that moves with the configuration,
+/// in presentation form: where one vanishes the kinematics (or their derivatives) are
+/// undefined, which is a singularity of its own.
+fn divisors(e: &Expressions, jacobian: &Matrix) -> Vec<Poly> {
+    let mut out = Vec::new();
+    let outputs = e.outputs.iter().flatten().map(|(_, p)| p);
+    let pose = e.pose.iter().flat_map(|f| f.r.iter().flatten().chain(&f.p));
+    for p in outputs.chain(pose).chain(jacobian.iter().flatten()) {
+        crate::symbolic::func::divisors(p, &mut out);
+    }
+    out.retain(|u| u.atoms().into_iter().any(crate::symbolic::func::moves));
+    out.iter().map(crate::symbolic::trig::recombine).collect()
 }
 
 /// dy_i/dq_v of each output.

@@ -49,6 +49,10 @@ pub struct Model<'a> {
     /// Jacobian of a transform, the outputs' Jacobian of `forward:`), from which the
     /// second-order methods are built; a chain's come from its joint axes instead.
     pub second: Option<Vec<Matrix>>,
+    /// For expressions: every divisor that moves with the configuration (where one vanishes
+    /// the kinematics are undefined); listed among a square task's singularities and in the
+    /// notes.
+    pub divisors: Vec<crate::symbolic::poly::Poly>,
 }
 
 /// Derives the model of `robot` within `budget`.
@@ -73,7 +77,7 @@ pub fn derive<'a>(robot: &'a Robot, budget: &Budget) -> syn::Result<Model<'a>> {
     if budget.is_spent() {
         return Err(too_large(robot, budget));
     }
-    Ok(Model { robot, chain, derived, task, second: None })
+    Ok(Model { robot, chain, derived, task, second: None, divisors: Vec::new() })
 }
 
 /// Rule: Euler-angle task rows need the closed-form rotation (their denominators are

@@ -55,7 +55,8 @@ impl Node {
     pub fn children(&self) -> impl Iterator<Item = Id> {
         let (a, b) = match *self {
             Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) | Node::Div(a, b) => (Some(a), Some(b)),
-            Node::Neg(a) | Node::Abs(a) | Node::Sqrt(a) => (Some(a), None),
+            Node::Neg(a) | Node::Abs(a) | Node::Sqrt(a) | Node::Tan(a) | Node::Sin(a) | Node::Cos(a) => (Some(a), None),
+            Node::Atan2(a, b) => (Some(a), Some(b)),
             _ => (None, None),
         };
         a.into_iter().chain(b)
@@ -81,6 +82,12 @@ pub enum Node {
     Div(Id, Id),
     Abs(Id),
     Sqrt(Id),
+    /// Functions of expressions that are not a base angle (`symbolic::func`).
+    Tan(Id),
+    /// atan2(y, x).
+    Atan2(Id, Id),
+    Sin(Id),
+    Cos(Id),
 }
 
 /// An expression and whether it is to be negated (signs are folded into sums).
@@ -215,7 +222,31 @@ impl Dag {
             Atom::Param(i) => Signed { id: self.add_node(Node::Param(*i)), negated: false },
             Atom::Slide(j) => Signed { id: self.add_node(Node::Joint(*j)), negated: false },
             Atom::Trig(angle, f) => self.trig(angle, *f),
+            Atom::Func(id) => self.function(*id),
         }
+    }
+
+    /// A function atom: its arguments' arithmetic, then the call.
+    fn function(&mut self, id: u16) -> Signed {
+        use crate::symbolic::func::Kind;
+        let Some(f) = crate::symbolic::func::get(id) else { return Signed { id: self.lit(Number::ZERO), negated: false } };
+        let args: Vec<Id> = f.args.iter().map(|p| {
+            let s = self.poly(p);
+            self.resolve(s)
+        }).collect();
+        let x = args.first().copied().unwrap_or_else(|| self.lit(Number::ZERO));
+        let node = match f.kind {
+            Kind::Sqrt => Node::Sqrt(x),
+            Kind::Recip => {
+                let one = self.lit(Number::ONE);
+                Node::Div(one, x)
+            }
+            Kind::Tan => Node::Tan(x),
+            Kind::Atan2 => Node::Atan2(x, args.get(1).copied().unwrap_or(x)),
+            Kind::Sin => Node::Sin(x),
+            Kind::Cos => Node::Cos(x),
+        };
+        Signed { id: self.add_node(node), negated: false }
     }
 
     fn term(&mut self, m: &Monomial, c: Number) -> Signed {
@@ -316,6 +347,10 @@ impl Dag {
                 Node::Neg(a) => -v(a),
                 Node::Abs(a) => v(a).abs(),
                 Node::Sqrt(a) => v(a).sqrt(),
+                Node::Tan(a) => v(a).tan(),
+                Node::Atan2(a, b) => v(a).atan2(v(b)),
+                Node::Sin(a) => v(a).sin(),
+                Node::Cos(a) => v(a).cos(),
                 leafnode => leaf(leafnode),
             };
             values.push(value);
@@ -332,11 +367,7 @@ impl Dag {
                 continue;
             }
             live[id] = true;
-            match self.nodes[id] {
-                Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) | Node::Div(a, b) => stack.extend([a, b]),
-                Node::Neg(a) | Node::Abs(a) | Node::Sqrt(a) => stack.push(a),
-                _ => {}
-            }
+            stack.extend(self.nodes[id].children());
         }
         live
     }
@@ -352,6 +383,8 @@ impl Dag {
                 Node::Add(..) | Node::Sub(..) => ops.add += 1,
                 Node::Mul(..) => ops.mul += 1,
                 Node::Div(..) | Node::Sqrt(..) => ops.div += 1,
+                // A library call each, counted as SymForce counts a sine or cosine.
+                Node::Tan(..) | Node::Atan2(..) | Node::Sin(..) | Node::Cos(..) => ops.div += 2,
                 Node::Neg(..) | Node::Abs(..) => ops.neg += 1,
                 Node::Trig(b, _) if !trig_bases.contains(b) => trig_bases.push(*b),
                 _ => {}
@@ -422,14 +455,20 @@ impl<'a> NegationFolder<'a> {
                 let a = self.build(a, false);
                 self.new.add_node(Node::Abs(a))
             }
-            (Node::Sqrt(a), false) => {
-                let a = self.build(a, false);
-                self.new.add_node(Node::Sqrt(a))
-            }
+            (Node::Sqrt(a), false) => self.unary(a, Node::Sqrt),
+            (Node::Tan(a), false) => self.unary(a, Node::Tan),
+            (Node::Sin(a), false) => self.unary(a, Node::Sin),
+            (Node::Cos(a), false) => self.unary(a, Node::Cos),
+            (Node::Atan2(a, b), false) => self.binary(a, b, Node::Atan2),
             (leaf, false) => self.new.add_node(leaf),
         };
         self.memo.insert((id, negate), out);
         out
+    }
+
+    fn unary(&mut self, a: Id, make: fn(Id) -> Node) -> Id {
+        let a = self.build(a, false);
+        self.new.add_node(make(a))
     }
 
     fn binary(&mut self, a: Id, b: Id, make: fn(Id, Id) -> Node) -> Id {
@@ -469,6 +508,8 @@ mod tests {
                 let x: f64 = angle.terms().map(|(b, k)| f64::from(k) * (0.4 + b as f64)).sum();
                 if f == TrigFn::Sin { x.sin() } else { x.cos() }
             }
+            // `Poly::eval` evaluates function atoms itself.
+            Atom::Func(_) => f64::NAN,
         }
     }
 

@@ -64,6 +64,12 @@ fn magnitude<'a>(dag: &mut Dag, terms: impl IntoIterator<Item = (&'a Monomial, N
                 (Atom::Slide(_), Some(r)) => r,
                 (Atom::Slide(_), None) => continue 'terms,
                 (Atom::Trig(..), _) => continue,
+                // A function of the configuration (`sqrt(u)`, `1/u`): its own magnitude.
+                (Atom::Func(_), _) => {
+                    let s = dag.atom(a);
+                    let value = dag.resolve(s);
+                    dag.add_node(Node::Abs(value))
+                }
             };
             for _ in 0..*e {
                 term = dag.mul(term, factor);

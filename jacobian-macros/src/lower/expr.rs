@@ -1,13 +1,15 @@
 //! Expressions (`forward:`, `transform:`) in the algebra's types: each checked expression
 //! as a polynomial in normal form over the parameters, the joints' own values (`Slide`, for
-//! a prismatic joint and for a revolute joint's angle outside a sine) and the sines and
-//! cosines of the revolute joints' angles (one base angle each). A sine of a sum is
+//! a prismatic joint and for a revolute joint's angle outside a sine), the sines and
+//! cosines of the revolute joints' angles (one base angle each), and function atoms
+//! (`symbolic::func`: sqrt, 1/u, tan, atan2, sin of another argument). A sine of a sum is
 //! expanded by the addition formulas (`trig_of_sum`), and the presentation pass recombines
 //! it (c12), as for a table.
 
 use crate::check::expr::{Angle as CheckedAngle, Checked, Form};
 use crate::lower::model::{AngleSource, BaseAngle, TrigCell};
 use crate::symbolic::frame::Frame;
+use crate::symbolic::func::{self, Kind};
 use crate::symbolic::number::Number;
 use crate::symbolic::poly::{trig_of_sum, Angle, Atom, Poly, TrigFn};
 use syn::Ident;
@@ -58,6 +60,19 @@ fn to_poly(c: &Checked, base_of: &dyn Fn(usize) -> usize) -> Poly {
         Checked::Pow(a, k) => f(a).pow(*k),
         Checked::Sin(a) => trig(a, TrigFn::Sin, base_of),
         Checked::Cos(a) => trig(a, TrigFn::Cos, base_of),
+        Checked::Div(a, b) => &f(a) * &func::recip(&f(b)),
+        Checked::Func(kind, args) => {
+            let args: Vec<Poly> = args.iter().map(f).collect();
+            let x = args.first().cloned().unwrap_or_default();
+            match kind {
+                Kind::Sqrt => func::sqrt(&x),
+                Kind::Recip => func::recip(&x),
+                Kind::Tan => func::tan(&x),
+                Kind::Atan2 => func::atan2(&x, args.get(1).unwrap_or(&x)),
+                Kind::Sin => func::sin(&x),
+                Kind::Cos => func::cos(&x),
+            }
+        }
     }
 }
 

@@ -132,6 +132,7 @@ impl Names {
             Atom::Param(i) => self.params.get(*i as usize).cloned().unwrap_or_default(),
             Atom::Slide(j) => self.joints.get(*j as usize).cloned().unwrap_or_default(),
             Atom::Trig(angle, f) => self.trig_named(angle, *f),
+            Atom::Func(id) => super::func::text(*id, &|p| self.poly(&super::trig::recombine(p))),
         }
     }
 

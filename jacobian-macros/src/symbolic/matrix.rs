@@ -6,7 +6,9 @@
 //! single sines) pulled out, which is how the textbook forms appear: l1*l2*s2 for the 2R arm,
 //! and a2 * s5 * (elbow factor) * (shoulder factor) for the PUMA 560.
 
-use super::poly::{Atom, Poly};
+use super::poly::Poly;
+#[cfg(test)]
+use super::poly::Atom;
 use super::number::Number;
 use super::trig::recombine;
 use crate::symbolic::budget::{Budget, Spent};
@@ -108,12 +110,15 @@ impl Factored {
         out
     }
 
-    /// Factors that depend on the configuration (not only on parameters).
+    /// Factors that depend on the configuration (not only on parameters) and can vanish: a
+    /// reciprocal `1/u` never does (where u vanishes the expressions themselves are undefined,
+    /// which the caller lists on its own).
     pub fn configuration_factors(&self) -> impl Iterator<Item = &Poly> {
         self.factors
             .iter()
             .map(|(f, _)| f)
-            .filter(|f| f.atoms().iter().any(|a| !matches!(a, Atom::Param(_))))
+            .filter(|f| f.atoms().iter().any(|a| super::func::moves(*a)))
+            .filter(|f| !super::func::is_reciprocal(f))
     }
 }
 

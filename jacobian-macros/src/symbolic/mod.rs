@@ -4,6 +4,7 @@
 //!   wrote when exactness does not fit (17 digits, 1e-300, sin 13deg);
 //! - `poly`: polynomials in normal form (s^2 -> 1 - c^2), derivatives, evaluation;
 //! - `trig`: recombination into angle sums (c12, c123) for presentation;
+//! - `func`: functions of polynomials as atoms (sqrt, 1/u, tan, atan2, sin of a non-angle);
 //! - `frame`: rigid transforms with polynomial entries;
 //! - `matrix`: determinants (factored along the zero pattern) and adjugates;
 //! - `display`: printing in the textbook's notation;
@@ -14,6 +15,7 @@
 pub mod budget;
 pub mod display;
 pub mod frame;
+pub mod func;
 pub mod matrix;
 pub mod poly;
 pub mod number;

@@ -134,6 +134,8 @@ pub enum Atom {
     Slide(u16),
     /// sin or cos of an angle.
     Trig(Angle, TrigFn),
+    /// A function of polynomials (`sqrt(u)`, `1/u`, ..), by its index in `func`'s table.
+    Func(u16),
 }
 
 impl Atom {
@@ -257,6 +259,16 @@ impl Poly {
             _ => None,
         });
         let Some((at, angle)) = squared else {
+            // sqrt(u)^2 = u and the like (`func::reduce`); the replacement is a product,
+            // already reduced.
+            if m.iter().any(|(a, _)| matches!(a, Atom::Func(_))) {
+                if let Some(p) = super::func::reduce(&m, c) {
+                    for (tm, tc) in p.terms() {
+                        self.add_term(tm.clone(), tc);
+                    }
+                    return;
+                }
+            }
             self.add_term(m, c);
             return;
         };
@@ -293,6 +305,7 @@ impl Poly {
             Atom::Slide(j) => *j as usize == joint,
             Atom::Trig(angle, _) => angle.coefficient(joint) != 0,
             Atom::Param(_) => false,
+            Atom::Func(id) => super::func::depends_on_joint(*id, joint),
         })
     }
 
@@ -336,6 +349,18 @@ impl Poly {
         let mut out = Poly::zero();
         for (m, c) in self.terms() {
             for (at, &(a, e)) in m.iter().enumerate() {
+                if let Atom::Func(id) = a {
+                    // The chain rule through the function's arguments.
+                    let inner = super::func::derivative(id, atom, angle_rates);
+                    if inner.is_zero() {
+                        continue;
+                    }
+                    let mut rest = m.clone();
+                    rest[at].1 -= 1;
+                    rest.retain(|&(_, e)| e > 0);
+                    out = &out + &(&Poly::monomial(rest, c * Number::int(i128::from(e))) * &inner);
+                    continue;
+                }
                 let (factor, replacement) = match a {
                     _ if Some(a) == atom => (Number::ONE, None),
                     Atom::Trig(angle, f) if rate(&angle) != 0 => {
@@ -365,7 +390,15 @@ impl Poly {
     /// Evaluates with the given atom values (the fast zero test and the property tests).
     pub fn eval(&self, value: &dyn Fn(Atom) -> f64) -> f64 {
         self.terms()
-            .map(|(m, c)| m.iter().fold(c.to_f64(), |acc, &(a, e)| acc * value(a).powi(e as i32)))
+            .map(|(m, c)| {
+                m.iter().fold(c.to_f64(), |acc, &(a, e)| {
+                    let v = match a {
+                        Atom::Func(id) => super::func::eval(id, value),
+                        _ => value(a),
+                    };
+                    acc * v.powi(e as i32)
+                })
+            })
             .sum()
     }
 

@@ -342,6 +342,8 @@ fn atom_value(robot: &Robot, t: &TableSpec, a: Atom) -> f64 {
         // The gallery has robots with more parameters than the random tables' three.
         Atom::Param(i) => t.params.get(i as usize).copied().unwrap_or(0.55),
         Atom::Slide(j) => t.q[j as usize],
+        // `Poly::eval` evaluates function atoms itself.
+        Atom::Func(_) => f64::NAN,
         Atom::Trig(angle, f) => {
             let x: f64 = angle.terms().map(|(b, k)| f64::from(k) * base(b)).sum();
             if f == TrigFn::Sin {

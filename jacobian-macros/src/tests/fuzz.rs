@@ -42,6 +42,7 @@ const IDENTS: &[&str] = &[
     "wy", "wz", "det", "inverse", "joint_rates", "singularity", "pi", "deg", "rad", "q", "q1", "q2", "q3", "q4",
     "q5", "q6", "q7", "q13", "l1", "l2", "l3", "a2", "a3", "d3", "d4", "d33", "x", "T", "_", "TwoLink", "θ",
     "snap", "limits", "urdf", "tip", "xyz", "rpy", "roll", "pitch", "yaw", "phi", "psi", "hessian", "manipulability_gradient",
+    "joints", "forward", "transform", "prismatic", "revolute", "sin", "cos", "tan", "sqrt", "atan2",
 ];
 
 const LITERALS: &[&str] = &[
@@ -344,6 +345,9 @@ const SMALL_SEEDS: &[&str] = &[
     "pub(crate) struct One; convention: modified; links: [(a, alpha, theta, d), (0, 0, -q1 + 12.5deg, 0)]; task: [wz]; generate: det, singularity;",
     "struct Cyl; convention: modified; params: h; links: [(alpha, a, d, theta), (0, 0, h, q1), (0, 0, q2, 0), (-90deg, 0, q3, 0)]; task: [vx, vy, vz] in base; generate: inverse, joint_rates;",
     "struct Polar; convention: standard; params: d1; links: [(theta, d, a, alpha), (q1, d1, 0, 90deg), (q2, 0, 0, -90deg), (0, -q3, 0, 0)]; task: [vx, vy, vz]; generate: ;",
+    "struct Planar; params: l1, l2; joints: [th1, th2]; forward: [px = l1*cos(th1) + l2*cos(th1 + th2), py = l1*sin(th1) + l2*sin(th1 + th2)];",
+    "struct Funcs; params: l; joints: [th, x: prismatic]; forward: [r = sqrt((l*cos(th) + x)^2 + 1), psi = atan2(l*sin(th), x) + tan(0.5*th) / (2 + x^2) - x^-2];",
+    "struct Rpr; params: l3; joints: [th1, d2: prismatic, th3]; transform: [[cos(th1)*cos(th3), -cos(th1)*sin(th3), sin(th1), (d2 + l3)*sin(th1)], [sin(th1)*cos(th3), -sin(th1)*sin(th3), -cos(th1), -(d2 + l3)*cos(th1)], [sin(th3), cos(th3), 0, 0], [0, 0, 0, 1]]; task: [vx, phi, psi] in base;",
     "struct Snapped; convention: modified; links: [(alpha, a, d, theta), (0, 0, 0, q1), (1.5707963267949, 0.3, 0, q2), (1.5708, 0.2, 0.1, q3)]; tool: xyz(0, 0.1, 0) rpy(0, 1.5707963267949, 0); snap: 1e-5; limits: [(-170deg, 170deg), (-2, 2), (-3, 3)]; task: [vx, vy] in base; generate: manipulability_gradient;",
 ];
 

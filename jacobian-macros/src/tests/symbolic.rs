@@ -37,6 +37,8 @@ impl Point {
             Atom::Slide(_) => self.slide,
             Atom::Trig(angle, TrigFn::Sin) => self.angle(&angle).sin(),
             Atom::Trig(angle, TrigFn::Cos) => self.angle(&angle).cos(),
+            // `Poly::eval` evaluates function atoms itself.
+            Atom::Func(_) => f64::NAN,
         }
     }
 
