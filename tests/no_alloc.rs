@@ -1,6 +1,7 @@
 //! Zero allocations, checked: a counting global allocator around every generated method of
-//! every gallery robot. The test binary has one test so that nothing else allocates
-//! concurrently while the counter is read.
+//! every gallery robot. Only the test's own thread is counted: the test harness's main thread
+//! allocates now and then while a test runs (1 run in about 30 counted 4 of its allocations
+//! when every thread was counted).
 
 use jacobian::nalgebra::SVector;
 use jacobian_suite::*;
@@ -12,16 +13,28 @@ struct Counting;
 
 static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
 
+thread_local! {
+    /// Set on the test's thread while it counts (a `const` thread-local: reading it does not
+    /// allocate).
+    static COUNTING: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+}
+
+fn count() {
+    if COUNTING.with(|c| c.get()) {
+        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+    }
+}
+
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        count();
         unsafe { System.alloc(layout) }
     }
     unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
         unsafe { System.dealloc(ptr, layout) }
     }
     unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        count();
         unsafe { System.realloc(ptr, layout, new_size) }
     }
 }
@@ -62,6 +75,34 @@ macro_rules! exercise_second_order {
     }};
 }
 
+jacobian::robot! {
+    /// Forward kinematics as expressions: four outputs of four joints (LU at run time).
+    pub struct Outputs4;
+    params: l1, l2;
+    joints: [a, b: prismatic, c, d];
+    forward: [x = l1*cos(a) + b*cos(a + c), y = l1*sin(a) + b*sin(a + c) + l2*d, z = d^2 + c*b, w = a + c - d];
+}
+
+jacobian::robot! {
+    /// Function atoms: square roots, atan2, tan, a division (with its singularity check).
+    pub struct Polar;
+    params: l;
+    joints: [th, x: prismatic];
+    forward: [r = sqrt((l*cos(th) + x)^2 + (l*sin(th))^2), psi = atan2(l*sin(th), l*cos(th) + x) + tan(0.5*th) / (2 + x^2)];
+}
+
+jacobian::robot! {
+    /// A transform with a task.
+    pub struct Transform3;
+    params: l3;
+    joints: [th1, d2: prismatic, th3];
+    transform: [[cos(th1)*cos(th3), -cos(th1)*sin(th3), sin(th1), (d2 + l3)*sin(th1)],
+                [sin(th1)*cos(th3), -sin(th1)*sin(th3), -cos(th1), -(d2 + l3)*cos(th1)],
+                [sin(th3), cos(th3), 0, 0],
+                [0, 0, 0, 1]];
+    task: [vx, vy, wz] in base;
+}
+
 /// Calls every method the macro generated for a robot with a square task.
 macro_rules! exercise_square {
     ($robot:expr, $n:literal) => {{
@@ -95,6 +136,7 @@ macro_rules! exercise_square {
 
 #[test]
 fn generated_methods_never_allocate() {
+    COUNTING.with(|c| c.set(true));
     let before = ALLOCATIONS.load(Ordering::SeqCst);
     exercise_square!(TwoLink::new(1.0, 0.5), 2);
     exercise_square!(ThreeLink::new(0.5, 0.4, 0.2), 3);
@@ -133,6 +175,26 @@ fn generated_methods_never_allocate() {
     }
     let zyz = black_box(Puma560Zyz::new(0.4318, 0.0203, 0.15005, 0.4318));
     black_box(zyz.task_jacobian(&[0.1, -0.3, 0.2, -1.8, 0.1, 1.6]));
+    {
+        let r = black_box(Outputs4::new(0.5, 0.3));
+        let q = black_box([0.3, 0.5, -0.7, 0.2]);
+        black_box((r.forward(&q), r.jacobian(&q), r.det(&q), r.inverse(&q), r.joint_rates(&q, &SVector::<f64, 4>::repeat(0.1))));
+        black_box((r.singularity(&q, 1e-9), r.hessian(&q), r.jacobian_dot(&q, &q), r.jacobian_dot_qd(&q, &q), r.within_limits(&q)));
+    }
+    {
+        let r = black_box(Polar::new(0.7));
+        let q = black_box([0.3, 0.5]);
+        black_box((r.forward(&q), r.jacobian(&q), r.det(&q), r.inverse(&q), r.joint_rates(&q, &SVector::<f64, 2>::repeat(0.1))));
+        black_box((r.singularity(&q, 1e-9), r.hessian(&q), r.jacobian_dot(&q, &q), r.jacobian_dot_qd(&q, &q)));
+    }
+    {
+        let r = black_box(Transform3::new(0.3));
+        let q = black_box([0.3, 0.5, -0.7]);
+        black_box((r.forward(&q), r.jacobian(&q), r.jacobian_tool(&q), r.task_jacobian(&q), r.det(&q), r.inverse(&q)));
+        black_box((r.joint_rates(&q, &SVector::<f64, 3>::repeat(0.1)), r.singularity(&q, 1e-9), r.forward_jacobian_det(&q)));
+        black_box((r.hessian(&q), r.jacobian_dot(&q, &q), r.jacobian_dot_qd(&q, &q), r.joint_torques(&q, &SVector::<f64, 6>::repeat(1.0))));
+        black_box(r.inverse_kinematics(&r.forward(&q), &q.map(|x| x + 0.2), &jacobian::ik::IkOptions::default()).is_ok());
+    }
     let after = ALLOCATIONS.load(Ordering::SeqCst);
     assert_eq!(after - before, 0, "the generated code allocated {} times", after - before);
 
