@@ -225,3 +225,24 @@ fn a_division_by_a_vanishing_expression_is_a_singularity() {
     assert!((j[(0, 0)] + 0.3f64.sin() / 0.8).abs() < 1e-12);
     assert!((j[(0, 1)] + 0.3f64.cos() / 0.64).abs() < 1e-12);
 }
+
+#[test]
+fn inverse_kinematics_of_outputs_reaches_them() {
+    let arm = Planar3R::new(0.7, 0.5, 0.3);
+    let options = jacobian::ik::IkOptions::default();
+    for q in Q {
+        let target = arm.forward(&q);
+        let seed = [q[0] + 0.4, q[1] - 0.3, q[2] + 0.5];
+        let solution = arm.inverse_kinematics(&target, &seed, &options).expect("a reachable target");
+        let miss = (arm.forward(&solution.q) - target).amax();
+        assert!(miss <= options.position_tolerance, "{q:?}: {miss:e}");
+    }
+    // Out of reach: the best configuration found, not a value.
+    let far = Vector3::new(5.0, 0.0, 0.0);
+    assert!(arm.inverse_kinematics(&far, &[0.0; 3], &options).is_err());
+    // Through sqrt and atan2.
+    let polar = Polar::new(0.7);
+    let target = polar.forward(&[0.4, 0.6]);
+    let solution = polar.inverse_kinematics(&target, &[0.1, 0.3], &options).expect("reachable");
+    assert!((polar.forward(&solution.q) - target).amax() <= options.position_tolerance);
+}

@@ -186,6 +186,7 @@ fn generated_methods_never_allocate() {
         let q = black_box([0.3, 0.5]);
         black_box((r.forward(&q), r.jacobian(&q), r.det(&q), r.inverse(&q), r.joint_rates(&q, &SVector::<f64, 2>::repeat(0.1))));
         black_box((r.singularity(&q, 1e-9), r.hessian(&q), r.jacobian_dot(&q, &q), r.jacobian_dot_qd(&q, &q)));
+        black_box(r.inverse_kinematics(&r.forward(&[0.5, 0.2]), &q, &jacobian::ik::IkOptions::default()).is_ok());
     }
     {
         let r = black_box(Transform3::new(0.3));

@@ -121,6 +121,69 @@ impl<T: Real, const N: usize> DhChain<T, N> {
     }
 }
 
+/// Kinematics given as up to three outputs (`robot!`'s `forward:`), seen by [`solve`] as a
+/// position: the outputs are the translation of a pose whose rotation is the identity, their
+/// Jacobian its linear rows, and the task those rows. The solver then drives the outputs to
+/// the target within [`IkOptions::position_tolerance`], in the outputs' own units (an angle
+/// output in radians), with the joint limits, restarts and guarantees of any robot.
+pub struct Outputs<'a, F, const M: usize, const N: usize> {
+    outputs: F,
+    joints: [Joint; N],
+    limits: &'a [Option<(f64, f64)>],
+}
+
+impl<'a, F, const M: usize, const N: usize> Outputs<'a, F, M, N> {
+    /// `outputs(q)` gives the outputs and their M x N Jacobian at `q`; M is at most 3.
+    pub fn new(outputs: F, joints: [Joint; N], limits: &'a [Option<(f64, f64)>]) -> Self {
+        Outputs { outputs, joints, limits }
+    }
+}
+
+impl<T: Real, F, const M: usize, const N: usize> IkRobot<T, N> for Outputs<'_, F, M, N>
+where
+    F: Fn(&[T; N]) -> (nalgebra::SVector<T, M>, SMatrix<T, M, N>),
+{
+    fn forward_and_jacobian(&self, q: &[T; N]) -> (IsometryMatrix3<T>, SMatrix<T, 6, N>) {
+        let (y, j) = (self.outputs)(q);
+        (position(&y), SMatrix::<T, 6, N>::from_fn(|r, c| if r < M && r < 3 { j[(r, c)] } else { T::zero() }))
+    }
+
+    fn joints(&self) -> [Joint; N] {
+        self.joints
+    }
+
+    fn joint_limits(&self) -> &[Option<(f64, f64)>] {
+        self.limits
+    }
+
+    fn task_rows(&self) -> &[usize] {
+        ALL_ROWS.get(..M.min(3)).unwrap_or(&ALL_ROWS[..0])
+    }
+}
+
+/// Up to three outputs as the translation of a pose without rotation.
+fn position<T: Real, const M: usize>(y: &nalgebra::SVector<T, M>) -> IsometryMatrix3<T> {
+    let at = |i: usize| if i < M { y[i] } else { T::zero() };
+    IsometryMatrix3::translation(at(0), at(1), at(2))
+}
+
+/// Joint positions at which `robot`'s outputs are `target`, starting from `seed` (see
+/// [`Outputs`] and [`solve`]). More than three outputs are [`IkError::InvalidInput`].
+pub fn solve_outputs<T: Real, F, const M: usize, const N: usize>(
+    robot: &Outputs<'_, F, M, N>,
+    target: &nalgebra::SVector<T, M>,
+    seed: &[T; N],
+    options: &IkOptions<T>,
+) -> Result<IkSolution<T, N>, IkError<T, N>>
+where
+    F: Fn(&[T; N]) -> (nalgebra::SVector<T, M>, SMatrix<T, M, N>),
+{
+    if M > 3 || M == 0 {
+        return Err(IkError::InvalidInput);
+    }
+    solve(robot, &position(target), seed, options)
+}
+
 /// A robot seen with the joint limits, or the task, the caller chooses instead of its own:
 /// tighter limits than the URDF's for one job, limits for a [`DhChain`] (which has none), or a
 /// position-only task for an arm that declares the full pose.

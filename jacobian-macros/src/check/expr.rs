@@ -65,6 +65,21 @@ pub struct Expressions {
     pub form: Form,
     /// Joints (by index) that appear in no output: their Jacobian columns are zero.
     pub unused: Vec<usize>,
+    /// Revolute joints whose value appears outside a sine or cosine of an angle sum (`phi =
+    /// th1 + th2`): the outputs are not 2 pi periodic in them, so inverse kinematics must not
+    /// wrap them.
+    pub angle_values: Vec<usize>,
+}
+
+/// Whether joint `j`'s value appears outside the algebra's own sines and cosines.
+pub fn uses_value(c: &Checked, j: usize) -> bool {
+    match c {
+        Checked::Joint(i) => *i == j,
+        Checked::Const { .. } | Checked::Param(_) | Checked::Sin(_) | Checked::Cos(_) => false,
+        Checked::Neg(x) | Checked::Scale(x, _) | Checked::Pow(x, _) => uses_value(x, j),
+        Checked::Add(a, b) | Checked::Sub(a, b) | Checked::Mul(a, b) | Checked::Div(a, b) => uses_value(a, j) || uses_value(b, j),
+        Checked::Func(_, args) => args.iter().any(|a| uses_value(a, j)),
+    }
 }
 
 /// The names an expression may use.

@@ -597,6 +597,7 @@ fn check_expressions(input: &RobotInput, e: &Entries, mut cx: Ctxt) -> syn::Resu
         expr::Form::Transform(rows) => rows.iter().flatten().collect(),
     };
     let unused = expr::unused_joints(&all, joints.len());
+    let angle_values = (0..joints.len()).filter(|&j| joints[j].kind == JointKind::Revolute && all.iter().any(|c| expr::uses_value(c, j))).collect();
     let mut outputs = outputs;
     // Expressions give the tool alone: no link frames.
     outputs.second_order.link_poses = false;
@@ -612,7 +613,7 @@ fn check_expressions(input: &RobotInput, e: &Entries, mut cx: Ctxt) -> syn::Resu
         task,
         outputs,
         limits,
-        geometry: Geometry::Expressions(expr::Expressions { form, unused }),
+        geometry: Geometry::Expressions(expr::Expressions { form, unused, angle_values }),
         snapped: Vec::new(),
         frames: Vec::new(),
         masses: None,

@@ -126,7 +126,32 @@ fn methods(model: &Model, f: &OutputFormulas) -> Vec<Method> {
         }
     }
     out.push(within_limits_method(model.robot, model.signature("within_limits")));
+    if shape.methods().contains(&"inverse_kinematics") {
+        out.push(inverse_kinematics(model));
+    }
     out
+}
+
+/// `inverse_kinematics` of up to three outputs: the runtime's solver, which sees them as a
+/// position (`jacobian::ik::Outputs`).
+fn inverse_kinematics(model: &Model) -> Method {
+    let (p, name, sig) = (quote!(::jacobian::__private), &model.robot.name, model.signature("inverse_kinematics"));
+    let n = Literal::usize_unsuffixed(model.robot.dof());
+    // A revolute joint whose value the outputs use outside a sine (`phi = th1 + th2`) is not
+    // wrapped to (-pi, pi]: the solver sees it as unbounded, as a prismatic joint.
+    let values = model.robot.expressions.as_ref().map(|e| e.angle_values.as_slice()).unwrap_or(&[]);
+    let joints = model.robot.variables.iter().enumerate().map(|(j, v)| match v.kind {
+        crate::check::model::JointKind::Revolute if !values.contains(&j) => quote!(#p::Joint::Revolute),
+        _ => quote!(#p::Joint::Prismatic),
+    });
+    let tokens = quote! {
+        #sig {
+            let robot = #p::IkOutputs::new(|q: &[T; #n]| (self.forward(q), self.jacobian(q)), [#(#joints),*], &#name::<f64>::JOINT_LIMITS);
+            #p::solve_outputs_ik(&robot, target, seed, options)
+        }
+    };
+    let doc = "Joint positions within `JOINT_LIMITS` at which the outputs are `target`, from `seed`: the runtime's damped Gauss-Newton solver (`jacobian::ik`) on `forward` and `jacobian`, with restarts from pseudo-random configurations within the limits, to `options.position_tolerance` in the outputs' own units. `Err(IkError::InvalidInput)` for a non-finite target or seed; `Err(IkError::NotConverged(best))` with the best configuration found when the target is not reached. No allocation, no panic.".to_string();
+    Method { name: "inverse_kinematics".into(), doc, tokens, ops: None }
 }
 
 /// `jacobian_dot`, `jacobian_dot_qd` and `hessian`, from the closed-form second derivatives.

@@ -110,6 +110,10 @@ impl Shape {
             out.extend(square.iter().filter(|w| w.0).map(|w| w.1));
         }
         out.push("within_limits");
+        // The solver sees up to three outputs as a position.
+        if self.forward_outputs.is_some_and(|m| m <= 3) {
+            out.push("inverse_kinematics");
+        }
         out
     }
 
@@ -128,6 +132,9 @@ impl Shape {
                 "jacobian_dot" => return Some(quote!(pub fn jacobian_dot(&self, #q, qd: &[T; #n]) -> #jac)),
                 "jacobian_dot_qd" => return Some(quote!(pub fn jacobian_dot_qd(&self, #q, qd: &[T; #n]) -> #p::SVector<T, #m>)),
                 "hessian" => return Some(quote!(pub fn hessian(&self, #q) -> [#jac; #n])),
+                "inverse_kinematics" => {
+                    return Some(quote!(pub fn inverse_kinematics(&self, target: &#p::SVector<T, #m>, seed: &[T; #n], options: &#p::IkOptions<T>) -> ::core::result::Result<#p::IkSolution<T, #n>, #p::IkError<T, #n>>))
+                }
                 _ => {}
             }
         }

@@ -21,6 +21,8 @@ pub struct Expressions {
     pub pose: Option<Frame>,
     /// Joints that appear in no output (zero Jacobian columns).
     pub unused: Vec<usize>,
+    /// Revolute joints whose value appears outside a sine (see `check::expr`).
+    pub angle_values: Vec<usize>,
 }
 
 /// One angle per revolute joint, in joint order: joint j's base angle.
@@ -37,11 +39,11 @@ pub fn lower(e: crate::check::expr::Expressions, angles: &[BaseAngle]) -> Expres
     let base_of = |joint: usize| angles.iter().position(|a| matches!(a.source, AngleSource::Joint { joint: j, .. } if j == joint)).unwrap_or(0);
     let poly = |c: &Checked| to_poly(c, &base_of);
     match e.form {
-        Form::Outputs(outputs) => Expressions { outputs: Some(outputs.iter().map(|(n, c)| (n.clone(), poly(c))).collect()), pose: None, unused: e.unused },
+        Form::Outputs(outputs) => Expressions { outputs: Some(outputs.iter().map(|(n, c)| (n.clone(), poly(c))).collect()), pose: None, unused: e.unused, angle_values: e.angle_values },
         Form::Transform(rows) => {
             let r = std::array::from_fn(|i| std::array::from_fn(|j| poly(&rows[i][j])));
             let p = std::array::from_fn(|i| poly(&rows[i][3]));
-            Expressions { outputs: None, pose: Some(Frame { r, p }), unused: e.unused }
+            Expressions { outputs: None, pose: Some(Frame { r, p }), unused: e.unused, angle_values: e.angle_values }
         }
     }
 }
