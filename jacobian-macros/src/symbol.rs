@@ -35,8 +35,9 @@ pub const FORWARD: &str = "forward";
 pub const TRANSFORM: &str = "transform";
 pub const REVOLUTE: &str = "revolute";
 pub const PRISMATIC: &str = "prismatic";
-/// The functions an expression may call, each with its number of arguments.
-pub const FUNCTIONS: [(&str, usize); 5] = [("sin", 1), ("cos", 1), ("tan", 1), ("sqrt", 1), ("atan2", 2)];
+/// The functions an expression may call, each with its number of arguments (`log` is the
+/// natural logarithm, as `ln`).
+pub const FUNCTIONS: [(&str, usize); 11] = [("sin", 1), ("cos", 1), ("tan", 1), ("sqrt", 1), ("atan2", 2), ("exp", 1), ("ln", 1), ("log", 1), ("atan", 1), ("asin", 1), ("acos", 1)];
 pub const KEYS: [&str; 17] = [CONVENTION, PARAMS, LINKS, TOOL, BASE, TASK, GENERATE, URDF, LIMITS, SNAP, TIPS, FLOATING_BASE, FRAMES, MASSES, JOINTS, FORWARD, TRANSFORM];
 
 pub const MODIFIED: &str = "modified";

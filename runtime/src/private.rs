@@ -102,8 +102,8 @@ pub fn sqrt<T: Real>(x: T) -> T {
     x.sqrt()
 }
 
-/// tan, atan2, sin and cos of an expression that is not a joint's angle (kinematics given as
-/// expressions: `tan(u)`, `sin(l*th)`), through nalgebra: std or libm.
+/// The functions of kinematics given as expressions (`tan(u)`, `exp(u)`, and `sin(l*th)` of
+/// an argument that is not a joint's angle), through nalgebra: std or libm.
 #[inline(always)]
 pub fn tan<T: Real>(x: T) -> T {
     x.tan()
@@ -122,6 +122,37 @@ pub fn sin<T: Real>(x: T) -> T {
 #[inline(always)]
 pub fn cos<T: Real>(x: T) -> T {
     x.cos()
+}
+
+#[inline(always)]
+pub fn exp<T: Real>(x: T) -> T {
+    x.exp()
+}
+
+#[inline(always)]
+pub fn ln<T: Real>(x: T) -> T {
+    x.ln()
+}
+
+#[inline(always)]
+pub fn atan<T: Real>(x: T) -> T {
+    x.atan()
+}
+
+#[inline(always)]
+pub fn asin<T: Real>(x: T) -> T {
+    x.asin()
+}
+
+#[inline(always)]
+pub fn acos<T: Real>(x: T) -> T {
+    x.acos()
+}
+
+/// `recip` is never emitted as a call (it is a division); named for the table's sake.
+#[inline(always)]
+pub fn recip<T: Real>(x: T) -> T {
+    T::one() / x
 }
 
 /// The relative tolerance below which a determinant counts as singular: sqrt(epsilon)

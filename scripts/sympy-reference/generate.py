@@ -3,7 +3,7 @@
 
 Writes tests/expressions_sympy.rs: for each of a fixed-seed set of random expression sets
 (revolute and prismatic joints, parameters, sums of angles and angle multiples, powers,
-sqrt, atan2, tan, divisions) a `robot!` with `forward:`, and a test comparing `forward`,
+sqrt, atan2, tan, exp, ln, atan, asin, acos, divisions) a `robot!` with `forward:`, and a test comparing `forward`,
 `jacobian` and `hessian` at sample configurations with the values sympy computes by
 differentiating the same expressions symbolically (evaluated to 30 digits). The reference
 is independent of the macro: sympy parses the same text and differentiates it itself.
@@ -16,7 +16,7 @@ import random
 import sympy as sp
 
 SEED = 20261218
-ROBOTS = 16
+ROBOTS = 24
 SAMPLES = 3
 
 rng = random.Random(SEED)
@@ -41,7 +41,7 @@ def angle(rev):
 
 def atom(rev, pri, params):
     """One random factor."""
-    kinds = ["trig", "trig", "param", "slide", "number", "sqrt", "atan2", "div", "tan", "sinof", "pow"]
+    kinds = ["trig", "trig", "param", "slide", "number", "sqrt", "atan2", "div", "tan", "sinof", "pow", "exp", "ln", "atan", "asin", "acos"]
     if not pri:
         kinds = [k for k in kinds if k != "slide"]
     if not params:
@@ -66,6 +66,16 @@ def atom(rev, pri, params):
         return f"tan(0.25*{rng.choice(rev)})"
     if kind == "sinof":
         return f"sin({v}*{v} + {number()})"
+    if kind == "exp":
+        return f"exp(0.3*{v})"
+    if kind == "ln":
+        return f"ln({v}^2 + {number()})"
+    if kind == "atan":
+        return f"atan({v} - {number()})"
+    if kind == "asin":
+        return f"asin(0.4*cos({rng.choice(rev)}))"
+    if kind == "acos":
+        return f"acos(0.3*sin({v}))"
     return f"({v} - {number()})^{rng.randint(2, 3)}"
 
 
@@ -104,6 +114,9 @@ def main():
         "//! symbolic derivatives of the same text, evaluated at sample configurations. Regenerate",
         "//! with `python3 scripts/sympy-reference/generate.py`; do not edit by hand.",
         "",
+        "// Random sample values are no approximations of constants.",
+        "#![allow(clippy::approx_constant)]",
+        "",
         "mod support_sympy {",
         "    /// |a - b| within 1e-9 of the larger magnitude (and 1e-9 absolute).",
         "    pub fn close(a: f64, b: f64, what: &str) {",
@@ -117,7 +130,7 @@ def main():
         names, kinds, params, outputs = robot(index)
         symbols = {nm: sp.Symbol(nm, real=True) for nm in names + params}
         local = dict(symbols)
-        local.update({"sqrt": sp.sqrt, "atan2": sp.atan2, "tan": sp.tan, "sin": sp.sin, "cos": sp.cos})
+        local.update({"sqrt": sp.sqrt, "atan2": sp.atan2, "tan": sp.tan, "sin": sp.sin, "cos": sp.cos, "exp": sp.exp, "ln": sp.log, "atan": sp.atan, "asin": sp.asin, "acos": sp.acos})
         exprs = [sp.sympify(e.replace("^", "**"), locals=local) for _, e in outputs]
         qs = [symbols[nm] for nm in names]
         joints = ", ".join(f"{nm}: prismatic" if p else nm for nm, p in zip(names, kinds))

@@ -226,16 +226,7 @@ fn constant_value(c: &Checked) -> Option<Number> {
 
 /// A function's value at numbers.
 fn apply(kind: crate::symbolic::func::Kind, args: &[f64]) -> f64 {
-    use crate::symbolic::func::Kind;
-    let x = args.first().copied().unwrap_or(f64::NAN);
-    match kind {
-        Kind::Sqrt => x.sqrt(),
-        Kind::Recip => 1.0 / x,
-        Kind::Tan => x.tan(),
-        Kind::Atan2 => x.atan2(args.get(1).copied().unwrap_or(f64::NAN)),
-        Kind::Sin => x.sin(),
-        Kind::Cos => x.cos(),
-    }
+    kind.apply(args)
 }
 
 fn pow_number(c: Number, k: i32) -> Option<Number> {
@@ -279,6 +270,11 @@ fn call(e: &Expr, func: &Ident, args: &[Expr], scope: &Scope) -> syn::Result<Che
         }
         "tan" => Kind::Tan,
         "sqrt" => Kind::Sqrt,
+        "exp" => Kind::Exp,
+        "ln" | "log" => Kind::Ln,
+        "atan" => Kind::Atan,
+        "asin" => Kind::Asin,
+        "acos" => Kind::Acos,
         _ => Kind::Atan2,
     };
     // Rule: a constant argument is in the function's domain.

@@ -301,21 +301,13 @@ pub fn body(robot: &Robot, dag: &Dag, roots: &[Id], inputs: &[Ident], given_trig
                 let a = op(*a);
                 quote!(::jacobian::__private::sqrt::<T>(#a))
             }
-            Node::Tan(a) => {
-                let a = op(*a);
-                quote!(::jacobian::__private::tan::<T>(#a))
+            Node::Call(kind, a) => {
+                let (a, f) = (op(*a), format_ident!("{}", kind.name()));
+                quote!(::jacobian::__private::#f::<T>(#a))
             }
             Node::Atan2(y, x) => {
                 let (y, x) = (op(*y), op(*x));
                 quote!(::jacobian::__private::atan2::<T>(#y, #x))
-            }
-            Node::Sin(a) => {
-                let a = op(*a);
-                quote!(::jacobian::__private::sin::<T>(#a))
-            }
-            Node::Cos(a) => {
-                let a = op(*a);
-                quote!(::jacobian::__private::cos::<T>(#a))
             }
             _ => continue,
         };

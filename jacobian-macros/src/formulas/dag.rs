@@ -55,7 +55,7 @@ impl Node {
     pub fn children(&self) -> impl Iterator<Item = Id> {
         let (a, b) = match *self {
             Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) | Node::Div(a, b) => (Some(a), Some(b)),
-            Node::Neg(a) | Node::Abs(a) | Node::Sqrt(a) | Node::Tan(a) | Node::Sin(a) | Node::Cos(a) => (Some(a), None),
+            Node::Neg(a) | Node::Abs(a) | Node::Sqrt(a) | Node::Call(_, a) => (Some(a), None),
             Node::Atan2(a, b) => (Some(a), Some(b)),
             _ => (None, None),
         };
@@ -82,12 +82,10 @@ pub enum Node {
     Div(Id, Id),
     Abs(Id),
     Sqrt(Id),
-    /// Functions of expressions that are not a base angle (`symbolic::func`).
-    Tan(Id),
+    /// A function of one expression (`symbolic::func`: tan, exp, sin of a non-angle, ..).
+    Call(crate::symbolic::func::Kind, Id),
     /// atan2(y, x).
     Atan2(Id, Id),
-    Sin(Id),
-    Cos(Id),
 }
 
 /// An expression and whether it is to be negated (signs are folded into sums).
@@ -241,10 +239,8 @@ impl Dag {
                 let one = self.lit(Number::ONE);
                 Node::Div(one, x)
             }
-            Kind::Tan => Node::Tan(x),
             Kind::Atan2 => Node::Atan2(x, args.get(1).copied().unwrap_or(x)),
-            Kind::Sin => Node::Sin(x),
-            Kind::Cos => Node::Cos(x),
+            kind => Node::Call(kind, x),
         };
         Signed { id: self.add_node(node), negated: false }
     }
@@ -347,10 +343,8 @@ impl Dag {
                 Node::Neg(a) => -v(a),
                 Node::Abs(a) => v(a).abs(),
                 Node::Sqrt(a) => v(a).sqrt(),
-                Node::Tan(a) => v(a).tan(),
+                Node::Call(kind, a) => kind.apply(&[v(a)]),
                 Node::Atan2(a, b) => v(a).atan2(v(b)),
-                Node::Sin(a) => v(a).sin(),
-                Node::Cos(a) => v(a).cos(),
                 leafnode => leaf(leafnode),
             };
             values.push(value);
@@ -384,7 +378,7 @@ impl Dag {
                 Node::Mul(..) => ops.mul += 1,
                 Node::Div(..) | Node::Sqrt(..) => ops.div += 1,
                 // A library call each, counted as SymForce counts a sine or cosine.
-                Node::Tan(..) | Node::Atan2(..) | Node::Sin(..) | Node::Cos(..) => ops.div += 2,
+                Node::Call(..) | Node::Atan2(..) => ops.div += 2,
                 Node::Neg(..) | Node::Abs(..) => ops.neg += 1,
                 Node::Trig(b, _) if !trig_bases.contains(b) => trig_bases.push(*b),
                 _ => {}
@@ -456,9 +450,10 @@ impl<'a> NegationFolder<'a> {
                 self.new.add_node(Node::Abs(a))
             }
             (Node::Sqrt(a), false) => self.unary(a, Node::Sqrt),
-            (Node::Tan(a), false) => self.unary(a, Node::Tan),
-            (Node::Sin(a), false) => self.unary(a, Node::Sin),
-            (Node::Cos(a), false) => self.unary(a, Node::Cos),
+            (Node::Call(kind, a), false) => {
+                let a = self.build(a, false);
+                self.new.add_node(Node::Call(kind, a))
+            }
             (Node::Atan2(a, b), false) => self.binary(a, b, Node::Atan2),
             (leaf, false) => self.new.add_node(leaf),
         };

@@ -68,11 +68,8 @@ fn to_poly(c: &Checked, base_of: &dyn Fn(usize) -> usize) -> Poly {
             let x = args.first().cloned().unwrap_or_default();
             match kind {
                 Kind::Sqrt => func::sqrt(&x),
-                Kind::Recip => func::recip(&x),
-                Kind::Tan => func::tan(&x),
                 Kind::Atan2 => func::atan2(&x, args.get(1).unwrap_or(&x)),
-                Kind::Sin => func::sin(&x),
-                Kind::Cos => func::cos(&x),
+                kind => func::unary(*kind, &x),
             }
         }
     }

@@ -1,6 +1,6 @@
 //! Functions of polynomials that the ring holds as atoms: `sqrt(u)`, `1/u`, `tan(u)`,
-//! `atan2(y, x)`, and `sin(u)`, `cos(u)` of an argument that is not an integer sum of base
-//! angles (`sin(l*th)`, the sine of a prismatic variable).
+//! `atan2(y, x)`, `exp`, `ln`, `atan`, `asin`, `acos`, and `sin(u)`, `cos(u)` of an argument
+//! that is not an integer sum of base angles (`sin(l*th)`, the sine of a prismatic variable).
 //!
 //! Each is interned for the expansion by its kind and its arguments in normal form, so that
 //! equal functions of equal arguments are one atom and equality stays decidable up to the
@@ -24,6 +24,48 @@ pub enum Kind {
     Atan2,
     Sin,
     Cos,
+    Exp,
+    Ln,
+    Atan,
+    Asin,
+    Acos,
+}
+
+impl Kind {
+    /// The function's name as the input writes it (and the runtime's `__private` names it).
+    pub fn name(self) -> &'static str {
+        match self {
+            Kind::Sqrt => "sqrt",
+            Kind::Recip => "recip",
+            Kind::Tan => "tan",
+            Kind::Atan2 => "atan2",
+            Kind::Sin => "sin",
+            Kind::Cos => "cos",
+            Kind::Exp => "exp",
+            Kind::Ln => "ln",
+            Kind::Atan => "atan",
+            Kind::Asin => "asin",
+            Kind::Acos => "acos",
+        }
+    }
+
+    /// The value at numbers (y, x for atan2).
+    pub fn apply(self, args: &[f64]) -> f64 {
+        let x = args.first().copied().unwrap_or(f64::NAN);
+        match self {
+            Kind::Sqrt => x.sqrt(),
+            Kind::Recip => 1.0 / x,
+            Kind::Tan => x.tan(),
+            Kind::Atan2 => x.atan2(args.get(1).copied().unwrap_or(f64::NAN)),
+            Kind::Sin => x.sin(),
+            Kind::Cos => x.cos(),
+            Kind::Exp => x.exp(),
+            Kind::Ln => x.ln(),
+            Kind::Atan => x.atan(),
+            Kind::Asin => x.asin(),
+            Kind::Acos => x.acos(),
+        }
+    }
 }
 
 /// One interned function: its kind and arguments (two for `atan2`: y, then x).
@@ -108,10 +150,15 @@ pub fn recip(u: &Poly) -> Poly {
     atom_or_nan(Kind::Recip, vec![u.scale(inverse)]).scale(inverse)
 }
 
-pub fn tan(u: &Poly) -> Poly {
+/// A function of one argument (not `Recip`, whose constructor normalises): a number for a
+/// constant argument, else its atom.
+pub fn unary(kind: Kind, u: &Poly) -> Poly {
+    if kind == Kind::Recip {
+        return recip(u);
+    }
     match u.as_constant() {
-        Some(c) => numeric(c.to_f64().tan()),
-        None => atom_or_nan(Kind::Tan, vec![u.clone()]),
+        Some(c) => numeric(kind.apply(&[c.to_f64()])),
+        None => atom_or_nan(kind, vec![u.clone()]),
     }
 }
 
@@ -123,17 +170,11 @@ pub fn atan2(y: &Poly, x: &Poly) -> Poly {
 }
 
 pub fn sin(u: &Poly) -> Poly {
-    match u.as_constant() {
-        Some(c) => numeric(c.to_f64().sin()),
-        None => atom_or_nan(Kind::Sin, vec![u.clone()]),
-    }
+    unary(Kind::Sin, u)
 }
 
 pub fn cos(u: &Poly) -> Poly {
-    match u.as_constant() {
-        Some(c) => numeric(c.to_f64().cos()),
-        None => atom_or_nan(Kind::Cos, vec![u.clone()]),
-    }
+    unary(Kind::Cos, u)
 }
 
 /// The atom when `p` is exactly one atom with coefficient 1.
@@ -165,6 +206,14 @@ pub fn derivative(id: u16, atom: Option<Atom>, rates: &[i8]) -> Poly {
         }
         Kind::Sin => &d(&first) * &cos(&first),
         Kind::Cos => -&(&d(&first) * &sin(&first)),
+        Kind::Exp => &d(&first) * &this,
+        // ln(u)' = u'/u
+        Kind::Ln => &d(&first) * &recip(&first),
+        // atan(u)' = u'/(1 + u^2)
+        Kind::Atan => &d(&first) * &recip(&(&Poly::int(1) + &(&first * &first))),
+        // asin(u)' = u'/sqrt(1 - u^2), acos(u)' = -u'/sqrt(1 - u^2)
+        Kind::Asin => &d(&first) * &recip(&sqrt(&(&Poly::int(1) - &(&first * &first)))),
+        Kind::Acos => -&(&d(&first) * &recip(&sqrt(&(&Poly::int(1) - &(&first * &first))))),
     }
 }
 
@@ -206,15 +255,7 @@ pub fn depends_on_joint(id: u16, joint: usize) -> bool {
 pub fn eval(id: u16, value: &dyn Fn(Atom) -> f64) -> f64 {
     let Some(f) = get(id) else { return 0.0 };
     let args: Vec<f64> = f.args.iter().map(|a| a.eval(value)).collect();
-    let x = args.first().copied().unwrap_or(0.0);
-    match f.kind {
-        Kind::Sqrt => x.sqrt(),
-        Kind::Recip => 1.0 / x,
-        Kind::Tan => x.tan(),
-        Kind::Atan2 => x.atan2(args.get(1).copied().unwrap_or(0.0)),
-        Kind::Sin => x.sin(),
-        Kind::Cos => x.cos(),
-    }
+    f.kind.apply(&args)
 }
 
 /// The product rules of the module doc, for `Poly`'s multiplication: `Some(replacement)`
@@ -258,12 +299,9 @@ pub fn text(id: u16, show: &dyn Fn(&Poly) -> String) -> String {
     let Some(f) = get(id) else { return "?".to_string() };
     let args: Vec<String> = f.args.iter().map(show).collect();
     match f.kind {
-        Kind::Sqrt => format!("sqrt({})", args[0]),
         Kind::Recip => format!("1/({})", args[0]),
-        Kind::Tan => format!("tan({})", args[0]),
         Kind::Atan2 => format!("atan2({}, {})", args[0], args.get(1).map(String::as_str).unwrap_or("")),
-        Kind::Sin => format!("sin({})", args[0]),
-        Kind::Cos => format!("cos({})", args[0]),
+        kind => format!("{}({})", kind.name(), args[0]),
     }
 }
 
@@ -297,7 +335,8 @@ mod tests {
         forget();
         let u = &(&x() * &x()) + &Poly::int(2);
         let y = &x() + &Poly::int(1);
-        let cases = [sqrt(&u), recip(&u), tan(&x()), atan2(&y, &u), sin(&u), &cos(&u) * &sqrt(&u)];
+        let half = x().scale(Number::one_over(3));
+        let cases = [sqrt(&u), recip(&u), unary(Kind::Tan, &x()), atan2(&y, &u), sin(&u), &cos(&u) * &sqrt(&u), unary(Kind::Exp, &y), unary(Kind::Ln, &u), unary(Kind::Atan, &u), unary(Kind::Asin, &half), unary(Kind::Acos, &half)];
         for f in cases {
             let df = f.derivative(Some(Atom::Slide(0)), &[]);
             for x0 in [-1.3, 0.2, 0.9] {
