@@ -18,31 +18,13 @@ pub fn generate(model: &Model, f: &OutputFormulas) -> TokenStream {
     let n = Literal::usize_unsuffixed(robot.dof());
     let params = &robot.params;
     let (attrs, cfgs, derives) = super::split_attributes(&robot.attrs);
-    let fields = match params.is_empty() {
-        true => quote!({ _scalar: ::core::marker::PhantomData<T> }),
-        false => {
-            let docs = params.iter().map(|p| format!("The parameter `{p}` of the expressions."));
-            quote!({ #( #[doc = #docs] pub #params: T, )* })
-        }
-    };
-    let constructor = match params.is_empty() {
-        true => quote!(Self { _scalar: ::core::marker::PhantomData }),
-        false => quote!(Self { #(#params),* }),
-    };
+    let param_doc = |p: &proc_macro2::Ident| format!("The parameter `{p}` of the expressions.");
+    let super::Opening { fields, constructor, default_impl } = super::opening(robot, &param_doc, &cfgs, &derives);
     let methods = methods(model, f);
     let costs: Vec<(String, Ops)> = methods.iter().filter_map(|m| m.ops.map(|o| (m.name.clone(), o))).collect();
     let lu = f.square.as_ref().is_some_and(|sq| matches!(sq.solve, crate::formulas::Solve::Lu { .. }));
     let symbolic = hygiene::absolute_paths(symbolic(model, &costs, lu));
     let items = super::method_items(&methods);
-    let user_default = derives.iter().any(|d| d.segments.last().is_some_and(|s| s.ident == "Default"));
-    let default_impl = (params.is_empty() && !user_default).then(|| {
-        quote! {
-            #(#cfgs)*
-            impl<T: ::jacobian::__private::Real> ::core::default::Default for #name<T> {
-                fn default() -> Self { Self::new() }
-            }
-        }
-    });
     let new_doc = super::describe::new_doc(model);
     let dof_doc = format!("The number of joints: {}.", robot.dof());
     let joint_limits = super::joint_limits_const(robot);

@@ -38,35 +38,18 @@ pub fn generate(model: &Model, formulas: &Formulas) -> TokenStream {
     let attrs = &robot.attrs;
     let n = Literal::usize_unsuffixed(robot.dof());
     let params = &robot.params;
-    let fields = if params.is_empty() {
-        quote!({ _scalar: ::core::marker::PhantomData<T> })
-    } else {
-        let docs = params.iter().map(|p| format!("The link parameter `{p}` of the DH table (the table's length unit, or radians in an angle column)."));
-        quote!({ #( #[doc = #docs] pub #params: T, )* })
+    let (attrs, cfgs, derives) = split_attributes(attrs);
+    let param_doc = |p: &proc_macro2::Ident| match robot.expressions {
+        Some(_) => format!("The parameter `{p}` of the expressions."),
+        None => format!("The link parameter `{p}` of the DH table (the table's length unit, or radians in an angle column)."),
     };
-    let constructor_body = if params.is_empty() {
-        quote!(Self { _scalar: ::core::marker::PhantomData })
-    } else {
-        quote!(Self { #(#params),* })
-    };
+    let Opening { fields, constructor: constructor_body, default_impl } = opening(robot, &param_doc, &cfgs, &derives);
     let methods = model.all_methods(formulas);
     // The emitters' own tokens get ::core paths; the user's (attributes, names) stay as written.
     let method_tokens = method_items(&methods);
     let costs: Vec<(String, Ops)> = methods.iter().filter_map(|m| m.ops.map(|o| (m.name.clone(), o))).collect();
     let lu = formulas.square.as_ref().is_some_and(|sq| matches!(sq.solve, crate::formulas::Solve::Lu { .. }));
     let symbolic = hygiene::absolute_paths(describe::symbolic(model, &costs, lu));
-    let (attrs, cfgs, derives) = split_attributes(attrs);
-    // A user's own `#[derive(Default)]` gives the same value (a robot without parameters has
-    // none to default); two impls would conflict.
-    let user_default = derives.iter().any(|d| d.segments.last().is_some_and(|s| s.ident == "Default"));
-    let default_impl = (params.is_empty() && !user_default).then(|| {
-        quote! {
-            #(#cfgs)*
-            impl<T: ::jacobian::__private::Real> ::core::default::Default for #name<T> {
-                fn default() -> Self { Self::new() }
-            }
-        }
-    });
     let new_doc = describe::new_doc(model);
     let dof_doc = format!("The number of joints: {}.", robot.dof());
     // A URDF robot: the file is a dependency of the build, and its joint limits are constants.
@@ -134,6 +117,37 @@ pub fn generate(model: &Model, formulas: &Formulas) -> TokenStream {
 
         #urdf_dependency
     }
+}
+
+/// What every robot's expansion opens with: the struct's fields (its parameters, each with
+/// its doc), `new`'s body, and `Default` for a robot without parameters.
+pub(crate) struct Opening {
+    pub fields: TokenStream,
+    pub constructor: TokenStream,
+    pub default_impl: Option<TokenStream>,
+}
+
+pub(crate) fn opening(robot: &crate::lower::model::Robot, param_doc: &dyn Fn(&proc_macro2::Ident) -> String, cfgs: &[&syn::Attribute], derives: &[syn::Path]) -> Opening {
+    let (name, params) = (&robot.name, &robot.params);
+    let (fields, constructor) = match params.is_empty() {
+        true => (quote!({ _scalar: ::core::marker::PhantomData<T> }), quote!(Self { _scalar: ::core::marker::PhantomData })),
+        false => {
+            let docs = params.iter().map(param_doc);
+            (quote!({ #( #[doc = #docs] pub #params: T, )* }), quote!(Self { #(#params),* }))
+        }
+    };
+    // A user's own `#[derive(Default)]` gives the same value (a robot without parameters has
+    // none to default); two impls would conflict.
+    let user_default = derives.iter().any(|d| d.segments.last().is_some_and(|s| s.ident == "Default"));
+    let default_impl = (params.is_empty() && !user_default).then(|| {
+        quote! {
+            #(#cfgs)*
+            impl<T: ::jacobian::__private::Real> ::core::default::Default for #name<T> {
+                fn default() -> Self { Self::new() }
+            }
+        }
+    });
+    Opening { fields, constructor, default_impl }
 }
 
 /// Each method with its rustdoc, `#[inline]`, and the emitters' own paths made absolute.
