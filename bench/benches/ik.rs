@@ -1,0 +1,222 @@
+//! Inverse kinematics on TRAC-IK's protocol (Beeson and Ames 2015): for each arm, 10,000
+//! poses from joint vectors drawn uniformly within the limits (continuous joints within one
+//! turn), each solved from the middle of the limits, failures counted and timed; then the
+//! same poses tracked, the seed at the answer plus up to 0.05 rad of noise per joint. k's
+//! Jacobian solver runs on the first 1,000 of the same poses, at the same tolerances (1e-5 m,
+//! 1e-5 rad) with 100 tries.
+//!
+//! Every answer is checked before anything is reported: the pose of each returned `q` is
+//! computed again by k from the same URDF (an implementation this crate did not write), and
+//! must be within the tolerances of the target; and every `q` is within the URDF's limits.
+//!
+//! `cargo bench -p jacobian-bench --bench ik` prints the table (release profile, one run).
+
+use std::path::Path;
+use std::time::{Duration, Instant};
+
+use jacobian::ik::{IkOptions, IkRobot};
+use k::InverseKinematicsSolver;
+use jacobian::nalgebra::IsometryMatrix3;
+
+jacobian::robot! {
+    /// Universal Robots UR5, `world` to `ee_link`.
+    pub struct Ur5;
+    urdf: "../tests/corpus/ur5.urdf", base: "world", tip: "ee_link";
+    generate: ;
+}
+
+jacobian::robot! {
+    /// Franka Panda to its TCP.
+    pub struct Panda;
+    urdf: "../tests/corpus/panda.urdf", base: "panda_link0", tip: "panda_hand_tcp";
+    generate: ;
+}
+
+jacobian::robot! {
+    /// UFactory xArm7 to its end effector.
+    pub struct Xarm7;
+    urdf: "../tests/corpus/xarm7.urdf", base: "world", tip: "link_eef";
+    generate: ;
+}
+
+jacobian::robot! {
+    /// Kinova Gen3 (7 joints) to its end effector.
+    pub struct Gen3;
+    urdf: "../tests/corpus/kinova_gen3.urdf", base: "base_link", tip: "end_effector_link";
+    generate: ;
+}
+
+jacobian::robot! {
+    /// KUKA LBR iiwa 14 R820 to `tool0`.
+    pub struct Iiwa14;
+    urdf: "../tests/corpus/kuka_iiwa14.urdf", base: "base_link", tip: "tool0";
+    generate: ;
+}
+
+jacobian::robot! {
+    /// Unimation PUMA 560.
+    pub struct Puma560;
+    urdf: "../tests/corpus/puma560.urdf", base: "link1", tip: "link7";
+    generate: ;
+}
+
+const POSES: usize = 10_000;
+const K_POSES: usize = 1_000;
+const NOISE: f64 = 0.05;
+
+/// xorshift64*: the same poses on every run.
+struct Rng(u64);
+
+impl Rng {
+    fn uniform(&mut self) -> f64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        (self.0.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+/// Each joint's (lower, upper), a continuous joint's one turn.
+fn ranges<const N: usize>(limits: &[Option<(f64, f64)>]) -> [(f64, f64); N] {
+    std::array::from_fn(|i| limits.get(i).copied().flatten().unwrap_or((-std::f64::consts::PI, std::f64::consts::PI)))
+}
+
+/// The joint of `file` whose child link is `tip`, for k (which finds nodes by joint).
+fn joint_to(file: &str, tip: &str) -> String {
+    let text = std::fs::read_to_string(file).unwrap_or_else(|e| panic!("{file}: {e}"));
+    for block in text.split("<joint").skip(1) {
+        let attr = |key: &str, within: &str| within.split(&format!("{key}=\"")).nth(1).and_then(|r| r.split('"').next()).map(str::to_string);
+        let name = attr("name", block.split('>').next().unwrap_or(""));
+        let child = block.split("<child").nth(1).and_then(|c| attr("link", c));
+        if child.as_deref() == Some(tip) {
+            return name.unwrap_or_default();
+        }
+    }
+    panic!("{file}: no joint to {tip}")
+}
+
+fn k_arm(file: &str, tip: &str, dof: usize) -> k::SerialChain<f64> {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(file);
+    let tree = k::Chain::<f64>::from_urdf_file(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let end = tree.find(&joint_to(path.to_str().unwrap_or_default(), tip)).unwrap_or_else(|| panic!("{file}: no end"));
+    let arm = k::SerialChain::from_end(end);
+    assert_eq!(arm.dof(), dof, "{file}");
+    arm
+}
+
+fn to_k(p: &IsometryMatrix3<f64>) -> k::nalgebra::Isometry3<f64> {
+    let t = p.translation.vector;
+    let r = p.rotation.matrix();
+    let m = k::nalgebra::Matrix3::new(r[(0, 0)], r[(0, 1)], r[(0, 2)], r[(1, 0)], r[(1, 1)], r[(1, 2)], r[(2, 0)], r[(2, 1)], r[(2, 2)]);
+    let rotation = k::nalgebra::UnitQuaternion::from_rotation_matrix(&k::nalgebra::Rotation3::from_matrix_unchecked(m));
+    k::nalgebra::Isometry3::from_parts(k::nalgebra::Translation3::new(t.x, t.y, t.z), rotation)
+}
+
+/// The distance [m] and angle [rad] between k's pose of `q` and `target`.
+fn k_error(arm: &k::SerialChain<f64>, q: &[f64], target: &IsometryMatrix3<f64>) -> (f64, f64) {
+    arm.set_joint_positions_unchecked(q);
+    arm.update_transforms();
+    let pose = arm.end_transform();
+    let goal = to_k(target);
+    let dp = (pose.translation.vector - goal.translation.vector).norm();
+    (dp, pose.rotation.angle_to(&goal.rotation))
+}
+
+struct Row {
+    name: &'static str,
+    solved: usize,
+    mean: Duration,
+    tracking_solved: usize,
+    tracking_mean: Duration,
+    k_solved: usize,
+    k_mean: Duration,
+}
+
+fn run<R: IkRobot<f64, N> + jacobian::Kinematics<f64, N>, const N: usize>(name: &'static str, robot: &R, limits: &[Option<(f64, f64)>], file: &str, tip: &str) -> Row {
+    let range = ranges::<N>(limits);
+    let mid: [f64; N] = range.map(|(lo, hi)| 0.5 * (lo + hi));
+    let mut rng = Rng(0x1234_5678_9abc_def1 ^ name.len() as u64);
+    let goals: Vec<[f64; N]> = (0..POSES).map(|_| range.map(|(lo, hi)| lo + (hi - lo) * rng.uniform())).collect();
+    let targets: Vec<IsometryMatrix3<f64>> = goals.iter().map(|q| robot.forward(q)).collect();
+    let options = IkOptions::default();
+    let arm = k_arm(file, tip, N);
+    let check = |q: &[f64; N], target: &IsometryMatrix3<f64>| {
+        let (dp, angle) = k_error(&arm, q, target);
+        assert!(dp <= 1.01e-5 && angle <= 1.01e-5, "{name}: k puts the answer {dp:e} m and {angle:e} rad from the target");
+        for (i, (&x, &(lo, hi))) in q.iter().zip(&range).enumerate() {
+            if limits.get(i).copied().flatten().is_some() {
+                assert!(lo - 1e-12 <= x && x <= hi + 1e-12, "{name}: joint {i} at {x} outside [{lo}, {hi}]");
+            }
+        }
+    };
+    // Cold: from the middle of the limits.
+    let start = Instant::now();
+    let answers: Vec<_> = targets.iter().map(|t| jacobian::ik::solve(robot, t, &mid, &options)).collect();
+    let mean = start.elapsed() / POSES as u32;
+    let solved = answers.iter().filter(|a| a.is_ok()).count();
+    for (a, t) in answers.iter().zip(&targets) {
+        if let Ok(s) = a {
+            check(&s.q, t);
+        }
+    }
+    // Tracking: from the answer plus noise.
+    let seeds: Vec<[f64; N]> = goals.iter().map(|q| q.map(|x| x + NOISE * (2.0 * rng.uniform() - 1.0))).collect();
+    let start = Instant::now();
+    let tracked: Vec<_> = targets.iter().zip(&seeds).map(|(t, s)| jacobian::ik::solve(robot, t, s, &options)).collect();
+    let tracking_mean = start.elapsed() / POSES as u32;
+    let tracking_solved = tracked.iter().filter(|a| a.is_ok()).count();
+    for (a, t) in tracked.iter().zip(&targets) {
+        if let Ok(s) = a {
+            check(&s.q, t);
+        }
+    }
+    // k's Jacobian solver on the first poses, from the same middle.
+    let solver = k::JacobianIkSolver::new(1e-5, 1e-5, 0.5, 100);
+    let mut k_solved = 0;
+    let start = Instant::now();
+    for t in targets.iter().take(K_POSES) {
+        arm.set_joint_positions_unchecked(&mid);
+        if solver.solve(&arm, &to_k(t)).is_ok() {
+            k_solved += 1;
+        }
+    }
+    let k_mean = start.elapsed() / K_POSES as u32;
+    Row { name, solved, mean, tracking_solved, tracking_mean, k_solved, k_mean }
+}
+
+fn percent(n: usize, of: usize) -> String {
+    format!("{:.2}%", 100.0 * n as f64 / of as f64)
+}
+
+fn micros(d: Duration) -> String {
+    format!("{:.2} us", d.as_secs_f64() * 1e6)
+}
+
+fn main() {
+    if std::env::args().any(|a| a == "--list") {
+        println!("ik: bench");
+        return;
+    }
+    let rows = [
+        run("UR5", &Ur5::new(), &Ur5::JOINT_LIMITS, "../tests/corpus/ur5.urdf", "ee_link"),
+        run("Panda", &Panda::new(), &Panda::JOINT_LIMITS, "../tests/corpus/panda.urdf", "panda_hand_tcp"),
+        run("xArm7", &Xarm7::new(), &Xarm7::JOINT_LIMITS, "../tests/corpus/xarm7.urdf", "link_eef"),
+        run("Kinova Gen3", &Gen3::new(), &Gen3::JOINT_LIMITS, "../tests/corpus/kinova_gen3.urdf", "end_effector_link"),
+        run("KUKA iiwa 14", &Iiwa14::new(), &Iiwa14::JOINT_LIMITS, "../tests/corpus/kuka_iiwa14.urdf", "tool0"),
+        run("PUMA 560", &Puma560::new(), &Puma560::JOINT_LIMITS, "../tests/corpus/puma560.urdf", "link7"),
+    ];
+    println!("| arm | solved from the middle ({POSES} poses) | mean time | tracking solved | tracking mean | k solved ({K_POSES} poses) | k mean |");
+    println!("|---|---:|---:|---:|---:|---:|---:|");
+    for r in rows {
+        println!(
+            "| {} | {} | {} | {} | {} | {} | {} |",
+            r.name,
+            percent(r.solved, POSES),
+            micros(r.mean),
+            percent(r.tracking_solved, POSES),
+            micros(r.tracking_mean),
+            percent(r.k_solved, K_POSES),
+            micros(r.k_mean)
+        );
+    }
+}
