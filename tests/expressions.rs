@@ -246,3 +246,16 @@ fn inverse_kinematics_of_outputs_reaches_them() {
     let solution = polar.inverse_kinematics(&target, &[0.1, 0.3], &options).expect("reachable");
     assert!((polar.forward(&solution.q) - target).amax() <= options.position_tolerance);
 }
+
+#[test]
+fn expressions_compute_in_f32_too() {
+    let (a, b) = (Polar::<f32>::new(0.7), Polar::new(0.7));
+    let (p, r) = (Planar3R::<f32>::new(0.7, 0.5, 0.3), Planar3R::new(0.7, 0.5, 0.3));
+    for q in Q {
+        let q2 = [q[0] / 2.0, q[1].abs() + 0.2];
+        let single = a.jacobian(&q2.map(|x| x as f32)).map(f64::from);
+        assert!((single - b.jacobian(&q2)).amax() < 1e-4, "{q2:?}");
+        let single = p.jacobian(&q.map(|x| x as f32)).map(f64::from);
+        assert!((single - r.jacobian(&q)).amax() < 1e-5, "{q:?}");
+    }
+}
