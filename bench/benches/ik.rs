@@ -128,6 +128,8 @@ struct Row {
     mean: Duration,
     tracking_solved: usize,
     tracking_mean: Duration,
+    /// Mean iterations per tracked pose.
+    tracking_iterations: f64,
     k_solved: usize,
     k_mean: Duration,
 }
@@ -165,6 +167,11 @@ fn run<R: IkRobot<f64, N> + jacobian::Kinematics<f64, N>, const N: usize>(name: 
     let tracked: Vec<_> = targets.iter().zip(&seeds).map(|(t, s)| jacobian::ik::solve(robot, t, s, &options)).collect();
     let tracking_mean = start.elapsed() / POSES as u32;
     let tracking_solved = tracked.iter().filter(|a| a.is_ok()).count();
+    let tracking_iterations = tracked.iter().map(|a| match a {
+        Ok(s) => s.iterations,
+        Err(jacobian::ik::IkError::NotConverged(s)) => s.iterations,
+        Err(_) => 0,
+    }).sum::<usize>() as f64 / POSES as f64;
     for (a, t) in tracked.iter().zip(&targets) {
         if let Ok(s) = a {
             check(&s.q, t);
@@ -181,7 +188,7 @@ fn run<R: IkRobot<f64, N> + jacobian::Kinematics<f64, N>, const N: usize>(name: 
         }
     }
     let k_mean = start.elapsed() / K_POSES as u32;
-    Row { name, solved, mean, tracking_solved, tracking_mean, k_solved, k_mean }
+    Row { name, solved, mean, tracking_solved, tracking_mean, tracking_iterations, k_solved, k_mean }
 }
 
 fn percent(n: usize, of: usize) -> String {
@@ -205,16 +212,17 @@ fn main() {
         run("KUKA iiwa 14", &Iiwa14::new(), &Iiwa14::JOINT_LIMITS, "../tests/corpus/kuka_iiwa14.urdf", "tool0"),
         run("PUMA 560", &Puma560::new(), &Puma560::JOINT_LIMITS, "../tests/corpus/puma560.urdf", "link7"),
     ];
-    println!("| arm | solved from the middle ({POSES} poses) | mean time | tracking solved | tracking mean | k solved ({K_POSES} poses) | k mean |");
-    println!("|---|---:|---:|---:|---:|---:|---:|");
+    println!("| arm | solved from the middle ({POSES} poses) | mean time | tracking solved | tracking mean | tracking iterations | k solved ({K_POSES} poses) | k mean |");
+    println!("|---|---:|---:|---:|---:|---:|---:|---:|");
     for r in rows {
         println!(
-            "| {} | {} | {} | {} | {} | {} | {} |",
+            "| {} | {} | {} | {} | {} | {:.2} | {} | {} |",
             r.name,
             percent(r.solved, POSES),
             micros(r.mean),
             percent(r.tracking_solved, POSES),
             micros(r.tracking_mean),
+            r.tracking_iterations,
             percent(r.k_solved, K_POSES),
             micros(r.k_mean)
         );
