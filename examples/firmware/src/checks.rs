@@ -11,6 +11,36 @@ pub fn run(report: &mut Report) {
     run_two_link(report);
     run_puma(report);
     run_solo(report);
+    run_polar(report);
+}
+
+/// Kinematics given as expressions, with square roots, atan2, a tangent and a division: the
+/// outputs, their Jacobian, det, joint rates and inverse kinematics in f32 against the same
+/// code in f64 on the chip (the host tests hold the f64 code to sympy and finite
+/// differences).
+fn run_polar(report: &mut Report) {
+    use crate::robots::Polar;
+    const NAME: &str = "Polar";
+    report.comment("Polar: outputs given as expressions (sqrt, atan2, tan, a division), f32 against f64 on the chip");
+    let (r32, r64) = (Polar::<f32>::new(0.7), Polar::<f64>::new(0.7));
+    let cases: [[f32; 2]; 4] = [[0.3, 0.5], [-1.1, 0.9], [2.0, 0.2], [0.7, 1.4]];
+    for (case, q) in (0u32..).zip(cases) {
+        let q64 = q.map(f64::from);
+        let (j32, j64) = (r32.jacobian(&q), r64.jacobian(&q64));
+        let error = (j32.map(f64::from) - j64).amax() / j64.amax().max(1.0);
+        report.within(NAME, case, "jacobian f32 vs f64", error as f32, 1e-5);
+        let (d32, d64) = (r32.det(&q), r64.det(&q64));
+        report.within(NAME, case, "det f32 vs f64", ((f64::from(d32) - d64).abs() / d64.abs().max(1.0)) as f32, 1e-5);
+        let v = SVector::<f32, 2>::new(0.1, -0.2);
+        if let (Some(a), Some(b)) = (r32.joint_rates(&q, &v), r64.joint_rates(&q64, &v.map(f64::from))) {
+            report.within(NAME, case, "joint_rates f32 vs f64", ((a.map(f64::from) - b).amax() / b.amax().max(1.0)) as f32, 1e-4);
+        }
+        // Inverse kinematics of the outputs at q, from a seed off it.
+        let options = jacobian::ik::IkOptions { position_tolerance: 1e-4, ..jacobian::ik::IkOptions::default() };
+        let target = r32.forward(&q);
+        let reached = r32.inverse_kinematics(&target, &[q[0] + 0.2, q[1] + 0.1], &options).map(|s| (r32.forward(&s.q) - target).amax());
+        report.within(NAME, case, "inverse_kinematics: outputs reached", reached.unwrap_or(f32::INFINITY), 1e-4);
+    }
 }
 
 /// Solo-12's four feet's Jacobians and gravity torques in f32 against the same code in f64

@@ -80,3 +80,14 @@ jacobian::robot! {
     floating_base;
     generate: frame_jacobians, gravity_torques;
 }
+
+jacobian::robot! {
+    /// Kinematics given as expressions with function atoms (a square root, atan2, a tangent
+    /// and a division): polar coordinates of a point moved by a revolute and a prismatic
+    /// joint (the test firmware only).
+    #[cfg(feature = "report")]
+    pub struct Polar;
+    params: l;
+    joints: [th, x: prismatic];
+    forward: [r = sqrt((l*cos(th) + x)^2 + (l*sin(th))^2), psi = atan2(l*sin(th), l*cos(th) + x) + tan(0.5*th) / (2 + x^2)];
+}
