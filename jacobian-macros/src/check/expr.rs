@@ -206,8 +206,7 @@ fn constant(e: &Expr) -> syn::Result<(Number, Number)> {
 /// The value of a constant expression, as a number (`pi` rounded to f64).
 fn constant_value(c: &Checked) -> Option<Number> {
     match c {
-        Checked::Const { radians, pi } if pi.is_zero() => Some(*radians),
-        Checked::Const { radians, pi } => Some(*radians + Number::approx(pi.to_f64() * std::f64::consts::PI, pi.to_f64().abs() * f64::EPSILON * 4.0)),
+        Checked::Const { radians, pi } => Some(constant_number(*radians, *pi)),
         Checked::Neg(x) => constant_value(x).map(|v| -v),
         Checked::Add(a, b) => Some(constant_value(a)? + constant_value(b)?),
         Checked::Sub(a, b) => Some(constant_value(a)? - constant_value(b)?),
@@ -217,16 +216,21 @@ fn constant_value(c: &Checked) -> Option<Number> {
         Checked::Div(a, b) => constant_value(a)?.checked_div(constant_value(b)?),
         Checked::Func(kind, args) => {
             let values: Option<Vec<f64>> = args.iter().map(|a| constant_value(a).map(Number::to_f64)).collect();
-            let v = apply(*kind, &values?);
+            let v = kind.apply(&values?);
             v.is_finite().then(|| Number::approx(v, 4.0 * f64::EPSILON * v.abs()))
         }
         _ => None,
     }
 }
 
-/// A function's value at numbers.
-fn apply(kind: crate::symbolic::func::Kind, args: &[f64]) -> f64 {
-    kind.apply(args)
+/// `radians + pi * multiple` as a number: exact without `pi`, else with pi's f64 (and its
+/// rounding in the error bound).
+pub fn constant_number(radians: Number, pi: Number) -> Number {
+    if pi.is_zero() {
+        return radians;
+    }
+    let value = pi.to_f64() * std::f64::consts::PI;
+    radians + Number::approx(value, 4.0 * f64::EPSILON * value.abs().max(1.0))
 }
 
 fn pow_number(c: Number, k: i32) -> Option<Number> {
@@ -280,7 +284,7 @@ fn call(e: &Expr, func: &Ident, args: &[Expr], scope: &Scope) -> syn::Result<Che
     // Rule: a constant argument is in the function's domain.
     let values: Option<Vec<f64>> = checked.iter().map(|c| constant_value(c).map(Number::to_f64)).collect();
     if let Some(v) = values {
-        if !apply(kind, &v).is_finite() {
+        if !kind.apply(&v).is_finite() {
             return Err(e.error(format!("`{known}` of {} is not a finite number", v.iter().map(|x| format!("{x}")).collect::<Vec<_>>().join(", "))));
         }
     }
@@ -370,7 +374,7 @@ pub fn eval(c: &Checked, params: &[f64], q: &[f64]) -> f64 {
         Checked::Sin(a) => angle(a).sin(),
         Checked::Cos(a) => angle(a).cos(),
         Checked::Div(a, b) => eval(a, params, q) / eval(b, params, q),
-        Checked::Func(kind, args) => apply(*kind, &args.iter().map(|a| eval(a, params, q)).collect::<Vec<_>>()),
+        Checked::Func(kind, args) => kind.apply(&args.iter().map(|a| eval(a, params, q)).collect::<Vec<_>>()),
     }
 }
 

@@ -150,6 +150,42 @@ fn task_rows(model: &Model) -> Vec<&'static str> {
     model.robot.task.as_ref().map(|t| t.rows.iter().map(|&r| TASK_ROWS[r]).collect()).unwrap_or_default()
 }
 
+/// A `SymbolicTask`: the task Jacobian, and for a square one its det, adjugate, how it is
+/// inverted and its singular conditions, for a redundant one its manipulability.
+pub(super) fn symbolic_task(names: &Names, t: &crate::derive::task::TaskAnalysis, rows: &[String], frame: &str, lu: bool, not_square: &str) -> TokenStream {
+    let jac = rows_tokens(&task_text(names, t));
+    let (det, adj, method, sing) = match &t.square {
+        Some(sq) => {
+            let det = task_det_text(names, t, sq);
+            let adj = match &sq.adjugate {
+                Some(a) => {
+                    let r = rows_tokens(&a.iter().map(|row| row.iter().map(|p| names.poly(p)).collect()).collect::<Vec<_>>());
+                    quote!(Some(#r))
+                }
+                None => quote!(None),
+            };
+            let method = inverse_method_text(sq, lu);
+            let sing = sq.singular.iter().map(|s| {
+                let (f, c) = (&s.text, &s.condition);
+                quote!(::jacobian::__private::SymbolicSingularity { factor: #f, condition: #c })
+            });
+            (quote!(Some(#det)), adj, method, quote!(&[#(#sing),*]))
+        }
+        None => (quote!(None), quote!(None), not_square.to_string(), quote!(&[])),
+    };
+    let manipulability = match &t.minors {
+        Some(m) => {
+            let text = manipulability_text(names, m);
+            quote!(Some(#text))
+        }
+        None => quote!(None),
+    };
+    quote!(::jacobian::__private::SymbolicTask {
+        rows: &[#(#rows),*], frame: #frame, jacobian: #jac, det: #det, adjugate: #adj,
+        inverse_method: #method, singularities: #sing, manipulability: #manipulability,
+    })
+}
+
 /// The `Symbolic` value.
 /// `lu`: the square task's inverse is the run-time LU (see `formulas::Solve`).
 pub fn symbolic(model: &Model, costs: &[(String, Ops)], lu: bool) -> TokenStream {
@@ -190,42 +226,14 @@ pub fn symbolic(model: &Model, costs: &[(String, Ops)], lu: bool) -> TokenStream
     };
     let task = match (&model.task, &model.robot.task) {
         (Some(t), Some(decl)) => {
-            let rows = task_rows(model);
+            let rows: Vec<String> = task_rows(model).iter().map(|r| r.to_string()).collect();
             let frame = match decl.frame {
                 TaskFrame::Base => "base",
                 TaskFrame::Tool => "tool",
             };
-            let jac = rows_tokens(&task_text(&names, t));
-            let (det, adj, method, sing) = match &t.square {
-                Some(sq) => {
-                    let det = task_det_text(&names, t, sq);
-                    let adj = match &sq.adjugate {
-                        Some(a) => {
-                            let r = rows_tokens(&a.iter().map(|row| row.iter().map(|p| names.poly(p)).collect()).collect::<Vec<_>>());
-                            quote!(Some(#r))
-                        }
-                        None => quote!(None),
-                    };
-                    let method = inverse_method_text(sq, lu);
-                    let sing = sq.singular.iter().map(|s| {
-                        let (f, c) = (&s.text, &s.condition);
-                        quote!(::jacobian::__private::SymbolicSingularity { factor: #f, condition: #c })
-                    });
-                    (quote!(Some(#det)), adj, method, quote!(&[#(#sing),*]))
-                }
-                None => (quote!(None), quote!(None), "none: the task is not square; use jacobian::redundancy for the pseudo-inverse".to_string(), quote!(&[])),
-            };
-            let manipulability = match &t.minors {
-                Some(m) => {
-                    let text = manipulability_text(&names, m);
-                    quote!(Some(#text))
-                }
-                None => quote!(None),
-            };
-            quote!(Some(::jacobian::__private::SymbolicTask {
-                rows: &[#(#rows),*], frame: #frame, jacobian: #jac, det: #det, adjugate: #adj,
-                inverse_method: #method, singularities: #sing, manipulability: #manipulability,
-            }))
+            let not_square = "none: the task is not square; use jacobian::redundancy for the pseudo-inverse";
+            let task = symbolic_task(&names, t, &rows, frame, lu, not_square);
+            quote!(Some(#task))
         }
         _ => quote!(None),
     };

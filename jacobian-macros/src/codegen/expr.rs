@@ -171,37 +171,10 @@ fn symbolic(model: &Model, costs: &[(String, Ops)], lu: bool) -> TokenStream {
     let output_names: Vec<String> = outputs.iter().map(|(n, _)| n.to_string()).collect();
     let forward: Vec<String> = outputs.iter().map(|(_, p)| names.poly(&crate::symbolic::trig::recombine(p))).collect();
     let jacobian = model.task.as_ref().map(|t| rows_tokens(&super::describe::task_text(&names, t))).unwrap_or_else(|| quote!(&[]));
+    let not_square = "none: fewer outputs than joints; use jacobian::redundancy for the pseudo-inverse";
     let task = model.task.as_ref().filter(|t| t.square.is_some() || t.minors.is_some()).map(|t| {
-        let (det, adj, method, sing) = match &t.square {
-            Some(sq) => {
-                let det = super::describe::task_det_text(&names, t, sq);
-                let adj = match &sq.adjugate {
-                    Some(a) => {
-                        let r = rows_tokens(&a.iter().map(|row| row.iter().map(|p| names.poly(p)).collect()).collect::<Vec<_>>());
-                        quote!(Some(#r))
-                    }
-                    None => quote!(None),
-                };
-                let sing = sq.singular.iter().map(|s| {
-                    let (f, c) = (&s.text, &s.condition);
-                    quote!(::jacobian::__private::SymbolicSingularity { factor: #f, condition: #c })
-                });
-                (quote!(Some(#det)), adj, super::describe::inverse_method_text(sq, lu), quote!(&[#(#sing),*]))
-            }
-            None => (quote!(None), quote!(None), "none: fewer outputs than joints; use jacobian::redundancy for the pseudo-inverse".to_string(), quote!(&[])),
-        };
-        let manipulability = match &t.minors {
-            Some(m) => {
-                let text = super::describe::manipulability_text(&names, m);
-                quote!(Some(#text))
-            }
-            None => quote!(None),
-        };
-        let jac = rows_tokens(&super::describe::task_text(&names, t));
-        quote!(Some(::jacobian::__private::SymbolicTask {
-            rows: &[#(#output_names),*], frame: "outputs", jacobian: #jac, det: #det, adjugate: #adj,
-            inverse_method: #method, singularities: #sing, manipulability: #manipulability,
-        }))
+        let task = super::describe::symbolic_task(&names, t, &output_names, "outputs", lu, not_square);
+        quote!(Some(#task))
     });
     let task = task.unwrap_or_else(|| quote!(None));
     let notes = super::describe::notes(model);

@@ -10,7 +10,6 @@ use crate::check::expr::{Angle as CheckedAngle, Checked, Form};
 use crate::lower::model::{AngleSource, BaseAngle, TrigCell};
 use crate::symbolic::frame::Frame;
 use crate::symbolic::func::{self, Kind};
-use crate::symbolic::number::Number;
 use crate::symbolic::poly::{trig_of_sum, Angle, Atom, Poly, TrigFn};
 use syn::Ident;
 
@@ -51,7 +50,7 @@ pub fn lower(e: crate::check::expr::Expressions, angles: &[BaseAngle]) -> Expres
 fn to_poly(c: &Checked, base_of: &dyn Fn(usize) -> usize) -> Poly {
     let f = |x: &Checked| to_poly(x, base_of);
     match c {
-        Checked::Const { radians, pi } => Poly::constant(constant(*radians, *pi)),
+        Checked::Const { radians, pi } => Poly::constant(crate::check::expr::constant_number(*radians, *pi)),
         Checked::Param(i) => Poly::atom(Atom::Param(*i as u16)),
         Checked::Joint(j) => Poly::atom(Atom::Slide(*j as u16)),
         Checked::Neg(x) => -&f(x),
@@ -73,15 +72,6 @@ fn to_poly(c: &Checked, base_of: &dyn Fn(usize) -> usize) -> Poly {
             }
         }
     }
-}
-
-/// `radians + pi * multiple` as a number: exact without `pi`, else the f64 nearest.
-fn constant(radians: Number, pi: Number) -> Number {
-    if pi.is_zero() {
-        return radians;
-    }
-    let value = radians.to_f64() + pi.to_f64() * std::f64::consts::PI;
-    radians + Number::approx(pi.to_f64() * std::f64::consts::PI, 4.0 * f64::EPSILON * value.abs().max(1.0))
 }
 
 /// sin or cos of `sum k_j th_j + constant`: the joints' part by the addition formulas (in
