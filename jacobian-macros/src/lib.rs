@@ -125,7 +125,7 @@ fn expand_stages(input: TokenStream, budget: &symbolic::budget::Budget) -> syn::
         let formulas = formulas::expr::outputs(&model, &polys);
         return Ok(codegen::expr::generate(&model, &formulas));
     }
-    let formulas = formulas::formulas(&model);
+    let formulas = formulas::share::share(formulas::formulas(&model));
     let mut out = codegen::generate(&model, &formulas);
     // A DH table's named frames and masses: the tree methods beside the chain's.
     if let Some(tree) = &robot.frames_tree {

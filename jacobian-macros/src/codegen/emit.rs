@@ -7,14 +7,17 @@ use crate::lower::model::{AngleSource, Robot};
 use crate::symbolic::poly::TrigFn;
 use crate::symbolic::number::Number;
 use proc_macro2::{Ident, Literal, Span, TokenStream};
-use quote::{format_ident, quote};
+use quote::{format_ident, quote, ToTokens};
+use crate::formulas::share::HostPart;
 
 pub struct Body {
-    /// The `let` statements.
+    /// The `let` statements (after the sines and cosines, unless the caller has them).
     pub statements: TokenStream,
     /// One expression per root.
     pub outputs: Vec<TokenStream>,
     pub ops: Ops,
+    /// The base angles the statements read the sine and cosine of, in prologue order.
+    pub bases: Vec<u16>,
 }
 
 pub fn lit_tokens(r: Number) -> TokenStream {
@@ -165,10 +168,7 @@ pub fn sin_cos_prologue(robot: &Robot, bases: &[u16]) -> TokenStream {
     if bases.len() < 2 {
         return bases.iter().map(|&b| sin_cos_statement(robot, b)).collect();
     }
-    let pairs = bases.iter().map(|&b| {
-        let (s, c) = (trig_ident(robot, b, TrigFn::Sin), trig_ident(robot, b, TrigFn::Cos));
-        quote!((#s, #c))
-    });
+    let pairs = trig_pairs(robot, bases);
     let angles = bases.iter().map(|&b| angle_tokens(robot, b as usize));
     let n = Literal::usize_unsuffixed(bases.len());
     let mut out = quote!(let [#(#pairs),*] = ::jacobian::__private::sin_cos_all::<T, #n>([#(#angles),*]););
@@ -178,7 +178,6 @@ pub fn sin_cos_prologue(robot: &Robot, bases: &[u16]) -> TokenStream {
 
 fn operand(robot: &Robot, dag: &Dag, id: Id, inputs: &[Ident]) -> TokenStream {
     match &dag.nodes[id] {
-        Node::Lit(r) => lit_tokens(*r),
         Node::Param(i) => {
             let p = param_ident(robot, *i);
             quote!(self.#p)
@@ -188,6 +187,7 @@ fn operand(robot: &Robot, dag: &Dag, id: Id, inputs: &[Ident]) -> TokenStream {
             let name = trig_ident(robot, *b, *f);
             quote!(#name)
         }
+        Node::Host(k) => host_ident(*k).into_token_stream(),
         Node::Input(k, i) => {
             let name = inputs.get(*k as usize).cloned().unwrap_or_else(|| format_ident!("input"));
             let i = Literal::usize_unsuffixed(*i as usize);
@@ -248,23 +248,22 @@ fn chunked(dag: &Dag, roots: &[Id], lets: Vec<(usize, TokenStream)>) -> TokenStr
 
 /// Emits the nodes reachable from `roots` (trig bases whose sin_cos the caller already has
 /// are listed in `given_trig` and skipped in the prologue).
-pub fn body(robot: &Robot, dag: &Dag, roots: &[Id], inputs: &[Ident], given_trig: bool) -> Body {
+/// `host`: what the formula takes from the body that methods share, which it calls after
+/// its prologue.
+pub fn body(robot: &Robot, dag: &Dag, roots: &[Id], inputs: &[Ident], given_trig: bool, host: Option<&HostPart>) -> Body {
     let live = dag.reachable(roots);
     let mut statements = TokenStream::new();
-    let mut bases: Vec<u16> = dag
-        .nodes
-        .iter()
-        .enumerate()
-        .filter(|(id, _)| live[*id])
-        .filter_map(|(_, n)| match n {
-            Node::Trig(b, _) => Some(*b),
-            _ => None,
-        })
-        .collect();
-    bases.sort_unstable();
-    bases.dedup();
+    let mut bases = dag.trig_bases(&live);
+    if let Some(h) = host {
+        bases.extend(&h.bases);
+        bases.sort_unstable();
+        bases.dedup();
+    }
     if !given_trig {
         statements.extend(sin_cos_prologue(robot, &bases));
+    }
+    if let Some(h) = host {
+        statements.extend(host_call(robot, dag, &live, h, &bases));
     }
     let mut lets: Vec<(usize, TokenStream)> = Vec::new();
     for (id, node) in dag.nodes.iter().enumerate() {
@@ -273,6 +272,10 @@ pub fn body(robot: &Robot, dag: &Dag, roots: &[Id], inputs: &[Ident], given_trig
         }
         let op = |x: Id| operand(robot, dag, x, inputs);
         let value = match node {
+            // A number is converted to T once per body, like any other node: a call of
+            // `lit` per use was the most frequent expression rustc had to check (a matrix's
+            // zeros).
+            Node::Lit(r) => lit_tokens(*r),
             Node::Add(a, b) => {
                 let (a, b) = (op(*a), op(*b));
                 quote!(#a + #b)
@@ -315,11 +318,55 @@ pub fn body(robot: &Robot, dag: &Dag, roots: &[Id], inputs: &[Ident], given_trig
     }
     statements.extend(chunked(dag, roots, lets));
     let outputs = roots.iter().map(|&r| operand(robot, dag, r, inputs)).collect();
-    let mut ops = dag.count_ops(&live);
+    // With shared values the code is the formula's own, and so is its count.
+    let mut ops = host.map_or_else(|| dag.count_ops(&live), |h| h.ops);
     if given_trig {
         ops.sin_cos = 0;
     }
-    Body { statements, outputs, ops }
+    Body { statements, outputs, ops, bases }
+}
+
+/// The name of the helper holding the body that methods share (`formulas::share`).
+pub const SHARED_BODY: &str = "__shared_body";
+
+/// `h<k>`: value `k` of the shared body.
+fn host_ident(k: u32) -> Ident {
+    format_ident!("h{}", k)
+}
+
+/// `let [h0, _, h2, ..]: [T; K] = self.__shared_body(q, [(s1, c1), ..]);`: the values of the
+/// shared body that the live nodes read, from the sines and cosines in `available`; the
+/// body's others are passed as (0, 1), since no value this method reads depends on them.
+pub fn host_call(robot: &Robot, dag: &Dag, live: &[bool], host: &HostPart, available: &[u16]) -> TokenStream {
+    let mut read = vec![false; host.values];
+    for (node, _) in dag.nodes.iter().zip(live).filter(|(_, &l)| l) {
+        if let Node::Host(k) = node {
+            if let Some(r) = read.get_mut(*k as usize) {
+                *r = true;
+            }
+        }
+    }
+    let names = read.iter().enumerate().map(|(k, &r)| match r {
+        true => host_ident(k as u32).into_token_stream(),
+        false => quote!(_),
+    });
+    let trig = host.body_bases.iter().zip(trig_pairs(robot, &host.body_bases)).map(|(b, pair)| match available.contains(b) {
+        true => pair,
+        false => quote!((::jacobian::__private::lit::<T>(0.0), ::jacobian::__private::lit::<T>(1.0))),
+    });
+    let (k, f) = (Literal::usize_unsuffixed(host.values), format_ident!("{}", SHARED_BODY));
+    quote!(let [#(#names),*]: [T; #k] = self.#f(q, [#(#trig),*]);)
+}
+
+/// `(s1, c1)` for each base angle: how a shared helper takes them (`methods::Shared`).
+pub fn trig_pairs(robot: &Robot, bases: &[u16]) -> Vec<TokenStream> {
+    bases
+        .iter()
+        .map(|&b| {
+            let (s, c) = (trig_ident(robot, b, TrigFn::Sin), trig_ident(robot, b, TrigFn::Cos));
+            quote!((#s, #c))
+        })
+        .collect()
 }
 
 /// (sin, cos) of a joint's named angle from the caller's `sin_cos[joint]`, with a constant
@@ -350,22 +397,9 @@ fn given_named_sin_cos(robot: &Robot, angle: usize) -> TokenStream {
 /// The prologue of a `*_sin_cos` method: each joint angle's (s, c) from the caller's
 /// `sin_cos[joint]`, with a constant offset folded in by the addition formulas; constant
 /// angles are computed as usual.
-pub fn given_sin_cos_statements(robot: &Robot, dag: &Dag, roots: &[Id]) -> TokenStream {
-    let live = dag.reachable(roots);
-    let mut bases: Vec<u16> = dag
-        .nodes
-        .iter()
-        .enumerate()
-        .filter(|(id, _)| live[*id])
-        .filter_map(|(_, n)| match n {
-            Node::Trig(b, _) => Some(*b),
-            _ => None,
-        })
-        .collect();
-    bases.sort_unstable();
-    bases.dedup();
+pub fn given_sin_cos_statements(robot: &Robot, bases: &[u16]) -> TokenStream {
     let mut out = TokenStream::new();
-    for b in bases {
+    for &b in bases {
         let s = trig_ident(robot, b, TrigFn::Sin);
         let c = trig_ident(robot, b, TrigFn::Cos);
         let terms = base_terms(robot, b as usize);

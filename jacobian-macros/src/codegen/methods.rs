@@ -5,11 +5,12 @@
 
 use super::emit::body;
 use super::{describe, numeric, Method, Model};
+use crate::formulas::dag::Ops;
 use crate::formulas::{Formula, Formulas, Solve, SquareFormulas};
 use crate::symbolic::matrix::Matrix;
 use crate::derive::task::SquareTask;
 use proc_macro2::{Literal, TokenStream};
-use quote::{format_ident, quote};
+use quote::{format_ident, quote, ToTokens};
 
 /// `SMatrix::from_array_storage(ArrayStorage([[col 0], [col 1], ...]))` from row-major outputs.
 pub(super) fn matrix_tokens(outputs: &[TokenStream], rows: usize, cols: usize) -> TokenStream {
@@ -29,7 +30,39 @@ pub(super) fn vector_tokens(outputs: &[TokenStream]) -> TokenStream {
 pub(super) struct Emitted {
     pub(super) statements: TokenStream,
     pub(super) outputs: Vec<TokenStream>,
-    pub(super) ops: crate::formulas::dag::Ops,
+    pub(super) ops: Ops,
+    /// The base angles the statements read the sine and cosine of.
+    pub(super) bases: Vec<u16>,
+}
+
+/// A body that several methods share, as one private `#[inline(always)]` helper that each
+/// calls after its own prologue. rustc type-checks and borrow-checks the body once instead
+/// of once per method, and checking the emitted statements is most of what a robot costs
+/// `cargo check`; inlined, each method's machine code is what it was with the body written
+/// out. Used for the body of `formulas::share` (`emit::SHARED_BODY`) and for methods that
+/// differ only in where their sines and cosines come from (`jacobian` and
+/// `jacobian_sin_cos`, `jacobian_dot_qd` and its `_sin_cos` twin).
+pub(super) struct Shared {
+    /// The helper's definition, emitted after the method that owns it.
+    pub(super) helper: TokenStream,
+    ident: proc_macro2::Ident,
+    inputs: Vec<proc_macro2::Ident>,
+    /// `o0`, `o1`, ..: the outputs after the call.
+    pub(super) outputs: Vec<TokenStream>,
+    /// What the body costs, its sines and cosines included.
+    pub(super) ops: Ops,
+    /// The base angles the body reads the sine and cosine of, in the order it takes them.
+    pub(super) bases: Vec<u16>,
+}
+
+impl Shared {
+    /// `let [o0, ..]: [T; K] = self.__name(q, .., [(s1, c1), ..]);`, after a prologue that
+    /// computed the sines and cosines of [`Shared::bases`].
+    pub(super) fn call(&self, robot: &crate::lower::model::Robot) -> TokenStream {
+        let (ident, inputs, outputs) = (&self.ident, &self.inputs, &self.outputs);
+        let (k, trig) = (Literal::usize_unsuffixed(outputs.len()), super::emit::trig_pairs(robot, &self.bases));
+        quote!(let [#(#outputs),*]: [T; #k] = self.#ident(q, #(#inputs,)* [#(#trig),*]);)
+    }
 }
 
 impl Model<'_> {
@@ -45,7 +78,7 @@ impl Model<'_> {
     /// `inputs`: the names of the method's vector arguments, in `Node::Input` order.
     pub(super) fn emit(&self, f: &Formula, inputs: &[&str], given_trig: bool) -> Emitted {
         let inputs: Vec<_> = inputs.iter().map(|i| format_ident!("{}", i)).collect();
-        let b = body(self.robot, &f.dag, &f.roots(), &inputs, given_trig);
+        let b = body(self.robot, &f.dag, &f.roots(), &inputs, given_trig, f.host.as_ref());
         let (guards, outputs) = b.outputs.split_at(2 * f.guards.len());
         let checks = guards.chunks(2).map(|pair| {
             let (v, s) = (&pair[0], &pair[1]);
@@ -56,7 +89,38 @@ impl Model<'_> {
             }
         });
         let statements = b.statements;
-        Emitted { statements: quote!(#statements #(#checks)*), outputs: outputs.to_vec(), ops: b.ops }
+        Emitted { statements: quote!(#statements #(#checks)*), outputs: outputs.to_vec(), ops: b.ops, bases: b.bases }
+    }
+
+    /// The helper holding the body that methods share (`formulas::share`): `combined`'s
+    /// formula with its outputs and the values other methods read from it.
+    pub(super) fn shared_body(&self, sharing: &crate::formulas::share::Sharing) -> TokenStream {
+        self.shared(super::emit::SHARED_BODY, &sharing.body, &[]).helper
+    }
+
+    /// `f`'s arithmetic as a [`Shared`] helper named `name`, taking `q`, the vector inputs
+    /// `inputs` (each `&[T; N]`, in `Node::Input` order) and the sines and cosines. `f` has
+    /// no guards: the methods that share a body return what it computes.
+    pub(super) fn shared(&self, name: &str, f: &Formula, inputs: &[&str]) -> Shared {
+        let e = self.emit(f, inputs, true);
+        let (n, k) = (self.n_lit(), Literal::usize_unsuffixed(e.outputs.len()));
+        let ident = format_ident!("{}", name);
+        let trig = super::emit::trig_pairs(self.robot, &e.bases);
+        let b = Literal::usize_unsuffixed(trig.len());
+        let inputs: Vec<_> = inputs.iter().map(|i| format_ident!("{}", i)).collect();
+        let (stmts, values) = (&e.statements, &e.outputs);
+        let helper = quote! {
+            #[inline(always)]
+            fn #ident(&self, q: &[T; #n], #(#inputs: &[T; #n],)* trig: [(T, T); #b]) -> [T; #k] {
+                let [#(#trig),*] = trig;
+                #stmts
+                [#(#values),*]
+            }
+        };
+        let outputs: Vec<TokenStream> = (0..e.outputs.len()).map(|i| format_ident!("o{}", i).into_token_stream()).collect();
+        let mut ops = e.ops;
+        ops.sin_cos = e.bases.len();
+        Shared { helper, ident, inputs, outputs, ops, bases: e.bases }
     }
 
     fn forward(&self, f: &Formula) -> Method {
@@ -159,11 +223,32 @@ impl Model<'_> {
         Method { name: name.into(), doc: describe::combined_doc(det.is_some(), e.ops), tokens, ops }
     }
 
+    /// `jacobian` and `jacobian_sin_cos`, through one [`Shared`] body when their arithmetic
+    /// is the same (it differs where the cheaper of the closed forms and the staged chain is
+    /// another once the sines and cosines are given).
+    fn base_jacobians(&self, f: &Formulas) -> [Method; 2] {
+        let m = self.derived.as_ref().map(|d| &d.jacobian);
+        if !f.jacobian.same_as(&f.jacobian_sin_cos) {
+            return [self.jacobian_method("jacobian", &f.jacobian, m, "base", 6), self.jacobian_sin_cos_method(&f.jacobian_sin_cos)];
+        }
+        let shared = self.shared("__jacobian_body", &f.jacobian, &[]);
+        let Shared { helper, outputs, ops, bases, .. } = &shared;
+        let (value, call) = (matrix_tokens(outputs, 6, self.robot.dof()), shared.call(self.robot));
+        let (sig, prologue) = (self.signature("jacobian"), super::emit::sin_cos_prologue(self.robot, bases));
+        let tokens = quote!(#sig { #prologue #call #value } #helper);
+        let jacobian = Method { name: "jacobian".into(), doc: describe::jacobian_doc(self, m, "base", *ops), tokens, ops: Some(*ops) };
+        let (sig, prologue) = (self.signature("jacobian_sin_cos"), super::emit::given_sin_cos_statements(self.robot, bases));
+        let tokens = quote!(#sig { #prologue #call #value });
+        let given = Ops { sin_cos: 0, ..*ops };
+        let jacobian_sin_cos = Method { name: "jacobian_sin_cos".into(), doc: describe::jacobian_sin_cos_doc(given), tokens, ops: Some(given) };
+        [jacobian, jacobian_sin_cos]
+    }
+
     /// The base Jacobian from sines and cosines the caller already has: `sin_cos[i]` is
     /// (sin q_i, cos q_i) for each revolute joint (ignored for prismatic ones).
     fn jacobian_sin_cos_method(&self, f: &Formula) -> Method {
         let e = self.emit(f, &[], true);
-        let prologue = super::emit::given_sin_cos_statements(self.robot, &f.dag, &f.outputs);
+        let prologue = super::emit::given_sin_cos_statements(self.robot, &e.bases);
         let (stmts, sig) = (&e.statements, self.signature("jacobian_sin_cos"));
         let value = matrix_tokens(&e.outputs, 6, self.robot.dof());
         let tokens = quote! {
@@ -305,12 +390,13 @@ impl Model<'_> {
     /// Every method, in the order the docs list them.
     pub(super) fn methods(&self, f: &Formulas) -> Vec<Method> {
         let derived = self.derived.as_ref();
+        let [jacobian, jacobian_sin_cos] = self.base_jacobians(f);
         let mut out = vec![
             self.forward(&f.forward),
-            self.jacobian_method("jacobian", &f.jacobian, derived.map(|d| &d.jacobian), "base", 6),
+            jacobian,
             self.jacobian_method("jacobian_tool", &f.jacobian_tool, derived.map(|d| &d.jacobian_tool), "tool", 6),
             self.combined_method(&f.combined),
-            self.jacobian_sin_cos_method(&f.jacobian_sin_cos),
+            jacobian_sin_cos,
             self.torques_method("joint_torques", f.joint_torques.as_ref(), derived.map(|d| &d.jacobian), "base"),
             self.torques_method("joint_torques_tool", f.joint_torques_tool.as_ref(), derived.map(|d| &d.jacobian_tool), "tool"),
         ];

@@ -46,7 +46,8 @@ pub fn generate(model: &Model, formulas: &Formulas) -> TokenStream {
     let Opening { fields, constructor: constructor_body, default_impl } = opening(robot, &param_doc, &cfgs, &derives);
     let methods = model.all_methods(formulas);
     // The emitters' own tokens get ::core paths; the user's (attributes, names) stay as written.
-    let method_tokens = method_items(&methods);
+    let mut method_tokens = method_items(&methods);
+    method_tokens.extend(formulas.sharing.as_ref().map(|s| absolute_paths(model.shared_body(s))));
     let costs: Vec<(String, Ops)> = methods.iter().filter_map(|m| m.ops.map(|o| (m.name.clone(), o))).collect();
     let lu = formulas.square.as_ref().is_some_and(|sq| matches!(sq.solve, crate::formulas::Solve::Lu { .. }));
     let symbolic = hygiene::absolute_paths(describe::symbolic(model, &costs, lu));

@@ -3,7 +3,8 @@
 //! `manipulability_gradient`. Their arithmetic comes from `formulas::second_order`.
 
 use super::describe::{angles_text, code_block, ops_text};
-use super::methods::{matrix_tokens, pose_tokens, vector_tokens};
+use super::methods::{matrix_tokens, pose_tokens, vector_tokens, Shared};
+use crate::formulas::dag::Ops;
 use super::{Method, Model};
 use crate::formulas::{Formula, Formulas};
 use crate::check::model::TaskFrame;
@@ -19,9 +20,13 @@ impl Model<'_> {
         let wanted = self.robot.outputs.second_order;
         let mut out = Vec::new();
         out.extend(f.jacobian_dot.as_ref().map(|f| self.jacobian_dot_method(f)));
-        if let Some((plain, given)) = &f.jacobian_dot_qd {
-            out.push(self.jacobian_dot_qd_method(plain, false));
-            out.push(self.jacobian_dot_qd_method(given, true));
+        match &f.jacobian_dot_qd {
+            Some((plain, given)) if plain.same_as(given) => out.extend(self.shared_jacobian_dot_qd(plain)),
+            Some((plain, given)) => {
+                out.push(self.jacobian_dot_qd_method(plain, false));
+                out.push(self.jacobian_dot_qd_method(given, true));
+            }
+            None => {}
         }
         // (Also when only the manipulability gradient asked for it.)
         if super::table::Shape::of(self.robot).methods().contains(&"hessian") {
@@ -69,12 +74,40 @@ impl Model<'_> {
         format!("For this arm, in closed form:\n\n{}\n\n", code_block(&lines))
     }
 
+    /// `jacobian_dot_qd` and `jacobian_dot_qd_sin_cos` through one shared body.
+    fn shared_jacobian_dot_qd(&self, f: &Formula) -> [Method; 2] {
+        let shared = self.shared("__jacobian_dot_qd_body", f, &["qd"]);
+        let Shared { helper, outputs, ops, bases, .. } = &shared;
+        let call = shared.call(self.robot);
+        let (n, value) = (self.n_lit(), vector_tokens(outputs));
+        let prologue = super::emit::sin_cos_prologue(self.robot, bases);
+        let tokens = quote! {
+            pub fn jacobian_dot_qd(&self, q: &[T; #n], qd: &[T; #n]) -> ::jacobian::__private::SVector<T, 6> {
+                #prologue
+                #call
+                #value
+            }
+            #helper
+        };
+        let plain = Method { name: "jacobian_dot_qd".into(), doc: jacobian_dot_qd_doc(false, *ops), tokens, ops: Some(*ops) };
+        let prologue = super::emit::given_sin_cos_statements(self.robot, bases);
+        let tokens = quote! {
+            pub fn jacobian_dot_qd_sin_cos(&self, q: &[T; #n], sin_cos: &[(T, T); #n], qd: &[T; #n]) -> ::jacobian::__private::SVector<T, 6> {
+                #prologue
+                #call
+                #value
+            }
+        };
+        let given = Ops { sin_cos: 0, ..*ops };
+        [plain, Method { name: "jacobian_dot_qd_sin_cos".into(), doc: jacobian_dot_qd_doc(true, given), tokens, ops: Some(given) }]
+    }
+
     fn jacobian_dot_qd_method(&self, f: &Formula, given_trig: bool) -> Method {
         let e = self.emit(f, &["qd"], given_trig);
         let (stmts, n) = (&e.statements, self.n_lit());
         let value = vector_tokens(&e.outputs);
         let (name, tokens) = if given_trig {
-            let prologue = super::emit::given_sin_cos_statements(self.robot, &f.dag, &f.outputs);
+            let prologue = super::emit::given_sin_cos_statements(self.robot, &e.bases);
             let tokens = quote! {
                 pub fn jacobian_dot_qd_sin_cos(&self, q: &[T; #n], sin_cos: &[(T, T); #n], qd: &[T; #n]) -> ::jacobian::__private::SVector<T, 6> {
                     #prologue
@@ -92,12 +125,7 @@ impl Model<'_> {
             };
             ("jacobian_dot_qd", tokens)
         };
-        let what = if given_trig { "`jacobian_dot_qd` from sines and cosines the caller already has (`sin_cos[i]` = `q[i].sin_cos()` for each revolute joint, as `jacobian_sin_cos` takes them)" } else { "J_dot qd" };
-        let doc = format!(
-            "{what}: the tool's velocity-product acceleration [linear; angular] {BASE}, what the tool accelerates at with zero joint accelerations (resolved-acceleration control solves J qdd = a_desired - J_dot qd). Cheaper than forming `jacobian_dot`: sum over k of qd_k times its column.\n\n{}",
-            ops_text(e.ops)
-        );
-        Method { name: name.into(), doc, tokens, ops: Some(e.ops) }
+        Method { name: name.into(), doc: jacobian_dot_qd_doc(given_trig, e.ops), tokens, ops: Some(e.ops) }
     }
 
     fn hessian_method(&self, f: &Formula) -> Method {
@@ -199,4 +227,12 @@ impl Model<'_> {
         let doc = "The gradient of Yoshikawa's manipulability w = sqrt(det(J J^T)) of the task Jacobian by the joints, from `hessian` (the task's rows of it): dw/dq_a = w tr((J J^T)^-1 J H_a^T). `None` where J J^T is singular to within sqrt(epsilon) of its scale (w = 0 has no gradient). The minors of this task have no closed form, so this runs an LU of the M x M J J^T.".to_string();
         Some(Method { name: "manipulability_gradient".into(), doc, tokens, ops: None })
     }
+}
+
+fn jacobian_dot_qd_doc(given_trig: bool, ops: Ops) -> String {
+    let what = if given_trig { "`jacobian_dot_qd` from sines and cosines the caller already has (`sin_cos[i]` = `q[i].sin_cos()` for each revolute joint, as `jacobian_sin_cos` takes them)" } else { "J_dot qd" };
+    format!(
+        "{what}: the tool's velocity-product acceleration [linear; angular] {BASE}, what the tool accelerates at with zero joint accelerations (resolved-acceleration control solves J qdd = a_desired - J_dot qd). Cheaper than forming `jacobian_dot`: sum over k of qd_k times its column.\n\n{}",
+        ops_text(ops)
+    )
 }

@@ -308,8 +308,11 @@ mod tests {
                 continue;
             }
             for it in imp.items {
+                // Private helpers (a body two methods share) are no part of the API.
                 if let syn::ImplItem::Fn(f) = it {
-                    out.insert(f.sig.ident.to_string(), f.sig.to_token_stream().to_string());
+                    if matches!(f.vis, syn::Visibility::Public(_)) {
+                        out.insert(f.sig.ident.to_string(), f.sig.to_token_stream().to_string());
+                    }
                 }
             }
         }

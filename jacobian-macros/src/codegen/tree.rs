@@ -45,7 +45,7 @@ fn emit(model: &TreeModel, f: &Formula) -> (TokenStream, Vec<TokenStream>, Ops) 
     if reads(1) {
         statements.extend(quote!(let g: [T; 3] = gravity.data.0[0];));
     }
-    let b = body(model.robot, &f.dag, &roots, &inputs, false);
+    let b = body(model.robot, &f.dag, &roots, &inputs, false, None);
     statements.extend(b.statements);
     (statements, b.outputs, b.ops)
 }

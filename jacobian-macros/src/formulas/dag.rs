@@ -22,6 +22,10 @@ impl Id {
     pub fn index(self) -> usize {
         self.0 as usize
     }
+
+    pub fn from_index(i: usize) -> Id {
+        Id(i as u32)
+    }
 }
 
 impl std::fmt::Display for Id {
@@ -61,6 +65,22 @@ impl Node {
         };
         a.into_iter().chain(b)
     }
+
+    /// The node with each child `c` replaced by `f(c)`; `None` where `f` gives `None`.
+    pub fn with_children(&self, f: impl Fn(Id) -> Option<Id>) -> Option<Node> {
+        Some(match *self {
+            Node::Add(a, b) => Node::Add(f(a)?, f(b)?),
+            Node::Sub(a, b) => Node::Sub(f(a)?, f(b)?),
+            Node::Mul(a, b) => Node::Mul(f(a)?, f(b)?),
+            Node::Div(a, b) => Node::Div(f(a)?, f(b)?),
+            Node::Atan2(a, b) => Node::Atan2(f(a)?, f(b)?),
+            Node::Neg(a) => Node::Neg(f(a)?),
+            Node::Abs(a) => Node::Abs(f(a)?),
+            Node::Sqrt(a) => Node::Sqrt(f(a)?),
+            Node::Call(k, a) => Node::Call(k, f(a)?),
+            ref leaf => leaf.clone(),
+        })
+    }
 }
 
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
@@ -86,6 +106,8 @@ pub enum Node {
     Call(crate::symbolic::func::Kind, Id),
     /// atan2(y, x).
     Atan2(Id, Id),
+    /// Value `k` of the body that methods share (`share.rs`), computed there.
+    Host(u32),
 }
 
 /// An expression and whether it is to be negated (signs are folded into sums).
@@ -364,6 +386,23 @@ impl Dag {
             stack.extend(self.nodes[id].children());
         }
         live
+    }
+
+    /// The base angles whose sine or cosine a live node reads, sorted.
+    pub fn trig_bases(&self, live: &[bool]) -> Vec<u16> {
+        let mut bases: Vec<u16> = self
+            .nodes
+            .iter()
+            .zip(live)
+            .filter(|(_, &l)| l)
+            .filter_map(|(n, _)| match n {
+                Node::Trig(b, _) => Some(*b),
+                _ => None,
+            })
+            .collect();
+        bases.sort_unstable();
+        bases.dedup();
+        bases
     }
 
     pub fn count_ops(&self, live: &[bool]) -> Ops {

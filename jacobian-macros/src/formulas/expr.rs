@@ -103,7 +103,7 @@ pub fn outputs(model: &Model, outputs: &[Poly]) -> OutputFormulas {
     OutputFormulas {
         forward,
         jacobian,
-        square: analysis.and_then(|t| t.square.as_ref().map(|sq| task::square(model, t, sq).map(&Formula::with_free_negations))),
+        square: analysis.and_then(|t| t.square.as_ref().map(|sq| task::square(model, t, sq).map(&mut Formula::with_free_negations))),
         manipulability: analysis.and_then(|t| t.minors.as_deref()).map(task::manipulability).and_then(super::within_bound),
         hessian: wanted.hessian.then(|| hessian(second).with_free_negations()),
         jacobian_dot: wanted.jacobian_dot.then(|| jacobian_dot(second).with_free_negations()),

@@ -15,6 +15,7 @@
 mod triangular;
 pub mod dag;
 pub mod expr;
+pub mod share;
 mod second_order;
 pub mod staged;
 pub mod tree;
@@ -39,11 +40,13 @@ pub struct Formula {
     pub guards: Vec<(Id, Id)>,
     /// The method's results, row-major for matrices.
     pub outputs: Vec<Id>,
+    /// What it takes from the body that methods share ([`Node::Host`] leaves), if anything.
+    pub host: Option<share::HostPart>,
 }
 
 impl Formula {
     fn new(dag: Dag, outputs: Vec<Id>) -> Formula {
-        Formula { dag, guards: Vec::new(), outputs }
+        Formula { dag, guards: Vec::new(), outputs, host: None }
     }
 
     /// The same values with negations pushed down to where they are free
@@ -57,10 +60,16 @@ impl Formula {
             return self;
         }
         let (guards, outputs) = folded_roots.split_at(2 * self.guards.len());
-        Formula { dag: folded, guards: guards.chunks(2).map(|g| (g[0], g[1])).collect(), outputs: outputs.to_vec() }
+        Formula { dag: folded, guards: guards.chunks(2).map(|g| (g[0], g[1])).collect(), outputs: outputs.to_vec(), host: None }
     }
 
     /// The guards' values and scales, then the outputs: what the emitted body computes.
+    /// Whether `other` is the same arithmetic, node for node: then two methods that differ
+    /// only in where their sines and cosines come from share one body.
+    pub fn same_as(&self, other: &Formula) -> bool {
+        self.outputs == other.outputs && self.guards == other.guards && self.dag.nodes == other.dag.nodes
+    }
+
     pub fn roots(&self) -> Vec<Id> {
         let mut roots: Vec<Id> = self.guards.iter().flat_map(|&(v, s)| [v, s]).collect();
         roots.extend(&self.outputs);
@@ -105,6 +114,8 @@ pub struct Formulas {
     /// The gradient of manipulability where its minors have closed forms (else, for a
     /// redundant task, it is computed from `hessian` at run time).
     pub manipulability_gradient: Option<Formula>,
+    /// The body that methods share, when [`share::share`] has run.
+    pub sharing: Option<share::Sharing>,
 }
 
 impl Model<'_> {
@@ -124,24 +135,29 @@ pub fn formulas(model: &Model) -> Formulas {
 impl Formulas {
     /// Every formula through `f`.
     fn map(self, f: impl Fn(Formula) -> Formula) -> Formulas {
-        let f = &f;
+        self.map_mut(&mut |g| f(g))
+    }
+
+    /// Every formula through `f`, in the order of the fields.
+    fn map_mut(self, f: &mut impl FnMut(Formula) -> Formula) -> Formulas {
         Formulas {
             forward: f(self.forward),
             jacobian: f(self.jacobian),
             jacobian_tool: f(self.jacobian_tool),
             combined: f(self.combined),
             jacobian_sin_cos: f(self.jacobian_sin_cos),
-            joint_torques: self.joint_torques.map(f),
-            joint_torques_tool: self.joint_torques_tool.map(f),
-            task_jacobian: self.task_jacobian.map(f),
-            manipulability: self.manipulability.map(f),
-            square: self.square.map(|sq| sq.map(f)),
-            jacobian_dot: self.jacobian_dot.map(f),
+            joint_torques: self.joint_torques.map(&mut *f),
+            joint_torques_tool: self.joint_torques_tool.map(&mut *f),
+            task_jacobian: self.task_jacobian.map(&mut *f),
+            manipulability: self.manipulability.map(&mut *f),
+            square: self.square.map(|sq| sq.map(&mut *f)),
+            jacobian_dot: self.jacobian_dot.map(&mut *f),
             jacobian_dot_qd: self.jacobian_dot_qd.map(|(a, b)| (f(a), f(b))),
-            hessian: self.hessian.map(f),
-            link_poses: self.link_poses.map(f),
-            link_jacobians: self.link_jacobians.map(f),
-            manipulability_gradient: self.manipulability_gradient.map(f),
+            hessian: self.hessian.map(&mut *f),
+            link_poses: self.link_poses.map(&mut *f),
+            link_jacobians: self.link_jacobians.map(&mut *f),
+            manipulability_gradient: self.manipulability_gradient.map(&mut *f),
+            sharing: self.sharing,
         }
     }
 }
@@ -206,6 +222,7 @@ fn built(model: &Model) -> Formulas {
         jacobian: base,
         jacobian_tool: tool,
         jacobian_sin_cos: base_sin_cos,
+        sharing: None,
     }
 }
 
@@ -453,5 +470,5 @@ fn rational_task_jacobian(model: &Model, analysis: &TaskAnalysis) -> Formula {
         }
     }
     let guards = denoms.as_ref().map(|d| d.guard(&mut dag)).into_iter().collect();
-    Formula { dag, guards, outputs: roots }
+    Formula { dag, guards, outputs: roots, host: None }
 }

@@ -143,7 +143,7 @@ pub fn jacobian_dot(model: &Model, base: &Formula) -> Formula {
     let per_joint = jacobian_dot_joints(&mut dag, model, &cols);
     let gathered = gather(&mut dag, model, &per_joint);
     let outputs = matrix_outputs(&mut dag, &gathered);
-    Formula { dag, guards: Vec::new(), outputs }
+    Formula { dag, guards: Vec::new(), outputs, host: None }
 }
 
 /// `jacobian_dot_qd` (or its `_sin_cos` variant): J_dot qd, the tool point's velocity-product
@@ -171,7 +171,7 @@ pub fn jacobian_dot_qd(model: &Model, base: &Formula) -> Formula {
         w = next;
     }
     let outputs = acc.into_iter().map(|s| resolve(dag, s)).collect();
-    Formula { dag: std::mem::take(dag), guards: Vec::new(), outputs }
+    Formula { dag: std::mem::take(dag), guards: Vec::new(), outputs, host: None }
 }
 
 /// `hessian`: N matrices 6 x N, entry a the derivative by variable a, row-major each;
@@ -209,7 +209,7 @@ pub fn hessian(model: &Model, base: &Formula) -> Formula {
         }
         outputs.extend(matrix_outputs(&mut dag, &slab));
     }
-    Formula { dag, guards: Vec::new(), outputs }
+    Formula { dag, guards: Vec::new(), outputs, host: None }
 }
 
 /// `link_poses`: [px, py, pz, r00 .. r22] of each link frame {1}..{L} in {B}.
@@ -221,7 +221,7 @@ pub fn link_poses(model: &Model) -> Formula {
         let entries: Vec<S> = f.p.iter().copied().chain(f.r.iter().flatten().copied()).collect();
         outputs.extend(entries.into_iter().map(|s| resolve(&mut dag, s)));
     }
-    Formula { dag, guards: Vec::new(), outputs }
+    Formula { dag, guards: Vec::new(), outputs, host: None }
 }
 
 /// `link_jacobians`: for each link frame {m}, m = 1..L, the Jacobian of its origin (6 x N
@@ -258,7 +258,7 @@ pub fn link_jacobians(model: &Model) -> Formula {
         let gathered = gather(&mut dag, model, &per_joint);
         outputs.extend(matrix_outputs(&mut dag, &gathered));
     }
-    Formula { dag, guards: Vec::new(), outputs }
+    Formula { dag, guards: Vec::new(), outputs, host: None }
 }
 
 /// The closed-form gradient of manipulability w = sqrt(sum_i m_i^2) over the task's minors
@@ -295,5 +295,5 @@ pub fn manipulability_gradient(model: &Model) -> Option<Formula> {
         let d = resolve(&mut dag, d);
         dag.mul(d, inv)
     }).collect();
-    Some(Formula { dag, guards: vec![(w, scale)], outputs })
+    Some(Formula { dag, guards: vec![(w, scale)], outputs, host: None })
 }

@@ -186,7 +186,7 @@ pub struct SquareFormulas {
 
 impl SquareFormulas {
     /// Every formula through `f`.
-    pub(crate) fn map(self, f: &impl Fn(Formula) -> Formula) -> SquareFormulas {
+    pub(crate) fn map(self, f: &mut impl FnMut(Formula) -> Formula) -> SquareFormulas {
         let solve = match self.solve {
             Solve::Adjugate { inverse, joint_rates } => Solve::Adjugate { inverse: f(inverse), joint_rates: f(joint_rates) },
             Solve::Triangular { inverse, joint_rates } => Solve::Triangular { inverse: f(inverse), joint_rates: f(joint_rates) },
@@ -234,7 +234,7 @@ fn lu_solve(model: &Model, analysis: &TaskAnalysis, sq: &SquareTask) -> Solve {
         let mut dag = Dag::default();
         let polys: Vec<Poly> = super::present(&analysis.jacobian).into_iter().flatten().collect();
         let outputs = super::roots_of(&mut dag, &polys);
-        Formula { dag, guards: Vec::new(), outputs }
+        Formula { dag, guards: Vec::new(), outputs, host: None }
     });
     let mut guards = det_guards(model, analysis, sq, &mut f.dag);
     // An Euler task's D guard is in both: once is enough.
@@ -250,7 +250,7 @@ fn lu_solve(model: &Model, analysis: &TaskAnalysis, sq: &SquareTask) -> Solve {
 fn det(analysis: &TaskAnalysis, sq: &SquareTask) -> Formula {
     let mut dag = Dag::default();
     let mut root = factored_node(&mut dag, &sq.det);
-    let Some(denoms) = Denoms::new(&mut dag, analysis) else { return Formula { dag, guards: Vec::new(), outputs: vec![root] } };
+    let Some(denoms) = Denoms::new(&mut dag, analysis) else { return Formula { dag, guards: Vec::new(), outputs: vec![root], host: None } };
     // det J_a = det(numerators) / product of the rows' denominators.
     for denom in &analysis.denoms {
         if let Some(f) = denoms.reciprocal(*denom) {
@@ -258,7 +258,7 @@ fn det(analysis: &TaskAnalysis, sq: &SquareTask) -> Formula {
         }
     }
     let guards = vec![denoms.guard(&mut dag)];
-    Formula { dag, guards, outputs: vec![root] }
+    Formula { dag, guards, outputs: vec![root], host: None }
 }
 
 /// |det(numerators)| against its scale, and |D| (the representation's singularity).
@@ -306,8 +306,8 @@ fn adjugate_solve(model: &Model, analysis: &TaskAnalysis, sq: &SquareTask, adj: 
         rates.push(dag.mul(sum, inv_det));
     }
     // One arena for both methods: each emits only what its own outputs reach.
-    let inverse = Formula { dag: dag.clone(), guards: guards.clone(), outputs: inverse };
-    let joint_rates = Formula { dag, guards, outputs: rates };
+    let inverse = Formula { dag: dag.clone(), guards: guards.clone(), outputs: inverse, host: None };
+    let joint_rates = Formula { dag, guards, outputs: rates, host: None };
     Solve::Adjugate { inverse, joint_rates }
 }
 
@@ -346,7 +346,7 @@ fn inverse_and_rates(solve: &SolveWith) -> (Formula, Formula) {
         let mut dag = Dag::default();
         let v = velocities(&mut dag);
         let (guards, outputs) = solve(&mut dag, &v);
-        Formula { dag, guards, outputs }
+        Formula { dag, guards, outputs, host: None }
     };
     let joint_rates = build(&|dag: &mut Dag| vec![std::array::from_fn(|i| Some(Signed { id: dag.add_node(Node::Input(0, i as u16)), negated: false }))]);
     let mut inverse = build(&|dag: &mut Dag| (0..6).map(|m| std::array::from_fn(|i| if i == m { staged::constant(dag, Number::ONE) } else { None })).collect());
@@ -366,7 +366,7 @@ fn singular(model: &Model, sq: &SquareTask) -> Formula {
         outputs.push(dag.resolve(s));
         outputs.push(scale_node(&mut dag, &f.factor, reach));
     }
-    Formula { dag, guards: Vec::new(), outputs }
+    Formula { dag, guards: Vec::new(), outputs, host: None }
 }
 
 /// Yoshikawa's manipulability sqrt(det(J J^T)) of a redundant task, as the root of the sum
@@ -386,5 +386,5 @@ pub fn manipulability(minors: &[Factored]) -> Formula {
         Some(s) => dag.add_node(Node::Sqrt(s)),
         None => dag.lit(Number::ZERO),
     };
-    Formula { dag, guards: Vec::new(), outputs: vec![root] }
+    Formula { dag, guards: Vec::new(), outputs: vec![root], host: None }
 }
