@@ -353,9 +353,14 @@ impl Model<'_> {
         ]
     }
 
+    /// `singularity` and `singular_factors`, which read the same (value, scale) pairs from one
+    /// [`Shared`] body.
     fn singularity_methods(&self, sq: &SquareTask, f: &Formula) -> [Method; 2] {
-        let e = self.emit(f, &[], false);
-        let stmts = &e.statements;
+        let shared = self.shared("__singular_pairs", f, &[]);
+        let prologue = super::emit::sin_cos_prologue(self.robot, &shared.bases);
+        let call = shared.call(self.robot);
+        let (stmts, helper) = (quote!(#prologue #call), &shared.helper);
+        let e = Emitted { statements: stmts.clone(), outputs: shared.outputs.clone(), ops: shared.ops, bases: shared.bases.clone() };
         let pairs: Vec<(&TokenStream, &TokenStream)> = e.outputs.chunks(2).map(|p| (&p[0], &p[1])).collect();
         let checks = sq.singular.iter().zip(&pairs).enumerate().map(|(i, (factor, (v, s)))| {
             let idx = Literal::usize_unsuffixed(i);
@@ -374,6 +379,7 @@ impl Model<'_> {
                 #(#checks)*
                 ::core::option::Option::None
             }
+            #helper
         };
         let factors = quote! {
             #factors_sig {
