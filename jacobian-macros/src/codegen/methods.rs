@@ -92,8 +92,8 @@ impl Model<'_> {
         Emitted { statements: quote!(#statements #(#checks)*), outputs: outputs.to_vec(), ops: b.ops, bases: b.bases }
     }
 
-    /// The helper holding the body that methods share (`formulas::share`): `combined`'s
-    /// formula with its outputs and the values other methods read from it.
+    /// The helper holding the body that methods share (`formulas::share`): its outputs and
+    /// the values other methods read from it.
     pub(super) fn shared_body(&self, sharing: &crate::formulas::share::Sharing) -> TokenStream {
         self.shared(super::emit::SHARED_BODY, &sharing.body, &[]).helper
     }

@@ -1,7 +1,7 @@
 //! One body for what several methods compute alike. [`Formulas`] -> the same formulas, where
-//! every method's subexpressions that are, node for node, also in `combined`'s (the pose and
-//! the base Jacobian, `forward_and_jacobian`) become [`Node::Host`] leaves: values of that one
-//! body, which codegen emits as a private `#[inline(always)]` helper that each such method
+//! every method's subexpressions that are, node for node, also in the shared body (the pose,
+//! the base Jacobian of `forward_and_jacobian`, and the tool Jacobian) become [`Node::Host`]
+//! leaves: values of that one body, which codegen emits as a private `#[inline(always)]` helper that each such method
 //! calls after its own prologue.
 //!
 //! Why: checking the emitted statements is most of what a robot costs `cargo check`, and the
@@ -17,8 +17,8 @@ use super::dag::{Dag, Id, Node, Ops};
 use super::{Formula, Formulas};
 use std::collections::HashMap;
 
-/// The shared body: `combined`'s formula, returning its outputs and then every node that
-/// another method takes from it, in [`Node::Host`] order.
+/// The shared body: `combined`'s formula and `jacobian_tool`'s, returning their outputs and
+/// then every node that another method takes from it, in [`Node::Host`] order.
 pub struct Sharing {
     pub body: Formula,
 }
@@ -38,12 +38,12 @@ pub struct HostPart {
     pub ops: Ops,
 }
 
-/// `f` with every method's subexpressions that are also in `combined`'s taken from it.
+/// `f` with every method's subexpressions that are also in the shared body taken from it.
 pub fn share(mut f: Formulas) -> Formulas {
-    let host = f.combined.clone();
-    if !host.guards.is_empty() {
+    if !f.combined.guards.is_empty() || !f.jacobian_tool.guards.is_empty() {
         return f;
     }
+    let host = host(&f);
     let mut s = Sharer::new(&host);
     // Every method's formula, `combined`'s own too (it becomes a call of the shared body).
     f = f.map_mut(&mut |g| s.rewrite(g));
@@ -61,6 +61,19 @@ pub fn share(mut f: Formulas) -> Formulas {
         f.sharing = Some(Sharing { body: Formula { outputs: values, ..host } });
     }
     f
+}
+
+/// The shared body: the pose, the base Jacobian (and det) of `combined`, then the tool
+/// Jacobian, in one arena. The tool Jacobian's columns are what `joint_torques_tool`'s closed
+/// forms and a tool-frame task are made of. The link frames' poses and Jacobians would share
+/// little more, for a helper that every method then inlines (and an unoptimised build runs
+/// whole) twice as large.
+fn host(f: &Formulas) -> Formula {
+    let mut dag = f.combined.dag.clone();
+    let mut outputs = f.combined.outputs.clone();
+    let map = embed(&mut dag, &f.jacobian_tool.dag);
+    outputs.extend(f.jacobian_tool.outputs.iter().map(|o| map[o.index()]));
+    Formula { dag, guards: Vec::new(), outputs, host: None }
 }
 
 struct Sharer {
