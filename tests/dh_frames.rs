@@ -147,3 +147,33 @@ fn stanford_frames_and_masses_match_the_numeric_chain() {
         close("gravity_torques", &robot.gravity_torques(&q, &g), &tau, 1e-8);
     }
 }
+
+/// The distance between two poses' origins and the angle between their rotations.
+fn pose_distance(got: &IsometryMatrix3<f64>, want: &IsometryMatrix3<f64>) -> (f64, f64) {
+    ((got.translation.vector - want.translation.vector).norm(), UnitQuaternion::from_rotation_matrix(&(want.rotation.inverse() * got.rotation)).angle())
+}
+
+#[test]
+fn a_table_frame_solves_its_poses_by_the_numeric_chain() {
+    // The camera on link 4 moves with q1..q4 only: a 6-D pose with four joints, reachable
+    // because it is the pose of a configuration; q5 and q6 keep the seed's values.
+    let (a2, a3, d3, d4) = (0.4318, 0.0203, 0.15005, 0.4318);
+    let (robot, chain) = (PumaFrames::new(a2, a3, d3, d4), puma_chain(a2, a3, d3, d4));
+    let camera = origin([0.05, 0.0, 0.1], [0.0, 0.0, std::f64::consts::FRAC_PI_2]);
+    let second_tool = origin([0.0, 0.02, 0.2], [0.3, -0.2, 0.1]);
+    let options = jacobian::ik::IkOptions::default();
+    let mut rng = Rng::new(43);
+    for sample in 0..20 {
+        let goal: [f64; 6] = rng.config(&[]);
+        let seed = goal.map(|x| (x + 0.1).clamp(0.01 - std::f64::consts::PI, std::f64::consts::PI - 0.01));
+        let target = frame(&chain, &goal, 4) * camera;
+        let q = robot.inverse_kinematics_camera(&target, &seed, &options).unwrap_or_else(|e| panic!("camera, sample {sample}: {e:?}")).q;
+        let (dp, angle) = pose_distance(&(frame(&chain, &q, 4) * camera), &target);
+        assert!(dp <= 1.01e-5 && angle <= 1.01e-5, "camera, sample {sample}: {dp:e} m, {angle:e} rad");
+        assert_eq!((q[4], q[5]), (seed[4], seed[5]), "camera, sample {sample}: joints after link 4 moved");
+        let target = frame(&chain, &goal, 6) * second_tool;
+        let q = robot.inverse_kinematics_second_tool(&target, &seed, &options).unwrap_or_else(|e| panic!("second tool, sample {sample}: {e:?}")).q;
+        let (dp, angle) = pose_distance(&(frame(&chain, &q, 6) * second_tool), &target);
+        assert!(dp <= 1.01e-5 && angle <= 1.01e-5, "second tool, sample {sample}: {dp:e} m, {angle:e} rad");
+    }
+}

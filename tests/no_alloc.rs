@@ -134,6 +134,14 @@ macro_rules! exercise_square {
     }};
 }
 
+jacobian::robot! {
+    /// Solo-12 with its body free: a tree's methods.
+    pub struct SoloTree;
+    urdf: "tests/trees/solo12.urdf", base: "base_link";
+    tips: [fl = "FL_FOOT", fr = "FR_FOOT", hl = "HL_FOOT", hr = "HR_FOOT"];
+    floating_base;
+}
+
 #[test]
 fn generated_methods_never_allocate() {
     COUNTING.with(|c| c.set(true));
@@ -195,6 +203,18 @@ fn generated_methods_never_allocate() {
         black_box((r.joint_rates(&q, &SVector::<f64, 3>::repeat(0.1)), r.singularity(&q, 1e-9), r.forward_jacobian_det(&q)));
         black_box((r.hessian(&q), r.jacobian_dot(&q, &q), r.jacobian_dot_qd(&q, &q), r.joint_torques(&q, &SVector::<f64, 6>::repeat(1.0))));
         black_box(r.inverse_kinematics(&r.forward(&q), &q.map(|x| x + 0.2), &jacobian::ik::IkOptions::default()).is_ok());
+    }
+    {
+        // A tree, floating: every frame at once, the mass properties, and one foot's IK, also
+        // to a pose it cannot reach (the restarts keep the other legs at the seed).
+        let r = black_box(SoloTree::new());
+        let (base, q) = (black_box(jacobian::nalgebra::IsometryMatrix3::translation(0.1, 0.0, 0.3)), black_box([0.1, 0.8, -1.6, -0.1, 0.8, -1.6, 0.1, -0.8, 1.6, -0.1, -0.8, 1.6]));
+        black_box((r.frame_poses(&base, &q), r.frame_jacobians(&base, &q), r.center_of_mass(&base, &q), r.com_jacobian(&base, &q)));
+        black_box(r.gravity_torques(&base, &q, &SVector::<f64, 3>::new(0.0, 0.0, -9.81)));
+        let options = jacobian::ik::IkOptions::default();
+        black_box(r.inverse_kinematics_fl(&base, &r.forward_fl(&base, &q), &q.map(|x| x + 0.1), &options).is_ok());
+        let far = jacobian::nalgebra::IsometryMatrix3::translation(3.0, 0.0, 0.0);
+        black_box(r.inverse_kinematics_fl(&base, &far, &q, &options).is_ok());
     }
     let after = ALLOCATIONS.load(Ordering::SeqCst);
     assert_eq!(after - before, 0, "the generated code allocated {} times", after - before);

@@ -16,9 +16,14 @@
 //! load no joint), as in Pinocchio. The evaluator checks its own Jacobians and CoM Jacobian
 //! against central differences of its poses and CoM.
 
+// The IK closures return what the generated methods do: a Result whose error holds the best
+// answer found, as large as a solution.
+#![allow(clippy::result_large_err)]
+
 mod support;
 
 use jacobian::nalgebra::{IsometryMatrix3, Matrix3, Point3, Rotation3, SMatrix, Translation3, Unit, UnitQuaternion, Vector3};
+use jacobian::ik::{IkError, IkOptions, IkSolution};
 use jacobian::robot;
 use std::collections::HashMap;
 use std::f64::consts::PI;
@@ -557,4 +562,98 @@ robot! {
 #[test]
 fn mimic_joints_on_the_paths() {
     check_tree!(MimicTree, "tests/urdf/mimic.urdf", "base", [tip = "tip", finger = "finger"], floating = false, mass = false);
+}
+
+/// The pose error of `got` against `want`: the distance between the origins and the angle
+/// of the rotation between them.
+fn pose_distance(got: &IsometryMatrix3<f64>, want: &IsometryMatrix3<f64>) -> (f64, f64) {
+    let dp = (got.translation.vector - want.translation.vector).norm();
+    (dp, UnitQuaternion::from_rotation_matrix(&(want.rotation.inverse() * got.rotation)).angle())
+}
+
+type Solver<'a, const N: usize> = &'a dyn Fn(&IsometryMatrix3<f64>, &IsometryMatrix3<f64>, &[f64; N]) -> Result<IkSolution<f64, N>, IkError<f64, N>>;
+
+/// `inverse_kinematics_<frame>` of every frame (`solvers[k]` is tip k's, called with the base,
+/// the target and the seed): a pose the frame reaches (the spec evaluator's, at a
+/// configuration within the limits) is solved from a seed 0.1 rad away in every joint, to the
+/// default 1e-5 m and 1e-5 rad by the evaluator's own forward kinematics; the joints off the
+/// frame's path keep the seed's values, and every joint is within its limits. With a floating
+/// base, the base is given and only the joints move.
+fn check_frame_ik<const N: usize>(file: &str, base: &str, tips: &[&str], floating: bool, limits: &[Option<(f64, f64)>; N], solvers: &[Solver<'_, N>]) {
+    let tree = EvalTree::load(&format!("{}/{file}", env!("CARGO_MANIFEST_DIR")), base, tips, floating);
+    assert_eq!(tree.variables.len(), N, "{file}: DOF");
+    let mut rng = Rng::new(0x1c ^ file.len() as u64);
+    for (k, solve) in solvers.iter().enumerate() {
+        let tip = tree.tips[k];
+        for sample in 0..10 {
+            let goal = tree.sample(&mut rng);
+            let base = if floating { random_base(&mut rng) } else { IsometryMatrix3::identity() };
+            let (poses, axes) = tree.poses(&base, &goal);
+            let target = poses[tip];
+            // The frame's own joints: those whose column of its Jacobian is not zero.
+            let columns = tree.point_jacobian(&base, &axes, tip, &target.translation.vector);
+            let own: Vec<bool> = (0..N).map(|i| columns[if floating { 6 } else { 0 } + i].iter().any(|x| *x != 0.0)).collect();
+            let seed: [f64; N] = std::array::from_fn(|i| {
+                let x = goal[i] + if rng.uniform(0.0, 1.0) < 0.5 { -0.1 } else { 0.1 };
+                // Within the limits, and a continuous joint within (-pi, pi), where the solver
+                // keeps it.
+                limits[i].map_or(x.clamp(0.01 - PI, PI - 0.01), |(lo, hi)| x.clamp(lo, hi))
+            });
+            let what = format!("{file} frame {} sample {sample}", tips[k]);
+            let q = match solve(&base, &target, &seed) {
+                Ok(s) => s.q,
+                Err(e) => panic!("{what}: {e:?}"),
+            };
+            let (dp, angle) = pose_distance(&tree.poses(&base, &q).0[tip], &target);
+            assert!(dp <= 1.01e-5 && angle <= 1.01e-5, "{what}: the answer is {dp:e} m and {angle:e} rad off");
+            for (i, (&x, l)) in q.iter().zip(limits).enumerate() {
+                assert!(l.is_none_or(|(lo, hi)| lo <= x && x <= hi), "{what}: joint {i} at {x} outside {l:?}");
+                assert!(own[i] || x == seed[i], "{what}: joint {i} is off the frame's path and moved from {} to {x}", seed[i]);
+            }
+        }
+    }
+}
+
+#[test]
+fn each_arm_of_baxter_solves_its_poses_and_leaves_the_other_alone() {
+    let (robot, options) = (Baxter::new(), IkOptions::default());
+    let left = |_: &IsometryMatrix3<f64>, t: &IsometryMatrix3<f64>, s: &[f64; 14]| robot.inverse_kinematics_left(t, s, &options);
+    let right = |_: &IsometryMatrix3<f64>, t: &IsometryMatrix3<f64>, s: &[f64; 14]| robot.inverse_kinematics_right(t, s, &options);
+    check_frame_ik("tests/trees/baxter.urdf", "base", &["left_gripper", "right_gripper"], false, &Baxter::JOINT_LIMITS, &[&left, &right]);
+}
+
+#[test]
+fn every_foot_of_a_floating_quadruped_solves_its_poses_with_the_body_given() {
+    let (robot, options) = (Solo::new(), IkOptions::default());
+    let fl = |b: &IsometryMatrix3<f64>, t: &IsometryMatrix3<f64>, s: &[f64; 12]| robot.inverse_kinematics_fl(b, t, s, &options);
+    let fr = |b: &IsometryMatrix3<f64>, t: &IsometryMatrix3<f64>, s: &[f64; 12]| robot.inverse_kinematics_fr(b, t, s, &options);
+    let hl = |b: &IsometryMatrix3<f64>, t: &IsometryMatrix3<f64>, s: &[f64; 12]| robot.inverse_kinematics_hl(b, t, s, &options);
+    let hr = |b: &IsometryMatrix3<f64>, t: &IsometryMatrix3<f64>, s: &[f64; 12]| robot.inverse_kinematics_hr(b, t, s, &options);
+    let tips = ["FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT"];
+    check_frame_ik("tests/trees/solo12.urdf", "base_link", &tips, true, &Solo::JOINT_LIMITS, &[&fl, &fr, &hl, &hr]);
+}
+
+#[test]
+fn each_fingertip_of_a_two_armed_torso_solves_its_poses() {
+    // TALOS's arms on a fixed torso: two frames on the left gripper, one on the right.
+    const N: usize = TalosFingers::DOF;
+    let (robot, options) = (TalosFingers::new(), IkOptions::default());
+    let a = |_: &IsometryMatrix3<f64>, t: &IsometryMatrix3<f64>, s: &[f64; N]| robot.inverse_kinematics_left_tip(t, s, &options);
+    let b = |_: &IsometryMatrix3<f64>, t: &IsometryMatrix3<f64>, s: &[f64; N]| robot.inverse_kinematics_left_tip2(t, s, &options);
+    let c = |_: &IsometryMatrix3<f64>, t: &IsometryMatrix3<f64>, s: &[f64; N]| robot.inverse_kinematics_right_tip(t, s, &options);
+    let tips = ["gripper_left_fingertip_1_link", "gripper_left_fingertip_2_link", "gripper_right_fingertip_3_link"];
+    check_frame_ik("tests/trees/talos_reduced.urdf", "torso_2_link", &tips, false, &TalosFingers::JOINT_LIMITS, &[&a, &b, &c]);
+}
+
+#[test]
+fn a_frame_ik_refuses_bad_input_and_reports_an_unreachable_pose() {
+    let (robot, options) = (Baxter::new(), IkOptions::default());
+    let seed = [0.0; 14];
+    let far = IsometryMatrix3::translation(5.0, 0.0, 0.0);
+    match robot.inverse_kinematics_left(&far, &seed, &options) {
+        Err(IkError::NotConverged(best)) => assert!(best.q.iter().all(|x: &f64| x.is_finite()) && best.position_error > 1.0),
+        other => panic!("a pose 5 m away: {other:?}"),
+    }
+    let nan = IsometryMatrix3::translation(f64::NAN, 0.0, 0.0);
+    assert!(matches!(robot.inverse_kinematics_left(&nan, &seed, &options), Err(IkError::InvalidInput)));
 }

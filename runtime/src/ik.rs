@@ -3,7 +3,8 @@
 //! robot's own forward kinematics and Jacobian.
 //!
 //! [`solve`] is written once for every robot that implements [`IkRobot`]: [`DhChain`] here, and
-//! each `robot!` struct, whose `inverse_kinematics` method calls it. It runs on the stack,
+//! each `robot!` struct, whose `inverse_kinematics` method calls it; a tree's (or a table's
+//! named frames') `inverse_kinematics_<frame>` solves each frame through [`Frame`]. It runs on the stack,
 //! allocates nothing and does not panic, in `f32` and `f64`.
 //!
 //! Frames and units as in [`crate::chain`]: {B} the fixed base frame, {T} the tool frame;
@@ -182,6 +183,41 @@ where
         return Err(IkError::InvalidInput);
     }
     solve(robot, &position(target), seed, options)
+}
+
+/// One frame of a robot with several (a tree's tips, a table's `frames:`), seen by [`solve`]
+/// as the tool: `kinematics(q)` gives the frame's pose and its 6 x N Jacobian over the
+/// joints, as `forward_<frame>` and `jacobian_<frame>` do. A joint off the frame's path has a
+/// zero column, so the solver's minimal-norm steps and its restarts leave it where the seed
+/// has it. A generated `inverse_kinematics_<frame>` solves through this.
+pub struct Frame<'a, F, const N: usize> {
+    kinematics: F,
+    joints: [Joint; N],
+    limits: &'a [Option<(f64, f64)>],
+}
+
+impl<'a, F, const N: usize> Frame<'a, F, N> {
+    /// `kinematics(q)` gives the frame's pose and Jacobian at `q`.
+    pub fn new(kinematics: F, joints: [Joint; N], limits: &'a [Option<(f64, f64)>]) -> Self {
+        Frame { kinematics, joints, limits }
+    }
+}
+
+impl<T: Real, F, const N: usize> IkRobot<T, N> for Frame<'_, F, N>
+where
+    F: Fn(&[T; N]) -> (IsometryMatrix3<T>, SMatrix<T, 6, N>),
+{
+    fn forward_and_jacobian(&self, q: &[T; N]) -> (IsometryMatrix3<T>, SMatrix<T, 6, N>) {
+        (self.kinematics)(q)
+    }
+
+    fn joints(&self) -> [Joint; N] {
+        self.joints
+    }
+
+    fn joint_limits(&self) -> &[Option<(f64, f64)>] {
+        self.limits
+    }
 }
 
 /// A robot seen with the joint limits, or the task, the caller chooses instead of its own:

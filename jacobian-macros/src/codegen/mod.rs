@@ -178,10 +178,7 @@ fn ik_robot_impl(model: &Model, cfgs: &[&syn::Attribute]) -> TokenStream {
         // A determinant by LU would be paid on every iteration: the two calls are cheaper.
         (_, false) => quote!((#name::forward(self, q), #name::jacobian(self, q))),
     };
-    let joints = robot.variables.iter().map(|v| match v.kind {
-        crate::check::model::JointKind::Revolute => quote!(#p::Joint::Revolute),
-        crate::check::model::JointKind::Prismatic => quote!(#p::Joint::Prismatic),
-    });
+    let joints = joint_kinds(robot);
     let rows = model.ik_rows().into_iter().map(Literal::usize_unsuffixed);
     let frame = if model.ik_frame_is_tool() { quote!(#p::IkFrame::Tool) } else { quote!(#p::IkFrame::Base) };
     quote! {
@@ -205,6 +202,20 @@ fn ik_robot_impl(model: &Model, cfgs: &[&syn::Attribute]) -> TokenStream {
             }
         }
     }
+}
+
+/// `::jacobian::__private::Joint::Revolute` or `::Prismatic` for each variable: what the IK
+/// solver wraps and bounds.
+pub(crate) fn joint_kinds(robot: &crate::lower::model::Robot) -> Vec<TokenStream> {
+    let p = quote!(::jacobian::__private);
+    robot
+        .variables
+        .iter()
+        .map(|v| match v.kind {
+            crate::check::model::JointKind::Revolute => quote!(#p::Joint::Revolute),
+            crate::check::model::JointKind::Prismatic => quote!(#p::Joint::Prismatic),
+        })
+        .collect()
 }
 
 /// `JOINT_LIMITS`: every variable's limits from a URDF or a table's `limits:`, `None` for a

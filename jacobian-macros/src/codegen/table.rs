@@ -212,6 +212,7 @@ impl TreeShape {
         for f in &self.frames {
             out.push(format!("forward_{f}"));
             out.push(format!("jacobian_{f}"));
+            out.push(format!("inverse_kinematics_{f}"));
         }
         let o = self.outputs;
         let wanted = [
@@ -256,6 +257,10 @@ impl TreeShape {
             }
             symbol::GRAVITY_TORQUES => quote!(pub fn gravity_torques(&self, #args, gravity: &#p::SVector<T, 3>) -> #p::SVector<T, #v>),
             "within_limits" => quote!(pub fn within_limits(&self, q: &[T; #n]) -> bool),
+            _ if name.starts_with("inverse_kinematics_") => {
+                let base = if self.floating { quote!(base: &#iso,) } else { quote!() };
+                quote!(pub fn #ident(&self, #base target: &#iso, seed: &[T; #n], options: &#p::IkOptions<T>) -> ::core::result::Result<#p::IkSolution<T, #n>, #p::IkError<T, #n>>)
+            }
             _ if name.starts_with("forward_") => quote!(pub fn #ident(&self, #args) -> #iso),
             _ => {
                 let j = jac(6);

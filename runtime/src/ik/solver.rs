@@ -159,14 +159,19 @@ impl<'a, T: Real, R: IkRobot<T, N> + ?Sized, const N: usize> Problem<'a, T, R, N
         let mut counters = Counters::default();
         let mut rng = SplitMix::new(self.options.restart_seed);
         let mut best = self.attempt(self.seed, &mut counters);
+        let mut idle: Option<[bool; N]> = None;
         while !self.converged(&best)
             && counters.restarts < self.options.max_restarts
             && !self.clock.expired()
         {
             counters.restarts += 1;
+            let idle = *idle.get_or_insert_with(|| self.idle(&self.evaluate(self.seed)));
             let mut start = self.seed;
-            for (q, range) in start.iter_mut().zip(&self.ranges) {
-                *q = range.sample(rng.unit(), *q);
+            for ((q, range), idle) in start.iter_mut().zip(&self.ranges).zip(&idle) {
+                let u = rng.unit();
+                if !idle {
+                    *q = range.sample(u, *q);
+                }
             }
             let state = self.attempt(start, &mut counters);
             if state.cost < best.cost || self.converged(&state) {
@@ -174,6 +179,19 @@ impl<'a, T: Real, R: IkRobot<T, N> + ?Sized, const N: usize> Problem<'a, T, R, N
             }
         }
         (best, counters)
+    }
+
+    /// The joints whose column of the task Jacobian is zero at `state`. Off the task frame's
+    /// path (a tree's other limbs) or not moving the task's rows, they do not move the task:
+    /// the steps leave them alone, and so do the restarts, which keep them at the seed
+    /// instead of scattering them. (A revolute or prismatic joint on the path of a full-pose
+    /// task always has a non-zero column: its axis.)
+    fn idle(&self, state: &State<T, N>) -> [bool; N] {
+        let mut idle = [false; N];
+        for (flag, column) in idle.iter_mut().zip(&state.kinematics.1.data.0) {
+            *flag = column.iter().all(|x| *x == T::zero());
+        }
+        idle
     }
 
     /// One attempt from `start`: reach the target, then, with a null-space pull, settle
