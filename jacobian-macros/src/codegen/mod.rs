@@ -53,7 +53,6 @@ pub fn generate(model: &Model, formulas: &Formulas) -> TokenStream {
     let symbolic = hygiene::absolute_paths(describe::symbolic(model, &costs, lu));
     let new_doc = describe::new_doc(model);
     let dof_doc = format!("The number of joints: {}.", robot.dof());
-    // A URDF robot: the file is a dependency of the build, and its joint limits are constants.
     // A URDF robot: the file is a dependency of the build.
     let urdf_dependency = robot.urdf.as_ref().map(|u| {
         let file = &u.file;
@@ -151,16 +150,43 @@ pub(crate) fn opening(robot: &crate::lower::model::Robot, param_doc: &dyn Fn(&pr
     Opening { fields, constructor, default_impl }
 }
 
-/// Each method with its rustdoc, `#[inline]`, and the emitters' own paths made absolute.
+/// Each method with its rustdoc, its inlining attribute, and the emitters' own paths made
+/// absolute.
 pub(crate) fn method_items(methods: &[Method]) -> Vec<TokenStream> {
     methods
         .iter()
         .map(|m| {
             let doc = &m.doc;
             let t = hygiene::absolute_paths(m.tokens.clone());
-            quote!(#[doc = #doc] #[inline] #t)
+            let inline = inline_attribute(m.ops);
+            quote!(#[doc = #doc] #inline #t)
         })
         .collect()
+}
+
+/// Closed forms up to this many ops are always inlined into their caller.
+///
+/// Called, a method takes its angles through memory and returns its matrix through a
+/// temporary that the caller then copies (a `memcpy` call, unless fat LTO removes it). The
+/// copy's wide loads of the method's narrow stores cannot be forwarded, and they stall: in a
+/// user's crate without LTO the PUMA's `jacobian` took about 70 ns called and 56 inlined
+/// (bench/user-crate). Inlined, the caller's own registers and destination are used. A
+/// caller that wants one copy of a method can still wrap it in a function of its own, and
+/// no caller could force the inlining. Above the limit (about a microsecond of arithmetic)
+/// the call costs little beside the body, and copies of a long body would cost build time.
+const ALWAYS_INLINE_OPS: usize = 1_500;
+
+/// `#[inline(always)]` for a closed form within [`ALWAYS_INLINE_OPS`], else `#[inline]`.
+///
+/// Not with `debug_assertions` (the dev profile): unoptimised code gives every inlined `let`
+/// a stack slot of its own, and a test that calls many methods overflowed its stack.
+fn inline_attribute(ops: Option<Ops>) -> TokenStream {
+    match ops {
+        Some(o) if o.total() <= ALWAYS_INLINE_OPS => {
+            quote!(#[cfg_attr(debug_assertions, inline)] #[cfg_attr(not(debug_assertions), inline(always))])
+        }
+        _ => quote!(#[inline]),
+    }
 }
 
 /// `impl IkRobot`: what the runtime's solver needs, from the methods the robot has: the pose
