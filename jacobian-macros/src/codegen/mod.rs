@@ -287,3 +287,22 @@ pub(crate) fn split_attributes(attrs: &[syn::Attribute]) -> (Vec<&syn::Attribute
     (rest, cfgs, derives)
 }
 
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn ops(add: usize) -> Ops {
+        Ops { add, mul: 0, div: 0, neg: 0, sin_cos: 0 }
+    }
+
+    #[test]
+    fn closed_forms_within_the_limit_are_always_inlined_outside_the_dev_profile() {
+        let always = inline_attribute(Some(ops(ALWAYS_INLINE_OPS))).to_string();
+        assert!(always.contains("not (debug_assertions)") && always.contains("inline (always)"), "{always}");
+        assert!(always.contains("cfg_attr (debug_assertions , inline)"), "{always}");
+        for plain in [inline_attribute(Some(ops(ALWAYS_INLINE_OPS + 1))), inline_attribute(None)] {
+            assert_eq!(plain.to_string(), quote!(#[inline]).to_string());
+        }
+    }
+}
