@@ -3,7 +3,8 @@
 //! Jacobians of the same robots (`bench/symforce/`) and the platform's per-joint `sin_cos`.
 //!
 //! Every figure is ns per call: the median over rounds of a pass over the configurations, one
-//! call per configuration, inputs and outputs through `black_box`. Two sets of
+//! call per configuration, inputs and outputs through `black_box`; a row's timings are
+//! interleaved round by round, and its ratios are the medians of the rounds' ratios. Two sets of
 //! configurations: 256 uniform in [-pi, pi) per joint, and one fixed configuration repeated.
 //! The harness floor is a function that only copies its input into a matrix of the same
 //! shape: what the loop, `black_box` and returning the matrix cost by themselves.
@@ -58,22 +59,58 @@ jacobian::robot! {
 const ROUNDS: usize = 41;
 const CONFIGS: usize = 256;
 
-/// ns per call of `f` over `inputs`: the median over rounds of one pass each.
-fn time<I: Copy, O>(inputs: &[I], mut f: impl FnMut(I) -> O) -> f64 {
+/// ns per call of `f` over `inputs` in one round: a pass over them, repeated.
+fn round<I: Copy, O>(inputs: &[I], f: &mut impl FnMut(I) -> O) -> f64 {
     let reps = (200_000 / inputs.len()).max(1);
-    let mut rounds: Vec<f64> = (0..ROUNDS)
-        .map(|_| {
-            let start = Instant::now();
-            for _ in 0..reps {
-                for &x in inputs {
-                    black_box(f(black_box(x)));
-                }
-            }
-            start.elapsed().as_secs_f64() * 1e9 / (reps * inputs.len()) as f64
-        })
-        .collect();
-    rounds.sort_by(f64::total_cmp);
-    rounds[ROUNDS / 2]
+    let start = Instant::now();
+    for _ in 0..reps {
+        for &x in inputs {
+            black_box(f(black_box(x)));
+        }
+    }
+    start.elapsed().as_secs_f64() * 1e9 / (reps * inputs.len()) as f64
+}
+
+/// ns per call of `f` over `inputs`: the median over rounds.
+fn time<I: Copy, O>(inputs: &[I], mut f: impl FnMut(I) -> O) -> f64 {
+    median((0..ROUNDS).map(|_| round(inputs, &mut f)).collect())
+}
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
+}
+
+/// Several timings interleaved: each round times every one of them once, so that a burst of
+/// another job's load on this shared machine falls on all of them alike. Each figure is the
+/// median over rounds, and each ratio the median of the rounds' own ratios.
+struct Interleaved<'a> {
+    timers: Vec<Box<dyn FnMut() -> f64 + 'a>>,
+    rounds: Vec<Vec<f64>>,
+}
+
+impl<'a> Interleaved<'a> {
+    fn new() -> Self {
+        Interleaved { timers: Vec::new(), rounds: Vec::new() }
+    }
+
+    /// Adds a timing; its index is the order of the calls.
+    fn add<I: Copy + 'a, O>(&mut self, inputs: &'a [I], mut f: impl FnMut(I) -> O + 'a) {
+        self.timers.push(Box::new(move || round(inputs, &mut f)));
+    }
+
+    fn run(&mut self) {
+        self.rounds = (0..ROUNDS).map(|_| self.timers.iter_mut().map(|t| t()).collect()).collect();
+    }
+
+    fn ns(&self, i: usize) -> f64 {
+        median(self.rounds.iter().map(|r| r[i]).collect())
+    }
+
+    /// The median over rounds of `f` of a round's timings.
+    fn ratio(&self, f: impl Fn(&[f64]) -> f64) -> f64 {
+        median(self.rounds.iter().map(|r| f(r)).collect())
+    }
 }
 
 /// xorshift64*, uniform in [-pi, pi).
@@ -98,8 +135,8 @@ fn puma_called(r: &Puma<f64>, q: [f64; 6]) -> SMatrix<f64, 6, 6> {
 
 /// `jacobian_sin_cos` behind a call the optimiser may not inline (its assembly is easy to find).
 #[inline(never)]
-fn puma_given(r: &Puma<f64>, q: [f64; 6], s: [(f64, f64); 6]) -> SMatrix<f64, 6, 6> {
-    r.jacobian_sin_cos(&q, &s)
+fn puma_given(r: &Puma<f64>, q: &[f64; 6], s: &[(f64, f64); 6]) -> SMatrix<f64, 6, 6> {
+    r.jacobian_sin_cos(q, s)
 }
 
 #[inline(never)]
@@ -120,25 +157,32 @@ fn panda_sf(q: [f64; 7]) -> SMatrix<f64, 6, 7> {
 }
 
 /// One robot's row: ours, SymForce's, the trig floors and `jacobian_sin_cos`, f32.
-fn row<const N: usize>(name: &str, inputs: &[[f64; N]], ours: impl Fn([f64; N]) -> SMatrix<f64, 6, N>, peer: impl Fn([f64; N]) -> SMatrix<f64, 6, N>, with_sin_cos: impl Fn([f64; N], [(f64, f64); N]) -> SMatrix<f64, 6, N>, ours_f32: impl Fn([f32; N]) -> SMatrix<f32, 6, N>) {
+fn row<const N: usize>(name: &str, inputs: &[[f64; N]], ours: impl Fn([f64; N]) -> SMatrix<f64, 6, N>, peer: impl Fn([f64; N]) -> SMatrix<f64, 6, N>, with_sin_cos: impl Fn(&[f64; N], &[(f64, f64); N]) -> SMatrix<f64, 6, N>, ours_f32: impl Fn([f32; N]) -> SMatrix<f32, 6, N>) {
     for (q, p) in inputs.iter().take(16).map(|&q| (ours(q), peer(q))) {
         assert!((q - p).amax() < 1e-12, "{name}: ours and SymForce's differ");
     }
-    let floor = time(inputs, |q: [f64; N]| SMatrix::<f64, 6, N>::from_fn(|r, c| if r == 0 { q[c] } else { 0.0 }));
-    let ours_ns = time(inputs, &ours);
-    let peer_ns = time(inputs, &peer);
-    let glibc = time(inputs, |q: [f64; N]| q.map(f64::sin_cos));
-    let lanes = time(inputs, jacobian::trig::sin_cos_f64::<N>);
+    // By reference: the 16 N + 8 N bytes of a copy through black_box would be copied by a
+    // memcpy call, which costs more than the method (the copy's wide loads of the previous
+    // copy's overlapping stores are not forwarded).
     let sc: Vec<([f64; N], [(f64, f64); N])> = inputs.iter().map(|&q| (q, jacobian::trig::sin_cos_f64(q))).collect();
-    let given = time(&sc, |(q, s)| with_sin_cos(q, s));
+    let sc: Vec<&([f64; N], [(f64, f64); N])> = sc.iter().collect();
     let inputs32: Vec<[f32; N]> = inputs.iter().map(|q| q.map(|x| x as f32)).collect();
-    let ours32 = time(&inputs32, &ours_f32);
-    let floor32 = time(&inputs32, jacobian::trig::sin_cos_f32s::<N>);
+    let mut t = Interleaved::new();
+    t.add(inputs, |q: [f64; N]| SMatrix::<f64, 6, N>::from_fn(|r, c| if r == 0 { q[c] } else { 0.0 }));
+    t.add(inputs, &ours);
+    t.add(inputs, &peer);
+    t.add(inputs, |q: [f64; N]| q.map(f64::sin_cos));
+    t.add(inputs, jacobian::trig::sin_cos_f64::<N>);
+    t.add(&sc, |(q, s)| with_sin_cos(q, s));
+    t.add(&inputs32, &ours_f32);
+    t.add(&inputs32, jacobian::trig::sin_cos_f32s::<N>);
+    t.run();
+    let [floor, ours_ns, peer_ns, glibc, lanes, given, ours32, floor32] = std::array::from_fn(|i| t.ns(i));
     println!(
         "| {name} | {floor:.1} | {ours_ns:.1} | {peer_ns:.1} | {:.2}x | {glibc:.1} | {lanes:.1} | {given:.1} | {:.2}x | {ours32:.1} | {floor32:.1} | {:.2}x |",
-        peer_ns / ours_ns,
-        ours_ns / (lanes + given),
-        ours32 / floor32
+        t.ratio(|r| r[2] / r[1]),
+        t.ratio(|r| r[1] / (r[4] + r[5])),
+        t.ratio(|r| r[6] / r[7])
     );
 }
 
@@ -152,13 +196,14 @@ fn main() {
     let fixed6 = vec![[0.3, -0.7, 0.4, 1.1, -0.9, 0.6]; CONFIGS];
     let fixed7 = vec![[0.3, -0.7, 0.4, -1.9, -0.9, 1.6, 0.6]; CONFIGS];
     for (what, inputs) in [("256 random", configs::<6>(1)), ("fixed", fixed6.clone())] {
-        row(&format!("PUMA 560, {what}"), &inputs, |q| puma.jacobian(&q), puma_sf, |q, s| puma.jacobian_sin_cos(&q, &s), |q| puma32.jacobian(&q));
+        row(&format!("PUMA 560, {what}"), &inputs, |q| puma.jacobian(&q), puma_sf, |q, s| puma.jacobian_sin_cos(q, s), |q| puma32.jacobian(&q));
     }
     for (what, inputs) in [("256 random", configs::<7>(2)), ("fixed", fixed7.clone())] {
-        row(&format!("Panda, {what}"), &inputs, |q| panda.jacobian(&q), panda_sf, |q, s| panda.jacobian_sin_cos(&q, &s), |q| panda32.jacobian(&q));
+        row(&format!("Panda, {what}"), &inputs, |q| panda.jacobian(&q), panda_sf, |q, s| panda.jacobian_sin_cos(q, s), |q| panda32.jacobian(&q));
     }
     let (p6, p7) = (configs::<6>(1), configs::<7>(2));
     let s6: Vec<([f64; 6], [(f64, f64); 6])> = p6.iter().map(|&q| (q, jacobian::trig::sin_cos_f64(q))).collect();
+    let s6: Vec<&([f64; 6], [(f64, f64); 6])> = s6.iter().collect();
     println!("jacobian_sin_cos behind a non-inlined call: PUMA {:.1} ns", time(&s6, |(q, s)| puma_given(&puma, q, s)));
     println!("ours behind a non-inlined call: PUMA {:.1} ns (random), {:.1} (fixed); Panda {:.1}, {:.1}", time(&p6, |q| puma_called(&puma, q)), time(&fixed6, |q| puma_called(&puma, q)), time(&p7, |q| panda_called(&panda, q)), time(&fixed7, |q| panda_called(&panda, q)));
 }
