@@ -16,10 +16,10 @@ use std::hint::black_box;
 use std::time::Instant;
 
 #[path = "../../symforce/puma560_jacobian.rs"]
-#[allow(unused_variables)] // the last joint does not move the tool origin
+#[allow(unused_variables, clippy::all)] // SymForce's code as generated; the last joint does not move the tool origin
 mod puma_sf;
 #[path = "../../symforce/panda_jacobian.rs"]
-#[allow(unused_variables)]
+#[allow(unused_variables, clippy::all)]
 mod panda_sf;
 
 jacobian::robot! {
@@ -55,6 +55,9 @@ jacobian::robot! {
     tool: (0, 0.107, 0, 0);
     generate: ;
 }
+
+/// The angles and their sines and cosines, as `jacobian_sin_cos` takes them.
+type Given<const N: usize> = ([f64; N], [(f64, f64); N]);
 
 const ROUNDS: usize = 41;
 const CONFIGS: usize = 256;
@@ -164,8 +167,8 @@ fn row<const N: usize>(name: &str, inputs: &[[f64; N]], ours: impl Fn([f64; N]) 
     // By reference: the 16 N + 8 N bytes of a copy through black_box would be copied by a
     // memcpy call, which costs more than the method (the copy's wide loads of the previous
     // copy's overlapping stores are not forwarded).
-    let sc: Vec<([f64; N], [(f64, f64); N])> = inputs.iter().map(|&q| (q, jacobian::trig::sin_cos_f64(q))).collect();
-    let sc: Vec<&([f64; N], [(f64, f64); N])> = sc.iter().collect();
+    let sc: Vec<Given<N>> = inputs.iter().map(|&q| (q, jacobian::trig::sin_cos_f64(q))).collect();
+    let sc: Vec<&Given<N>> = sc.iter().collect();
     let inputs32: Vec<[f32; N]> = inputs.iter().map(|q| q.map(|x| x as f32)).collect();
     let mut t = Interleaved::new();
     t.add(inputs, |q: [f64; N]| SMatrix::<f64, 6, N>::from_fn(|r, c| if r == 0 { q[c] } else { 0.0 }));
@@ -202,8 +205,8 @@ fn main() {
         row(&format!("Panda, {what}"), &inputs, |q| panda.jacobian(&q), panda_sf, |q, s| panda.jacobian_sin_cos(q, s), |q| panda32.jacobian(&q));
     }
     let (p6, p7) = (configs::<6>(1), configs::<7>(2));
-    let s6: Vec<([f64; 6], [(f64, f64); 6])> = p6.iter().map(|&q| (q, jacobian::trig::sin_cos_f64(q))).collect();
-    let s6: Vec<&([f64; 6], [(f64, f64); 6])> = s6.iter().collect();
+    let s6: Vec<Given<6>> = p6.iter().map(|&q| (q, jacobian::trig::sin_cos_f64(q))).collect();
+    let s6: Vec<&Given<6>> = s6.iter().collect();
     println!("jacobian_sin_cos behind a non-inlined call: PUMA {:.1} ns", time(&s6, |(q, s)| puma_given(&puma, q, s)));
     println!("ours behind a non-inlined call: PUMA {:.1} ns (random), {:.1} (fixed); Panda {:.1}, {:.1}", time(&p6, |q| puma_called(&puma, q)), time(&fixed6, |q| puma_called(&puma, q)), time(&p7, |q| panda_called(&panda, q)), time(&fixed7, |q| panda_called(&panda, q)));
 }
