@@ -74,11 +74,6 @@ fn round<I: Copy, O>(inputs: &[I], f: &mut impl FnMut(I) -> O) -> f64 {
     start.elapsed().as_secs_f64() * 1e9 / (reps * inputs.len()) as f64
 }
 
-/// ns per call of `f` over `inputs`: the median over rounds.
-fn time<I: Copy, O>(inputs: &[I], mut f: impl FnMut(I) -> O) -> f64 {
-    median((0..ROUNDS).map(|_| round(inputs, &mut f)).collect())
-}
-
 fn median(mut v: Vec<f64>) -> f64 {
     v.sort_by(f64::total_cmp);
     v[v.len() / 2]
@@ -204,9 +199,18 @@ fn main() {
     for (what, inputs) in [("256 random", configs::<7>(2)), ("fixed", fixed7.clone())] {
         row(&format!("Panda, {what}"), &inputs, |q| panda.jacobian(&q), panda_sf, |q, s| panda.jacobian_sin_cos(q, s), |q| panda32.jacobian(&q));
     }
+    // The methods inlined (as above) and behind a call that may not be inlined, interleaved.
     let (p6, p7) = (configs::<6>(1), configs::<7>(2));
     let s6: Vec<Given<6>> = p6.iter().map(|&q| (q, jacobian::trig::sin_cos_f64(q))).collect();
     let s6: Vec<&Given<6>> = s6.iter().collect();
-    println!("jacobian_sin_cos behind a non-inlined call: PUMA {:.1} ns", time(&s6, |(q, s)| puma_given(&puma, q, s)));
-    println!("ours behind a non-inlined call: PUMA {:.1} ns (random), {:.1} (fixed); Panda {:.1}, {:.1}", time(&p6, |q| puma_called(&puma, q)), time(&fixed6, |q| puma_called(&puma, q)), time(&p7, |q| panda_called(&panda, q)), time(&fixed7, |q| panda_called(&panda, q)));
+    let mut t = Interleaved::new();
+    t.add(&s6, |(q, s)| puma.jacobian_sin_cos(q, s));
+    t.add(&s6, |(q, s)| puma_given(&puma, q, s));
+    t.add(&p6, |q| puma.jacobian(&q));
+    t.add(&p6, |q| puma_called(&puma, q));
+    t.add(&p7, |q| panda.jacobian(&q));
+    t.add(&p7, |q| panda_called(&panda, q));
+    t.run();
+    let [a, b, c, d, e, f] = std::array::from_fn(|i| t.ns(i));
+    println!("inlined / behind a non-inlined call, 256 random: PUMA jacobian_sin_cos {a:.1} / {b:.1} ns, PUMA jacobian {c:.1} / {d:.1} ns, Panda jacobian {e:.1} / {f:.1} ns");
 }
