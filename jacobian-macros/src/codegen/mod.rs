@@ -287,7 +287,6 @@ pub(crate) fn split_attributes(attrs: &[syn::Attribute]) -> (Vec<&syn::Attribute
     (rest, cfgs, derives)
 }
 
-
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -87,7 +87,9 @@ fn frame_methods(model: &TreeModel, shape: &TreeShape, f: &TreeFormulas) -> Vec<
             let doc = format!("The geometric Jacobian of frame `{name}` (link `{link}`), 6 x {v}, {}. Its path from the base: {path}.", frame_convention(model));
             out.push(method(shape, &format!("jacobian_{name}"), doc, model, j, |o| matrix_tokens(o, 6, v)));
         }
-        out.push(inverse_kinematics_method(model, shape, &name.to_string(), link));
+        if let Some(k) = f.pose_and_joint_columns.get(t) {
+            out.push(inverse_kinematics_method(model, shape, &name.to_string(), link, k));
+        }
     }
     let k = model.tree.tips.len();
     if let Some(p) = &f.frame_poses {
@@ -110,17 +112,16 @@ fn frame_methods(model: &TreeModel, shape: &TreeShape, f: &TreeFormulas) -> Vec<
 
 /// `inverse_kinematics_<frame>`: the runtime's solver on the frame's pose and Jacobian over
 /// the joints (`jacobian::ik::Frame`), with the robot's joint limits. With a floating base the
-/// base's pose is given and only the joints move: the Jacobian's joint columns, after the
-/// base's six.
-fn inverse_kinematics_method(model: &TreeModel, shape: &TreeShape, frame: &str, link: &str) -> Method {
+/// base's pose is given and only the joints move. `kinematics` is the frame's pose and joint
+/// columns from one arena, so that each iteration pays the sines, cosines and link frames
+/// once, not once for `forward_<frame>` and again for `jacobian_<frame>`.
+fn inverse_kinematics_method(model: &TreeModel, shape: &TreeShape, frame: &str, link: &str, kinematics: &Formula) -> Method {
     let name = format!("inverse_kinematics_{frame}");
     let sig = shape.signature(&name).unwrap_or_default();
     let (n, robot) = (Literal::usize_unsuffixed(shape.dof), &model.robot.name);
-    let (forward, jacobian) = (format_ident!("forward_{}", frame), format_ident!("jacobian_{}", frame));
-    let kinematics = match shape.floating {
-        true => quote!(|q: &[T; #n]| (self.#forward(base, q), self.#jacobian(base, q).fixed_view::<6, #n>(0, 6).into_owned())),
-        false => quote!(|q: &[T; #n]| (self.#forward(q), self.#jacobian(q))),
-    };
+    let (statements, outputs, _) = emit(model, kinematics);
+    let (pose, columns) = (pose_tokens(&outputs[..12]), matrix_tokens(&outputs[12..], 6, shape.dof));
+    let kinematics = quote!(|q: &[T; #n]| { #statements (#pose, #columns) });
     let joints = super::joint_kinds(model.robot);
     let tokens = quote! {
         #sig {
@@ -130,7 +131,7 @@ fn inverse_kinematics_method(model: &TreeModel, shape: &TreeShape, frame: &str, 
     };
     let base = if shape.floating { ", with the base at `base`" } else { "" };
     let doc = format!(
-        "Joint positions that put frame `{frame}` (link `{link}`) at `target`{base}, starting from `seed`, within `JOINT_LIMITS`: the runtime's solver (`jacobian::ik::solve`) on `forward_{frame}` and `jacobian_{frame}`. A joint off the frame's path has a zero column, so it keeps its seed's value. `Err(IkError::NotConverged)` holds the best answer found, `Err(IkError::InvalidInput)` a target or seed that is not finite or a rotation that is not orthonormal."
+        "Joint positions that put frame `{frame}` (link `{link}`) at `target`{base}, starting from `seed`, within `JOINT_LIMITS`: the runtime's solver (`jacobian::ik::solve`) on the pose and Jacobian of `forward_{frame}` and `jacobian_{frame}`, computed together on each iteration. A joint off the frame's path has a zero column, so it keeps its seed's value. `Err(IkError::NotConverged)` holds the best answer found, `Err(IkError::InvalidInput)` a target or seed that is not finite or a rotation that is not orthonormal."
     );
     Method { name, doc, tokens, ops: None }
 }

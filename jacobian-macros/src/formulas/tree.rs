@@ -34,6 +34,10 @@ pub struct TreeFormulas {
     /// Each frame's pose and Jacobian on its own.
     pub forward: Vec<Formula>,
     pub jacobian: Vec<Formula>,
+    /// Each frame's pose and its Jacobian's joint columns (row-major 6 x DOF) in one arena:
+    /// what `inverse_kinematics_<frame>` evaluates on every iteration, each sine, cosine and
+    /// link frame once for both.
+    pub pose_and_joint_columns: Vec<Formula>,
     pub center_of_mass: Option<Formula>,
     /// Row-major 3 x V.
     pub com_jacobian: Option<Formula>,
@@ -646,10 +650,20 @@ pub fn formulas(model: &TreeModel) -> TreeFormulas {
         }),
         forward: (0..frames).map(|t| cheaper(model, &|b| b.pose(t))).collect(),
         jacobian: (0..frames).map(|t| cheapest(cheaper(model, &|b| b.jacobian(t)), local(model, &|b| b.jacobians_local(&[t])))).collect(),
+        pose_and_joint_columns: (0..frames).map(|t| cheaper(model, &|b| pose_and_joint_columns(b, t))).collect(),
         center_of_mass: (wanted.center_of_mass && mass).then(|| cheapest(cheaper(model, &center_of_mass), local(model, &|b| b.com_local(false)))),
         com_jacobian: (wanted.com_jacobian && mass).then(|| cheapest(cheaper(model, &com_jacobian), local(model, &|b| b.com_local(true)))),
         gravity_torques: (wanted.gravity_torques && mass).then(|| cheapest(cheaper(model, &gravity_torques), local(model, &|b| b.gravity_local()))),
     }
+}
+
+/// Frame `t`'s pose, then its Jacobian without the floating base's six columns.
+fn pose_and_joint_columns(b: &mut Builder, t: usize) -> Vec<S> {
+    let mut out = b.pose(t);
+    let jacobian = b.jacobian(t);
+    let (columns, first) = (jacobian.len() / 6, if b.model.tree.floating { 6 } else { 0 });
+    out.extend(jacobian.chunks(columns).flat_map(|row| row[first..].iter().copied()));
+    out
 }
 
 fn center_of_mass(b: &mut Builder) -> Vec<S> {

@@ -168,6 +168,8 @@ impl<'a, T: Real, R: IkRobot<T, N> + ?Sized, const N: usize> Problem<'a, T, R, N
             let idle = *idle.get_or_insert_with(|| self.idle(&self.evaluate(self.seed)));
             let mut start = self.seed;
             for ((q, range), idle) in start.iter_mut().zip(&self.ranges).zip(&idle) {
+                // One draw per joint, idle or not, so that each joint's restart values do
+                // not depend on which others are idle.
                 let u = rng.unit();
                 if !idle {
                     *q = range.sample(u, *q);
