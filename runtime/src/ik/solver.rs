@@ -77,16 +77,66 @@ pub(super) struct Problem<'a, T: Real, R: ?Sized, const N: usize> {
 /// One configuration and how far it is from the target, in the task's rows and frame.
 #[derive(Clone, Copy)]
 struct State<T, const N: usize> {
-    q: [T; N],
     /// The pose, and the weighted task Jacobian (rows outside the task are zero): the robot's
     /// answer, kept as it returns it so that it is written here in place.
     kinematics: (IsometryMatrix3<T>, SMatrix<T, 6, N>),
     /// The weighted task error.
     error: Vector6<T>,
+    at: Outcome<T, N>,
+}
+
+impl<T: Real, const N: usize> State<T, N> {
+    fn zeros() -> Self {
+        State {
+            kinematics: (IsometryMatrix3::identity(), SMatrix::zeros()),
+            error: Vector6::zeros(),
+            at: Outcome {
+                q: [T::zero(); N],
+                cost: T::zero(),
+                position_error: T::zero(),
+                orientation_error: T::zero(),
+            },
+        }
+    }
+}
+
+/// What a state is, without its Jacobian: what an attempt hands back and the best answer
+/// keeps. A whole [`State`] is several hundred bytes, and copying one (a `memcpy` reading
+/// what `evaluate_into` has just stored) was a tenth of a tracked pose's time.
+#[derive(Clone, Copy)]
+struct Outcome<T, const N: usize> {
+    q: [T; N],
     /// `|error|^2`; infinite when that is not finite.
     cost: T,
     position_error: T,
     orientation_error: T,
+}
+
+/// The current state and a trial, swapped by index on a good step. One pair serves a
+/// solve's every attempt.
+struct Pair<T, const N: usize> {
+    states: [State<T, N>; 2],
+    current: usize,
+}
+
+impl<T, const N: usize> Pair<T, N> {
+    fn current(&self) -> &State<T, N> {
+        &self.states[self.current & 1]
+    }
+
+    /// The current state and the trial, mutably.
+    fn both(&mut self) -> (&mut State<T, N>, &mut State<T, N>) {
+        let [a, b] = &mut self.states;
+        if self.current & 1 == 0 {
+            (a, b)
+        } else {
+            (b, a)
+        }
+    }
+
+    fn accept_trial(&mut self) {
+        self.current ^= 1;
+    }
 }
 
 #[derive(Clone, Copy, Default)]
@@ -154,18 +204,23 @@ impl<'a, T: Real, R: IkRobot<T, N> + ?Sized, const N: usize> Problem<'a, T, R, N
         }
     }
 
-    /// The attempts: the best state and what it took.
-    fn run(&self) -> (State<T, N>, Counters) {
+    /// The attempts: the best answer and what it took.
+    fn run(&self) -> (Outcome<T, N>, Counters) {
         let mut counters = Counters::default();
         let mut rng = SplitMix::new(self.options.restart_seed);
-        let mut best = self.attempt(self.seed, &mut counters);
+        let mut pair = Pair { states: [State::zeros(); 2], current: 0 };
+        let mut best = self.attempt(self.seed, &mut pair, &mut counters);
         let mut idle: Option<[bool; N]> = None;
         while !self.converged(&best)
             && counters.restarts < self.options.max_restarts
             && !self.clock.expired()
         {
             counters.restarts += 1;
-            let idle = *idle.get_or_insert_with(|| self.idle(&self.evaluate(self.seed)));
+            let idle = *idle.get_or_insert_with(|| {
+                let (seed, _) = pair.both();
+                self.evaluate_into(seed, self.seed);
+                self.idle(seed)
+            });
             let mut start = self.seed;
             for ((q, range), idle) in start.iter_mut().zip(&self.ranges).zip(&idle) {
                 // One draw per joint, idle or not, so that each joint's restart values do
@@ -175,9 +230,9 @@ impl<'a, T: Real, R: IkRobot<T, N> + ?Sized, const N: usize> Problem<'a, T, R, N
                     *q = range.sample(u, *q);
                 }
             }
-            let state = self.attempt(start, &mut counters);
-            if state.cost < best.cost || self.converged(&state) {
-                best = state;
+            let outcome = self.attempt(start, &mut pair, &mut counters);
+            if outcome.cost < best.cost || self.converged(&outcome) {
+                best = outcome;
             }
         }
         (best, counters)
@@ -196,42 +251,41 @@ impl<'a, T: Real, R: IkRobot<T, N> + ?Sized, const N: usize> Problem<'a, T, R, N
         idle
     }
 
-    /// One attempt from `start`: reach the target, then, with a null-space pull, settle
-    /// towards the seed; within `max_iterations` in all.
-    fn attempt(&self, start: [T; N], counters: &mut Counters) -> State<T, N> {
+    /// One attempt from `start`, in `pair`: reach the target, then, with a null-space pull,
+    /// settle towards the seed; within `max_iterations` in all.
+    fn attempt(&self, start: [T; N], pair: &mut Pair<T, N>, counters: &mut Counters) -> Outcome<T, N> {
         let before = counters.iterations;
-        let (reached, bias) = self.reach(start, counters);
+        let bias = self.reach(start, pair, counters);
         let used = counters.iterations.saturating_sub(before);
         let left = self.options.max_iterations.saturating_sub(used);
+        let reached = pair.current().at;
         if self.options.null_space_pull > T::zero() && self.converged(&reached) {
-            self.settle(reached, bias, left, counters)
+            self.settle(pair, bias, left, counters)
         } else {
             reached
         }
     }
 
-    /// Damped Gauss-Newton from `start` until converged, stalled or out of iterations: the
-    /// last state and the bias it ended with.
-    fn reach(&self, start: [T; N], counters: &mut Counters) -> (State<T, N>, T) {
-        // Two states, the current one and a trial, swapped by reference on a good step: a
-        // state is a few hundred bytes, worth not copying every iteration.
-        let mut first = self.evaluate(start);
-        let mut second = first;
-        let (mut state, mut trial) = (&mut first, &mut second);
-        let near = T::lit(BIAS_START_PER_COST) * state.cost;
+    /// Damped Gauss-Newton from `start` until converged, stalled or out of iterations; the
+    /// last state is `pair`'s current one. Returns the bias it ended with.
+    fn reach(&self, start: [T; N], pair: &mut Pair<T, N>, counters: &mut Counters) -> T {
+        let (state, _) = pair.both();
+        self.evaluate_into(state, start);
+        let near = T::lit(BIAS_START_PER_COST) * state.at.cost;
         let mut bias = near.clamp(T::lit(BIAS_MIN), T::lit(BIAS_START));
-        let (mut window_cost, mut window) = (state.cost, 0);
+        let (mut window_cost, mut window) = (state.at.cost, 0);
         for _ in 0..self.options.max_iterations {
-            if self.converged(state) || self.clock.expired() {
+            let (state, trial) = pair.both();
+            if self.converged(&state.at) || self.clock.expired() {
                 break;
             }
             counters.iterations = counters.iterations.saturating_add(1);
-            let lambda = T::lit(ERROR_DAMPING) * state.cost + bias;
+            let lambda = T::lit(ERROR_DAMPING) * state.at.cost + bias;
             let stepped = self.limited_step(state, lambda, None).map(|dq| {
-                self.evaluate_into(trial, self.moved(&state.q, &dq));
+                self.evaluate_into(trial, self.moved(&state.at.q, &dq));
             });
-            if stepped.is_some() && trial.cost < state.cost {
-                core::mem::swap(&mut state, &mut trial);
+            if stepped.is_some() && trial.at.cost < state.at.cost {
+                pair.accept_trial();
                 bias = (bias * T::lit(BIAS_DOWN)).max(T::lit(BIAS_MIN));
             } else {
                 bias *= T::lit(BIAS_UP);
@@ -241,43 +295,38 @@ impl<'a, T: Real, R: IkRobot<T, N> + ?Sized, const N: usize> Problem<'a, T, R, N
             }
             window += 1;
             if window == STALL_WINDOW {
-                if state.cost > T::lit(STALL_RATIO) * window_cost {
+                let cost = pair.current().at.cost;
+                if cost > T::lit(STALL_RATIO) * window_cost {
                     break;
                 }
-                (window_cost, window) = (state.cost, 0);
+                (window_cost, window) = (cost, 0);
             }
         }
-        (*state, bias)
+        bias
     }
 
-    /// From the solved `state`, steps that pull the joints towards the seed in the null space,
-    /// damped by the `bias` that solved it, within `budget` iterations: the last solved state
-    /// once a step (and the steps it took to be solved again) no longer brought them
-    /// [`SETTLED`] nearer.
+    /// From `pair`'s solved current state, steps that pull the joints towards the seed in the
+    /// null space, damped by the `bias` that solved it, within `budget` iterations: the last
+    /// solved state once a step (and the steps it took to be solved again) no longer brought
+    /// them [`SETTLED`] nearer.
     ///
     /// Every step is taken: each moves the joints along the pull and corrects the task to
     /// first order, which leaves it off by the second order of the pull, for the next step to
     /// correct. The pull only comes after the task is solved: before, it would leak into the
     /// task wherever the damping is comparable to the Jacobian's singular values.
-    fn settle(
-        &self,
-        solved: State<T, N>,
-        bias: T,
-        budget: usize,
-        counters: &mut Counters,
-    ) -> State<T, N> {
-        let (mut settled, mut first, mut second) = (solved, solved, solved);
-        let (mut state, mut trial) = (&mut first, &mut second);
+    fn settle(&self, pair: &mut Pair<T, N>, bias: T, budget: usize, counters: &mut Counters) -> Outcome<T, N> {
+        let mut settled = pair.current().at;
         let mut unsolved_for = 0;
         let keep = T::one() - T::lit(SETTLED);
         for step in 0..budget {
-            if self.converged(state) {
+            let (state, trial) = pair.both();
+            if self.converged(&state.at) {
                 let nearer =
-                    self.distance_to_seed(&state.q) < keep * self.distance_to_seed(&settled.q);
+                    self.distance_to_seed(&state.at.q) < keep * self.distance_to_seed(&settled.q);
                 if step > 0 && !nearer {
                     break;
                 }
-                (settled, unsolved_for) = (*state, 0);
+                (settled, unsolved_for) = (state.at, 0);
             } else {
                 unsolved_for += 1;
                 if unsolved_for > SETTLE_WINDOW {
@@ -288,17 +337,16 @@ impl<'a, T: Real, R: IkRobot<T, N> + ?Sized, const N: usize> Problem<'a, T, R, N
                 break;
             }
             counters.iterations = counters.iterations.saturating_add(1);
-            let lambda = T::lit(ERROR_DAMPING) * state.cost + bias;
-            let Some(dq) = self.limited_step(state, lambda, self.pull(&state.q)) else {
+            let lambda = T::lit(ERROR_DAMPING) * state.at.cost + bias;
+            let Some(dq) = self.limited_step(state, lambda, self.pull(&state.at.q)) else {
                 break;
             };
-            self.evaluate_into(trial, self.moved(&state.q, &dq));
-            core::mem::swap(&mut state, &mut trial);
+            self.evaluate_into(trial, self.moved(&state.at.q, &dq));
+            pair.accept_trial();
         }
-        if self.converged(state)
-            && self.distance_to_seed(&state.q) < self.distance_to_seed(&settled.q)
-        {
-            *state
+        let last = pair.current().at;
+        if self.converged(&last) && self.distance_to_seed(&last.q) < self.distance_to_seed(&settled.q) {
+            last
         } else {
             settled
         }
@@ -314,24 +362,10 @@ impl<'a, T: Real, R: IkRobot<T, N> + ?Sized, const N: usize> Problem<'a, T, R, N
         squared.sqrt()
     }
 
-    /// The pose error and Jacobian at `q`, in the task's rows, frame and weights.
-    fn evaluate(&self, q: [T; N]) -> State<T, N> {
-        let mut state = State {
-            q,
-            kinematics: (IsometryMatrix3::identity(), SMatrix::zeros()),
-            error: Vector6::zeros(),
-            cost: T::zero(),
-            position_error: T::zero(),
-            orientation_error: T::zero(),
-        };
-        self.evaluate_into(&mut state, q);
-        state
-    }
-
-    /// [`Problem::evaluate`] in place.
+    /// The pose error and Jacobian at `q`, in the task's rows, frame and weights, into `out`.
     fn evaluate_into(&self, out: &mut State<T, N>, q: [T; N]) {
         out.kinematics = self.robot.forward_and_jacobian(&q);
-        out.q = q;
+        out.at.q = q;
         let (pose, jacobian) = (&out.kinematics.0, &mut out.kinematics.1);
         out.error = pose::pose_error(&self.target, pose);
         if self.in_tool {
@@ -340,8 +374,8 @@ impl<'a, T: Real, R: IkRobot<T, N> + ?Sized, const N: usize> Problem<'a, T, R, N
         let error = &mut out.error;
         let cost = if self.weighted {
             let (position, orientation) = squares(&error.component_mul(&self.mask));
-            out.position_error = position.sqrt();
-            out.orientation_error = orientation.sqrt();
+            out.at.position_error = position.sqrt();
+            out.at.orientation_error = orientation.sqrt();
             error.component_mul_assign(&self.weights);
             scale_rows(jacobian, &self.weights);
             let (position, orientation) = squares(error);
@@ -349,12 +383,12 @@ impl<'a, T: Real, R: IkRobot<T, N> + ?Sized, const N: usize> Problem<'a, T, R, N
         } else {
             // The full pose at unit weights, the common case: nothing to scale.
             let (position, orientation) = squares(error);
-            out.position_error = position.sqrt();
-            out.orientation_error = orientation.sqrt();
+            out.at.position_error = position.sqrt();
+            out.at.orientation_error = orientation.sqrt();
             position + orientation
         };
         // A Jacobian that is not finite needs no test here: it gives no step.
-        out.cost = if cost.is_finite() {
+        out.at.cost = if cost.is_finite() {
             cost
         } else {
             T::lit(f64::INFINITY)
@@ -374,7 +408,7 @@ impl<'a, T: Real, R: IkRobot<T, N> + ?Sized, const N: usize> Problem<'a, T, R, N
         mut pull: Option<SVector<T, N>>,
     ) -> Option<SVector<T, N>> {
         let mut dq = step::damped_step(&state.kinematics.1, &state.error, pull.as_ref(), lambda)?;
-        if self.blocking(&state.q, &dq).iter().all(Option::is_none) {
+        if self.blocking(&state.at.q, &dq).iter().all(Option::is_none) {
             return Some(dq);
         }
         let (mut jacobian, mut error) = (state.kinematics.1, state.error);
@@ -385,8 +419,8 @@ impl<'a, T: Real, R: IkRobot<T, N> + ?Sized, const N: usize> Problem<'a, T, R, N
         // a null-pointer check) that the firmware's panic-free link check refuses.
         for _ in 0..N {
             let mut blocked = false;
-            let blocking = self.blocking(&state.q, &dq);
-            for (i, ((limit, held), &q)) in blocking.iter().zip(held.iter_mut()).zip(&state.q).enumerate() {
+            let blocking = self.blocking(&state.at.q, &dq);
+            for (i, ((limit, held), &q)) in blocking.iter().zip(held.iter_mut()).zip(&state.at.q).enumerate() {
                 let Some(limit) = limit.filter(|_| held.is_none()) else { continue };
                 let to_limit = limit - q;
                 *held = Some(to_limit);
@@ -453,7 +487,7 @@ impl<'a, T: Real, R: IkRobot<T, N> + ?Sized, const N: usize> Problem<'a, T, R, N
         Some(z)
     }
 
-    fn converged(&self, state: &State<T, N>) -> bool {
+    fn converged(&self, state: &Outcome<T, N>) -> bool {
         state.position_error <= self.options.position_tolerance
             && state.orientation_error <= self.options.orientation_tolerance
     }
