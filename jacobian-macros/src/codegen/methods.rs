@@ -21,6 +21,58 @@ pub(super) fn matrix_tokens(outputs: &[TokenStream], rows: usize, cols: usize) -
     quote!(::jacobian::__private::SMatrix::from_array_storage(::jacobian::__private::ArrayStorage([#(#columns),*])))
 }
 
+/// `count` matrices of `rows` x `cols` (row-major, one after another in `outputs`; one
+/// matrix, not an array, for `None`), as zero matrices into which the entries that are not the
+/// constant zero (`zero[i]`) are written.
+///
+/// For the large and sparse results of trees (a humanoid's four 6 x 34 Jacobians, mostly the
+/// zero columns of the other limbs): built as one array expression, LLVM assembles such a value
+/// in stack temporaries and copies it twice before it reaches the caller, and on x86-64 those
+/// copies took more time than the arithmetic (a third of TALOS's `frame_jacobians`). Zeroed in
+/// place, the zeros are one `memset` and each other entry one store.
+///
+/// On bare metal (`target_os = "none"`) the value is built whole as before: there `memset` is
+/// a loop of word stores, and zeroing first and then writing cost Solo-12's four feet 10% more
+/// instructions on the Cortex-M4F. A result with fewer than a quarter of its entries zero (a
+/// floating base's CoM Jacobian) gains nothing from zeroing and is built whole everywhere.
+pub(super) fn zeroed_matrices_tokens(outputs: &[TokenStream], zero: &[bool], rows: usize, cols: usize, count: Option<usize>) -> TokenStream {
+    let size = rows * cols;
+    let whole = match count {
+        Some(k) => {
+            let ms = (0..k).map(|i| matrix_tokens(&outputs[size * i..size * i + size], rows, cols));
+            quote!([#(#ms),*])
+        }
+        None => matrix_tokens(outputs, rows, cols),
+    };
+    if count.is_none() && 4 * zero.iter().filter(|z| **z).count() < size {
+        return whole;
+    }
+    let writes = (0..count.unwrap_or(1)).flat_map(|k| {
+        (0..size).filter(move |&i| !zero[k * size + i]).map(move |i| {
+            let (r, c) = (i / cols, i % cols);
+            let x = &outputs[k * size + i];
+            let at = count.map(|_| quote!([#k]));
+            quote!(m #at .data.0[#c][#r] = #x;)
+        })
+    });
+    let matrix = quote!(::jacobian::__private::SMatrix::<T, #rows, #cols>::zeros());
+    let init = match count {
+        Some(k) => quote!([#matrix; #k]),
+        None => matrix,
+    };
+    quote!({
+        #[cfg(not(target_os = "none"))]
+        let m = {
+            let mut m = #init;
+            #(#writes)*
+            m
+        };
+        #[cfg(target_os = "none")]
+        let m = #whole;
+        m
+    })
+}
+
 pub(super) fn vector_tokens(outputs: &[TokenStream]) -> TokenStream {
     quote!(::jacobian::__private::SVector::from_array_storage(::jacobian::__private::ArrayStorage([[#(#outputs),*]])))
 }
@@ -504,5 +556,47 @@ pub(super) fn pose_tokens(o: &[TokenStream]) -> TokenStream {
             ::jacobian::__private::Translation3::new(#px, #py, #pz),
             ::jacobian::__private::Rotation3::from_matrix_unchecked(::jacobian::__private::Matrix3::new(#(#r),*)),
         )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn names(n: usize) -> Vec<TokenStream> {
+        (0..n).map(|i| format_ident!("x{i}").into_token_stream()).collect()
+    }
+
+    /// Zeroed matrices write exactly their entries that are not zero, at (column, row).
+    #[test]
+    fn zeroed_matrices_write_only_the_entries_that_are_not_zero() {
+        // Two 2 x 3 matrices, row-major: the first has x1 at (0, 1) and x5 at (1, 2).
+        let zero: Vec<bool> = (0..12).map(|i| ![1, 5, 6, 7, 8, 9, 10, 11].contains(&i)).collect();
+        let code = zeroed_matrices_tokens(&names(12), &zero, 2, 3, Some(2)).to_string();
+        let (zeroed, bare_metal) = code.split_once("# [cfg (target_os = \"none\")]").expect("a bare-metal form");
+        assert!(zeroed.contains("# [cfg (not (target_os = \"none\"))]"), "{code}");
+        // On bare metal, the whole array, as two matrices of their own would be.
+        let whole = [matrix_tokens(&names(12)[..6], 2, 3), matrix_tokens(&names(12)[6..], 2, 3)];
+        assert!(bare_metal.contains(&quote!([#(#whole),*]).to_string()), "{code}");
+        let code = zeroed;
+        assert!(code.contains("SMatrix :: < T , 2usize , 3usize > :: zeros ()") && code.contains("; 2usize]"), "{code}");
+        assert!(code.contains("m [0usize] . data . 0 [1usize] [0usize] = x1 ;"), "{code}");
+        assert!(code.contains("m [0usize] . data . 0 [2usize] [1usize] = x5 ;"), "{code}");
+        assert!(code.contains("m [1usize] . data . 0 [0usize] [0usize] = x6 ;"), "{code}");
+        assert_eq!(code.matches(" = x").count(), 8, "{code}");
+        assert!(!code.contains("x0") && !code.contains("x2 "), "{code}");
+    }
+
+    /// A single matrix with few zeros is written whole, as `matrix_tokens` writes it.
+    #[test]
+    fn a_dense_matrix_is_written_whole() {
+        let mut zero = vec![false; 6];
+        zero[4] = true;
+        let outputs = names(6);
+        let code = zeroed_matrices_tokens(&outputs, &zero, 2, 3, None).to_string();
+        assert_eq!(code, matrix_tokens(&outputs, 2, 3).to_string());
+        zero[0] = true;
+        let code = zeroed_matrices_tokens(&outputs, &zero, 2, 3, None).to_string();
+        assert!(code.contains("zeros ()") && code.contains(&matrix_tokens(&outputs, 2, 3).to_string()), "{code}");
     }
 }

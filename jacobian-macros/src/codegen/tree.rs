@@ -3,7 +3,7 @@
 //! `SYMBOLIC` description. Nothing here derives anything.
 
 use super::emit::body;
-use super::methods::{matrix_tokens, pose_tokens, vector_tokens, within_limits_method};
+use super::methods::{matrix_tokens, pose_tokens, vector_tokens, within_limits_method, zeroed_matrices_tokens};
 use super::table::TreeShape;
 use super::{hygiene, joint_limits_const, method_items, split_attributes, Method, Ops};
 use crate::derive::tree::TreeModel;
@@ -50,10 +50,13 @@ fn emit(model: &TreeModel, f: &Formula) -> (TokenStream, Vec<TokenStream>, Ops) 
     (statements, b.outputs, b.ops)
 }
 
-fn method(shape: &TreeShape, name: &str, doc: String, model: &TreeModel, f: &Formula, result: impl Fn(&[TokenStream]) -> TokenStream) -> Method {
+/// A method from its formula; `result` makes the returned value from the outputs and which of
+/// them are the constant zero.
+fn method(shape: &TreeShape, name: &str, doc: String, model: &TreeModel, f: &Formula, result: impl Fn(&[TokenStream], &[bool]) -> TokenStream) -> Method {
     let (statements, outputs, ops) = emit(model, f);
     let sig = shape.signature(name).unwrap_or_default();
-    let value = result(&outputs);
+    let zero: Vec<bool> = f.outputs.iter().map(|&id| matches!(f.dag.nodes[id], Node::Lit(r) if r.is_zero())).collect();
+    let value = result(&outputs, &zero);
     let tokens = quote!(#sig { #statements #value });
     Method { name: name.to_string(), doc: format!("{doc}\n\nCost per call: {}.", cost_text(ops)), tokens, ops: Some(ops) }
 }
@@ -81,11 +84,11 @@ fn frame_methods(model: &TreeModel, shape: &TreeShape, f: &TreeFormulas) -> Vec<
         let path = path_names(model, t).join(", ");
         if let Some(fw) = f.forward.get(t) {
             let doc = format!("The pose of frame `{name}` (link `{link}`) {}.", frame_convention(model).split(". ").next().unwrap_or(""));
-            out.push(method(shape, &format!("forward_{name}"), doc, model, fw, pose_tokens));
+            out.push(method(shape, &format!("forward_{name}"), doc, model, fw, |o, _| pose_tokens(o)));
         }
         if let Some(j) = f.jacobian.get(t) {
             let doc = format!("The geometric Jacobian of frame `{name}` (link `{link}`), 6 x {v}, {}. Its path from the base: {path}.", frame_convention(model));
-            out.push(method(shape, &format!("jacobian_{name}"), doc, model, j, |o| matrix_tokens(o, 6, v)));
+            out.push(method(shape, &format!("jacobian_{name}"), doc, model, j, |o, zero| zeroed_matrices_tokens(o, zero, 6, v, None)));
         }
         if let Some(k) = f.pose_and_joint_columns.get(t) {
             out.push(inverse_kinematics_method(model, shape, &name.to_string(), link, k));
@@ -94,18 +97,14 @@ fn frame_methods(model: &TreeModel, shape: &TreeShape, f: &TreeFormulas) -> Vec<
     let k = model.tree.tips.len();
     if let Some(p) = &f.frame_poses {
         let doc = format!("Every frame's pose in `FRAMES` order, {}, from one set of sines and cosines and each shared link frame computed once.", frame_convention(model).split(". ").next().unwrap_or(""));
-        out.push(method(shape, crate::symbol::FRAME_POSES, doc, model, p, |o| {
+        out.push(method(shape, crate::symbol::FRAME_POSES, doc, model, p, |o, _| {
             let poses = (0..k).map(|i| pose_tokens(&o[12 * i..12 * i + 12]));
             quote!([#(#poses),*])
         }));
     }
     if let Some(j) = &f.frame_jacobians {
         let doc = format!("Every frame's Jacobian in `FRAMES` order (as `jacobian_<frame>`), 6 x {v} each, {}; the sines, cosines and shared link frames computed once for all.", frame_convention(model));
-        let size = 6 * v;
-        out.push(method(shape, crate::symbol::FRAME_JACOBIANS, doc, model, j, |o| {
-            let ms = (0..k).map(|i| matrix_tokens(&o[size * i..size * i + size], 6, v));
-            quote!([#(#ms),*])
-        }));
+        out.push(method(shape, crate::symbol::FRAME_JACOBIANS, doc, model, j, |o, zero| zeroed_matrices_tokens(o, zero, 6, v, Some(k))));
     }
     out
 }
@@ -143,16 +142,16 @@ fn mass_methods(model: &TreeModel, shape: &TreeShape, f: &TreeFormulas) -> Vec<M
     let mut out = Vec::new();
     if let Some(c) = &f.center_of_mass {
         let doc = format!("The centre of mass {world}: sum of m_i p_i over {counted}, over `TOTAL_MASS`; p_i is the `<inertial><origin>` of link i. Joints off every frame's path are at zero.");
-        out.push(method(shape, crate::symbol::CENTER_OF_MASS, doc, model, c, vector_tokens));
+        out.push(method(shape, crate::symbol::CENTER_OF_MASS, doc, model, c, |o, _| vector_tokens(o)));
     }
     if let Some(j) = &f.com_jacobian {
         let doc = format!("The Jacobian of the centre of mass, 3 x {v}, {world}, columns as the frames' Jacobians': column k is z_k x (S_k - M_k o_k) / M, with S_k the sum of m_i p_i and M_k the mass of the links below joint k.");
-        out.push(method(shape, crate::symbol::COM_JACOBIAN, doc, model, j, |o| matrix_tokens(o, 3, v)));
+        out.push(method(shape, crate::symbol::COM_JACOBIAN, doc, model, j, |o, zero| zeroed_matrices_tokens(o, zero, 3, v, None)));
     }
     if let Some(g) = &f.gravity_torques {
         let base = if model.tree.floating { " The first six entries are the base's wrench (force, then torque about the base's origin), in the base's frame." } else { "" };
         let doc = format!("The generalized gravity: the torques (forces at prismatic joints) that hold the robot still against `gravity` (in m/s^2, {world}; (0, 0, -9.81) on Earth with z up), sum over the links of -J_i^T m_i g, as Pinocchio's `computeGeneralizedGravity`.{base}");
-        out.push(method(shape, crate::symbol::GRAVITY_TORQUES, doc, model, g, vector_tokens));
+        out.push(method(shape, crate::symbol::GRAVITY_TORQUES, doc, model, g, |o, _| vector_tokens(o)));
     }
     out
 }
