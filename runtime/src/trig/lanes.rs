@@ -59,19 +59,62 @@ const C6: f64 = -1.13596475577881948265e-11;
 /// Always inlined: called through a function boundary, its caller reads each (sin, cos)
 /// pair with one 16-byte load of what were two 8-byte stores, which the processor cannot
 /// forward, and the PUMA's `jacobian` took 106 ns instead of 82.
+///
+/// With std, in a build without AVX2, at least [`AVX2_FROM`] angles go through
+/// [`sin_cos_f64_avx2`] when the processor has AVX2 (detected once, then a load and a
+/// branch): the same arithmetic four lanes at a time, so the same results bit for bit.
 #[inline(always)]
 pub fn sin_cos_f64<const M: usize>(x: [f64; M]) -> [(f64, f64); M] {
+    #[cfg(all(target_arch = "x86_64", feature = "std", not(target_feature = "avx2")))]
+    if M >= AVX2_FROM && std::is_x86_feature_detected!("avx2") {
+        // SAFETY: the processor has AVX2, just detected.
+        return unsafe { sin_cos_f64_avx2(&x) };
+    }
+    lanes::<Native, M>(x)
+}
+
+/// How many angles make the call to [`sin_cos_f64_avx2`] worth it. Its result comes back
+/// through memory, read in pieces the size its lanes stored them in; below this the SSE2
+/// lanes inline in the caller are as fast.
+#[cfg(all(target_arch = "x86_64", feature = "std", not(target_feature = "avx2")))]
+pub const AVX2_FROM: usize = 8;
+
+/// [`sin_cos_f64`] in AVX2's four lanes, for a build that does not enable AVX2 running on a
+/// processor that has it (every x86-64 from 2013 or 2015 on). Not inlined: it is compiled
+/// for AVX2 and its callers are not.
+///
+/// # Safety
+/// The processor must have AVX2.
+#[cfg(all(target_arch = "x86_64", feature = "std", not(target_feature = "avx2")))]
+#[target_feature(enable = "avx2")]
+#[inline(never)]
+pub unsafe fn sin_cos_f64_avx2<const M: usize>(x: &[f64; M]) -> [(f64, f64); M] {
+    // The angles read one by one: the caller has just stored them 8 bytes at a time (the
+    // generated code builds the array from its joint values), and a 32-byte load of four such
+    // stores is not forwarded; it waits until they reach the cache. Volatile, so that the
+    // eight-byte reads are not merged back into one wide load.
+    let mut angles = [0.0; M];
+    for (a, x) in angles.iter_mut().zip(x) {
+        // SAFETY: `x` is a reference, so valid and aligned for the read.
+        *a = unsafe { core::ptr::read_volatile(x) };
+    }
+    lanes::<avx2::Avx2, M>(angles)
+}
+
+/// Every angle through [`reduced`] in `P`'s lanes (the last group padded with zeros), and
+/// libm beyond the reduced range.
+#[inline(always)]
+fn lanes<P: Pair, const M: usize>(x: [f64; M]) -> [(f64, f64); M] {
     let mut out = [(0.0, 0.0); M];
-    // WIDTH lanes at a time (the last group padded with zeros).
-    let width = <Native as Pair>::WIDTH;
+    let width = P::WIDTH;
     let mut i = 0;
     while i < M {
         let lane = |j: usize| if j < width && i + j < M { x[i + j] } else { 0.0 };
-        let (s, c) = reduced(Native::new([lane(0), lane(1), lane(2), lane(3)]));
-        let (s, c) = (s.get(), c.get());
-        for j in 0..width {
+        let (s, c) = reduced(P::new([lane(0), lane(1), lane(2), lane(3)]));
+        let pairs = P::pairs(s, c);
+        for (j, &[s, c]) in pairs.iter().enumerate().take(width) {
             if i + j < M {
-                out[i + j] = (s[j], c[j]);
+                out[i + j] = (s, c);
             }
         }
         i += width;
@@ -139,6 +182,12 @@ trait Pair: Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> 
     fn splat(v: f64) -> Self;
     /// The lanes, then zeros.
     fn get(self) -> [f64; 4];
+    /// (sin, cos) lane by lane, from the sines and the cosines.
+    #[inline(always)]
+    fn pairs(sin: Self, cos: Self) -> [[f64; 2]; 4] {
+        let (s, c) = (sin.get(), cos.get());
+        [[s[0], c[0]], [s[1], c[1]], [s[2], c[2]], [s[3], c[3]]]
+    }
     /// All ones in the lanes whose bit pattern is odd (k odd, in the rounder's sum).
     fn odd_mask(self) -> Self;
     /// The sign bit where bit 1 of (pattern + `add`) is set (sin: k = 2, 3; cos with `add`
@@ -237,9 +286,10 @@ mod sse2 {
     }
 }
 
-/// Four f64 lanes in one AVX register, when the build enables AVX2 (`-C target-cpu=...`
-/// on any x86-64 from 2013 on): the same operations as [`sse2`], so the same results.
-#[cfg(all(target_arch = "x86_64", target_feature = "avx2"))]
+/// Four f64 lanes in one AVX register: the lanes of a build that enables AVX2 (`-C
+/// target-cpu=...` on any x86-64 from 2013 on), and of [`sin_cos_f64_avx2`] otherwise, into
+/// which these functions inline. The same operations as [`sse2`], so the same results.
+#[cfg(all(target_arch = "x86_64", any(target_feature = "avx2", feature = "std")))]
 #[allow(unused_unsafe)] // the intrinsics are safe to call from Rust 1.87, unsafe before
 mod avx2 {
     use core::arch::x86_64::*;
@@ -247,8 +297,9 @@ mod avx2 {
     #[derive(Clone, Copy)]
     pub struct Avx2(__m256d);
 
-    // SAFETY (every block below): this module is compiled only when the target enables AVX2;
-    // none of these instructions touches memory.
+    // SAFETY (every block below): these run only where the processor has AVX2: in a build that
+    // enables it, or inlined into `sin_cos_f64_avx2`, which is called only after detecting it.
+    // None of these instructions touches memory.
     impl super::Pair for Avx2 {
         const WIDTH: usize = 4;
         #[inline(always)]
@@ -264,6 +315,22 @@ mod avx2 {
             unsafe {
                 let (lo, hi) = (_mm256_castpd256_pd128(self.0), _mm256_extractf128_pd::<1>(self.0));
                 [_mm_cvtsd_f64(lo), _mm_cvtsd_f64(_mm_unpackhi_pd(lo, lo)), _mm_cvtsd_f64(hi), _mm_cvtsd_f64(_mm_unpackhi_pd(hi, hi))]
+            }
+        }
+        /// Each pair in one 16-byte register, stored whole: the caller of
+        /// `sin_cos_f64_avx2` reads the pairs back from memory, and a read of one store (or of
+        /// part of it) is forwarded, where a read of two is not.
+        #[inline(always)]
+        fn pairs(sin: Avx2, cos: Avx2) -> [[f64; 2]; 4] {
+            unsafe {
+                let (even, odd) = (_mm256_unpacklo_pd(sin.0, cos.0), _mm256_unpackhi_pd(sin.0, cos.0));
+                let pair = |v: __m128d| -> [f64; 2] { core::mem::transmute(v) };
+                [
+                    pair(_mm256_castpd256_pd128(even)),
+                    pair(_mm256_castpd256_pd128(odd)),
+                    pair(_mm256_extractf128_pd::<1>(even)),
+                    pair(_mm256_extractf128_pd::<1>(odd)),
+                ]
             }
         }
         #[inline(always)]
@@ -453,6 +520,26 @@ mod tests {
             let (ps, pc) = reduced(portable::Scalars::new(x));
             let bits = |v: [f64; 4]| [v[0], v[1]].map(f64::to_bits);
             assert_eq!((bits(s.get()), bits(c.get())), (bits(ps.get()), bits(pc.get())), "x = {x:?}");
+        }
+    }
+
+    /// Where the processor has AVX2, the four-lane path of a build without it gives what the
+    /// SSE2 lanes give, bit for bit, special values included.
+    #[cfg(all(target_arch = "x86_64", feature = "std", not(target_feature = "avx2")))]
+    #[test]
+    fn avx2_lanes_equal_the_sse2_ones() {
+        if !std::is_x86_feature_detected!("avx2") {
+            return;
+        }
+        let mut xs: std::vec::Vec<f64> = uniform(200_000, 100.0, 5).collect();
+        xs.extend([0.0, -0.0, f64::NAN, f64::INFINITY, 1e300, REDUCED * 1.5, -1e-300]);
+        let bits = |v: &[(f64, f64)]| v.iter().map(|(s, c)| (s.to_bits(), c.to_bits())).collect::<std::vec::Vec<_>>();
+        for x in xs.chunks(11) {
+            let mut a = [0.25; 11];
+            a[..x.len()].copy_from_slice(x);
+            // SAFETY: AVX2 detected above.
+            let wide = unsafe { sin_cos_f64_avx2(&a) };
+            assert_eq!(bits(&wide), bits(&lanes::<Native, 11>(a)), "x = {a:?}");
         }
     }
 
