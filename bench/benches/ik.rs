@@ -9,14 +9,21 @@
 //! computed again by k from the same URDF (an implementation this crate did not write), and
 //! must be within the tolerances of the target; and every `q` is within the URDF's limits.
 //!
-//! `cargo bench -p jacobian-bench --bench ik` prints the table (release profile, one run).
+//! Then the same protocol on one frame of each of four trees (`inverse_kinematics_<frame>`):
+//! Baxter's left arm (a fixed torso), Solo-12's front-left foot and G1's left hand (floating
+//! bases, held at a random pose per target) and TIAGo++'s left hand (a wheeled base, held, and
+//! a lift the two arms share). Every joint of the tree is drawn, the target is the frame's
+//! pose, and the seed is the middle of every joint's limits. k has no tree solver with a held
+//! base; each answer is checked by k's forward kinematics of the whole tree, base included.
+//!
+//! `cargo bench -p jacobian-bench --bench ik` prints the tables (release profile, one run).
 
 use std::path::Path;
 use std::time::{Duration, Instant};
 
-use jacobian::ik::{IkOptions, IkRobot};
+use jacobian::ik::{IkError, IkOptions, IkRobot, IkSolution};
 use k::InverseKinematicsSolver;
-use jacobian::nalgebra::IsometryMatrix3;
+use jacobian::nalgebra::{IsometryMatrix3, Rotation3, Translation3, Vector3};
 
 jacobian::robot! {
     /// Universal Robots UR5, `world` to `ee_link`.
@@ -58,6 +65,37 @@ jacobian::robot! {
     pub struct Puma560;
     urdf: "../tests/corpus/puma560.urdf", base: "link1", tip: "link7";
     generate: ;
+}
+
+jacobian::robot! {
+    /// Rethink Baxter: two 7-joint arms on a fixed torso.
+    pub struct Baxter;
+    urdf: "../tests/trees/baxter.urdf", base: "base";
+    tips: [left = "left_gripper", right = "right_gripper"];
+}
+
+jacobian::robot! {
+    /// Solo-12, a quadruped: 3 joints a leg, floating base.
+    pub struct Solo;
+    urdf: "../tests/trees/solo12.urdf", base: "base_link";
+    tips: [fl = "FL_FOOT", fr = "FR_FOOT", hl = "HL_FOOT", hr = "HR_FOOT"];
+    floating_base;
+}
+
+jacobian::robot! {
+    /// Unitree G1 (29 joints), floating base: a hand is 3 waist joints and 7 arm joints away.
+    pub struct G1;
+    urdf: "../tests/trees/g1_29dof.urdf", base: "pelvis";
+    tips: [left_foot = "left_ankle_roll_link", right_foot = "right_ankle_roll_link", left_hand = "left_rubber_hand", right_hand = "right_rubber_hand"];
+    floating_base;
+}
+
+jacobian::robot! {
+    /// PAL TIAGo++: a wheeled base, a lift and two 7-joint arms.
+    pub struct TiagoDual;
+    urdf: "../tests/trees/tiago_dual.urdf", base: "base_footprint";
+    tips: [left_hand = "hand_left_grasping_frame", right_hand = "hand_right_grasping_frame"];
+    floating_base;
 }
 
 const POSES: usize = 10_000;
@@ -167,11 +205,7 @@ fn run<R: IkRobot<f64, N> + jacobian::Kinematics<f64, N>, const N: usize>(name: 
     let tracked: Vec<_> = targets.iter().zip(&seeds).map(|(t, s)| jacobian::ik::solve(robot, t, s, &options)).collect();
     let tracking_mean = start.elapsed() / POSES as u32;
     let tracking_solved = tracked.iter().filter(|a| a.is_ok()).count();
-    let tracking_iterations = tracked.iter().map(|a| match a {
-        Ok(s) => s.iterations,
-        Err(jacobian::ik::IkError::NotConverged(s)) => s.iterations,
-        Err(_) => 0,
-    }).sum::<usize>() as f64 / POSES as f64;
+    let tracking_iterations = tracked.iter().map(iterations).sum::<usize>() as f64 / POSES as f64;
     for (a, t) in tracked.iter().zip(&targets) {
         if let Ok(s) = a {
             check(&s.q, t);
@@ -189,6 +223,105 @@ fn run<R: IkRobot<f64, N> + jacobian::Kinematics<f64, N>, const N: usize>(name: 
     }
     let k_mean = start.elapsed() / K_POSES as u32;
     Row { name, solved, mean, tracking_solved, tracking_mean, tracking_iterations, k_solved, k_mean }
+}
+
+/// One frame of a tree: its forward kinematics and its solver, both given the base's pose
+/// (which a fixed-base tree ignores).
+struct TreeFrame<'a, const N: usize> {
+    name: &'static str,
+    file: &'static str,
+    /// The frame's link.
+    tip: &'static str,
+    joints: &'a [&'static str; N],
+    limits: &'a [Option<(f64, f64)>],
+    floating: bool,
+    forward: &'a dyn Fn(&IsometryMatrix3<f64>, &[f64; N]) -> IsometryMatrix3<f64>,
+    solve: &'a dyn Fn(&IsometryMatrix3<f64>, &IsometryMatrix3<f64>, &[f64; N], &IkOptions<f64>) -> Result<IkSolution<f64, N>, IkError<f64, N>>,
+}
+
+/// A random base pose (rotation by a vector in the unit ball times pi, translation in [-2, 2]^3).
+fn random_base(rng: &mut Rng) -> IsometryMatrix3<f64> {
+    let mut u = || 2.0 * rng.uniform() - 1.0;
+    let axis = Vector3::new(u(), u(), u()) * std::f64::consts::PI / 3f64.sqrt();
+    let t = Translation3::new(2.0 * u(), 2.0 * u(), 2.0 * u());
+    IsometryMatrix3::from_parts(t, Rotation3::from_scaled_axis(axis))
+}
+
+/// k's forward kinematics of the whole tree, to check answers with.
+struct KTree {
+    tree: k::Chain<f64>,
+    /// For each of k's joints, our column, if it is one of ours (else it stays at 0).
+    ours: Vec<Option<usize>>,
+    tip: String,
+}
+
+impl KTree {
+    fn new(file: &str, tip: &str, joints: &[&str]) -> Self {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(file);
+        let tree = k::Chain::<f64>::from_urdf_file(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        let ours = tree.iter_joints().map(|j| joints.iter().position(|n| *n == j.name)).collect();
+        assert!(tree.find_link(tip).is_some(), "{file}: k has no link {tip}");
+        KTree { tree, ours, tip: tip.to_string() }
+    }
+
+    /// The distance [m] and angle [rad] between k's pose of the tip at (`base`, `q`) and `target`.
+    fn error(&self, base: &IsometryMatrix3<f64>, q: &[f64], target: &IsometryMatrix3<f64>) -> (f64, f64) {
+        let positions: Vec<f64> = self.ours.iter().map(|i| i.map_or(0.0, |i| q[i])).collect();
+        self.tree.set_origin(to_k(base));
+        self.tree.set_joint_positions_unchecked(&positions);
+        self.tree.update_transforms();
+        let node = self.tree.find_link(&self.tip).unwrap_or_else(|| panic!("no link {}", self.tip));
+        let pose = node.world_transform().unwrap_or_else(|| panic!("k has no transform of {}", self.tip));
+        let goal = to_k(target);
+        ((pose.translation.vector - goal.translation.vector).norm(), pose.rotation.angle_to(&goal.rotation))
+    }
+}
+
+fn run_tree<const N: usize>(f: &TreeFrame<N>) -> Row {
+    let range = ranges::<N>(f.limits);
+    let mid: [f64; N] = range.map(|(lo, hi)| 0.5 * (lo + hi));
+    let mut rng = Rng(0x0fed_cba9_8765_4321 ^ f.name.len() as u64);
+    let goals: Vec<[f64; N]> = (0..POSES).map(|_| range.map(|(lo, hi)| lo + (hi - lo) * rng.uniform())).collect();
+    let bases: Vec<IsometryMatrix3<f64>> =
+        (0..POSES).map(|_| if f.floating { random_base(&mut rng) } else { IsometryMatrix3::identity() }).collect();
+    let targets: Vec<IsometryMatrix3<f64>> = goals.iter().zip(&bases).map(|(q, b)| (f.forward)(b, q)).collect();
+    let options = IkOptions::default();
+    let k = KTree::new(f.file, f.tip, f.joints);
+    let check = |q: &[f64; N], base: &IsometryMatrix3<f64>, target: &IsometryMatrix3<f64>| {
+        let (dp, angle) = k.error(base, q, target);
+        assert!(dp <= 1.01e-5 && angle <= 1.01e-5, "{}: k puts the answer {dp:e} m and {angle:e} rad from the target", f.name);
+        for (i, (&x, &(lo, hi))) in q.iter().zip(&range).enumerate() {
+            if f.limits.get(i).copied().flatten().is_some() {
+                assert!(lo - 1e-12 <= x && x <= hi + 1e-12, "{}: joint {i} at {x} outside [{lo}, {hi}]", f.name);
+            }
+        }
+    };
+    let timed = |seeds: &dyn Fn(usize) -> [f64; N]| {
+        let start = Instant::now();
+        let answers: Vec<_> = (0..POSES).map(|i| (f.solve)(&bases[i], &targets[i], &seeds(i), &options)).collect();
+        let mean = start.elapsed() / POSES as u32;
+        for (i, a) in answers.iter().enumerate() {
+            if let Ok(s) = a {
+                check(&s.q, &bases[i], &targets[i]);
+            }
+        }
+        (answers, mean)
+    };
+    let (answers, mean) = timed(&|_| mid);
+    let solved = answers.iter().filter(|a| a.is_ok()).count();
+    let seeds: Vec<[f64; N]> = goals.iter().map(|q| q.map(|x| x + NOISE * (2.0 * rng.uniform() - 1.0))).collect();
+    let (tracked, tracking_mean) = timed(&|i| seeds[i]);
+    let tracking_solved = tracked.iter().filter(|a| a.is_ok()).count();
+    let tracking_iterations = tracked.iter().map(iterations).sum::<usize>() as f64 / POSES as f64;
+    Row { name: f.name, solved, mean, tracking_solved, tracking_mean, tracking_iterations, k_solved: 0, k_mean: Duration::ZERO }
+}
+
+fn iterations<const N: usize>(a: &Result<IkSolution<f64, N>, IkError<f64, N>>) -> usize {
+    match a {
+        Ok(s) => s.iterations,
+        Err(IkError::NotConverged(s)) => s.iterations,
+        Err(_) => 0,
+    }
 }
 
 fn percent(n: usize, of: usize) -> String {
@@ -225,6 +358,63 @@ fn main() {
             r.tracking_iterations,
             percent(r.k_solved, K_POSES),
             micros(r.k_mean)
+        );
+    }
+    let (baxter, solo, g1, tiago) = (Baxter::<f64>::new(), Solo::<f64>::new(), G1::<f64>::new(), TiagoDual::<f64>::new());
+    let trees = [
+        run_tree(&TreeFrame {
+            name: "Baxter, left arm (of 14 joints)",
+            file: "../tests/trees/baxter.urdf",
+            tip: "left_gripper",
+            joints: &Baxter::JOINTS,
+            limits: &Baxter::JOINT_LIMITS,
+            floating: false,
+            forward: &|_, q| baxter.forward_left(q),
+            solve: &|_, t, s, o| baxter.inverse_kinematics_left(t, s, o),
+        }),
+        run_tree(&TreeFrame {
+            name: "Solo-12, front-left foot (of 12), floating",
+            file: "../tests/trees/solo12.urdf",
+            tip: "FL_FOOT",
+            joints: &Solo::JOINTS,
+            limits: &Solo::JOINT_LIMITS,
+            floating: true,
+            forward: &|b, q| solo.forward_fl(b, q),
+            solve: &|b, t, s, o| solo.inverse_kinematics_fl(b, t, s, o),
+        }),
+        run_tree(&TreeFrame {
+            name: "G1, left hand (of 29), floating",
+            file: "../tests/trees/g1_29dof.urdf",
+            tip: "left_rubber_hand",
+            joints: &G1::JOINTS,
+            limits: &G1::JOINT_LIMITS,
+            floating: true,
+            forward: &|b, q| g1.forward_left_hand(b, q),
+            solve: &|b, t, s, o| g1.inverse_kinematics_left_hand(b, t, s, o),
+        }),
+        run_tree(&TreeFrame {
+            name: "TIAGo++, left hand (of 15), wheeled base",
+            file: "../tests/trees/tiago_dual.urdf",
+            tip: "hand_left_grasping_frame",
+            joints: &TiagoDual::JOINTS,
+            limits: &TiagoDual::JOINT_LIMITS,
+            floating: true,
+            forward: &|b, q| tiago.forward_left_hand(b, q),
+            solve: &|b, t, s, o| tiago.inverse_kinematics_left_hand(b, t, s, o),
+        }),
+    ];
+    println!();
+    println!("| tree frame | solved from the middle ({POSES} poses) | mean time | tracking solved | tracking mean | tracking iterations |");
+    println!("|---|---:|---:|---:|---:|---:|");
+    for r in trees {
+        println!(
+            "| {} | {} | {} | {} | {} | {:.2} |",
+            r.name,
+            percent(r.solved, POSES),
+            micros(r.mean),
+            percent(r.tracking_solved, POSES),
+            micros(r.tracking_mean),
+            r.tracking_iterations
         );
     }
 }

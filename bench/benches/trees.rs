@@ -21,7 +21,8 @@
 //! configurations, which the column order does not change) for comparing with the harness's,
 //! and checks that k's Jacobians equal the matching columns of ours (1e-9).
 //!
-//! At the end it prints criterion's median for each benchmark, in ns.
+//! At the end it prints criterion's median for each benchmark, and our three methods timed
+//! with the C++ harness's own statistic (`pass_ns`), in ns.
 
 use std::f64::consts::PI;
 use std::hint::black_box;
@@ -184,7 +185,7 @@ fn sum<const R: usize, const C: usize>(m: &SMatrix<f64, R, C>) -> f64 {
 }
 
 macro_rules! robot_bench {
-    ($c:ident, $medians:ident, $robot:ident, $name:literal, $file:literal, [$($tip:literal),*]) => {{
+    ($c:ident, $medians:ident, $passes:ident, $robot:ident, $name:literal, $file:literal, [$($tip:literal),*]) => {{
         const DOF: usize = $robot::DOF;
         let robot = $robot::<f64>::new();
         let g = SVector::<f64, 3>::new(0.0, 0.0, -9.81);
@@ -241,7 +242,50 @@ macro_rules! robot_bench {
         }));
         group.finish();
         $medians.push($name);
+
+        // The C++ harness's statistic on the same calls, each result left in memory as its
+        // matrices are there (not under `cargo test --benches`).
+        if std::env::args().any(|a| a == "--bench") {
+            let limbs = pass_ns(|i| {
+                let j = robot.frame_jacobians(black_box(&bases[i]), black_box(&qs[i]));
+                black_box(&j);
+            });
+            let com = pass_ns(|i| {
+                let j = robot.com_jacobian(black_box(&bases[i]), black_box(&qs[i]));
+                black_box(&j);
+            });
+            let gravity = pass_ns(|i| {
+                let t = robot.gravity_torques(black_box(&bases[i]), black_box(&qs[i]), black_box(&g));
+                black_box(&t);
+            });
+            $passes.push(($name, [limbs, com, gravity]));
+        }
     }};
+}
+
+/// Rounds of passes over the configurations, as `time_ns` in `bench/trees/pinocchio_bench.cpp`.
+const ROUNDS: usize = 7;
+const PASSES: usize = 101;
+
+/// What `time_ns` in the C++ harness measures, the same way: after one warm-up pass, `ROUNDS`
+/// rounds of `PASSES` passes of `f` over the `N_CONF` configurations; a pass's time over
+/// `N_CONF` is a sample, a round's value the median of its samples, the result the best
+/// round [ns per call].
+fn pass_ns(mut f: impl FnMut(usize)) -> f64 {
+    (0..N_CONF).for_each(&mut f);
+    let mut best = f64::INFINITY;
+    for _ in 0..ROUNDS {
+        let mut per: Vec<f64> = (0..PASSES)
+            .map(|_| {
+                let start = std::time::Instant::now();
+                (0..N_CONF).for_each(&mut f);
+                start.elapsed().as_secs_f64() * 1e9 / N_CONF as f64
+            })
+            .collect();
+        per.sort_by(f64::total_cmp);
+        best = best.min(per[PASSES / 2]);
+    }
+    best
 }
 
 /// Where criterion keeps its estimates: `$CRITERION_HOME`, else `criterion/` in the target
@@ -269,12 +313,13 @@ fn main() {
         .sample_size(30)
         .configure_from_args();
     let mut robots: Vec<&str> = Vec::new();
-    robot_bench!(c, robots, Solo, "solo12", "solo12.urdf", ["FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT"]);
-    robot_bench!(c, robots, Anymal, "anymal_b", "anymal_b.urdf", ["LF_FOOT", "RF_FOOT", "LH_FOOT", "RH_FOOT"]);
-    robot_bench!(c, robots, Go1, "go1", "go1.urdf", ["FR_foot", "FL_foot", "RR_foot", "RL_foot"]);
-    robot_bench!(c, robots, Talos, "talos", "talos_reduced.urdf",
+    let mut passes: Vec<(&str, [f64; 3])> = Vec::new();
+    robot_bench!(c, robots, passes, Solo, "solo12", "solo12.urdf", ["FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT"]);
+    robot_bench!(c, robots, passes, Anymal, "anymal_b", "anymal_b.urdf", ["LF_FOOT", "RF_FOOT", "LH_FOOT", "RH_FOOT"]);
+    robot_bench!(c, robots, passes, Go1, "go1", "go1.urdf", ["FR_foot", "FL_foot", "RR_foot", "RL_foot"]);
+    robot_bench!(c, robots, passes, Talos, "talos", "talos_reduced.urdf",
         ["left_sole_link", "right_sole_link", "gripper_left_base_link", "gripper_right_base_link"]);
-    robot_bench!(c, robots, G1, "g1_29dof", "g1_29dof.urdf",
+    robot_bench!(c, robots, passes, G1, "g1_29dof", "g1_29dof.urdf",
         ["left_ankle_roll_link", "right_ankle_roll_link", "left_rubber_hand", "right_rubber_hand"]);
     c.final_summary();
 
@@ -286,5 +331,10 @@ fn main() {
             println!("{:<9} {:>12} {:>12} {:>12} {:>12}", r, cell("limbs/ours"), cell("limbs/k"),
                      cell("com_jac/ours"), cell("gravity/ours"));
         }
+    }
+    println!("\nours, the C++ harness's statistic (best of {ROUNDS} rounds of the median of {PASSES} passes) [ns]");
+    println!("{:<9} {:>12} {:>12} {:>12}", "robot", "limbs", "com_jac", "gravity");
+    for (r, [limbs, com, gravity]) in passes {
+        println!("{r:<9} {limbs:>12.1} {com:>12.1} {gravity:>12.1}");
     }
 }

@@ -3,7 +3,7 @@
 //! `SYMBOLIC` description. Nothing here derives anything.
 
 use super::emit::body;
-use super::methods::{matrix_tokens, pose_tokens, vector_tokens, within_limits_method, zeroed_matrices_tokens};
+use super::methods::{pose_tokens, vector_tokens, within_limits_method, zeroed_matrices_tokens};
 use super::table::TreeShape;
 use super::{hygiene, joint_limits_const, method_items, split_attributes, Method, Ops};
 use crate::derive::tree::TreeModel;
@@ -55,10 +55,14 @@ fn emit(model: &TreeModel, f: &Formula) -> (TokenStream, Vec<TokenStream>, Ops) 
 fn method(shape: &TreeShape, name: &str, doc: String, model: &TreeModel, f: &Formula, result: impl Fn(&[TokenStream], &[bool]) -> TokenStream) -> Method {
     let (statements, outputs, ops) = emit(model, f);
     let sig = shape.signature(name).unwrap_or_default();
-    let zero: Vec<bool> = f.outputs.iter().map(|&id| matches!(f.dag.nodes[id], Node::Lit(r) if r.is_zero())).collect();
-    let value = result(&outputs, &zero);
+    let value = result(&outputs, &zero_outputs(f));
     let tokens = quote!(#sig { #statements #value });
     Method { name: name.to_string(), doc: format!("{doc}\n\nCost per call: {}.", cost_text(ops)), tokens, ops: Some(ops) }
+}
+
+/// Which of `f`'s outputs are the constant zero.
+fn zero_outputs(f: &Formula) -> Vec<bool> {
+    f.outputs.iter().map(|&id| matches!(f.dag.nodes[id], Node::Lit(r) if r.is_zero())).collect()
 }
 
 fn cost_text(o: Ops) -> String {
@@ -119,7 +123,8 @@ fn inverse_kinematics_method(model: &TreeModel, shape: &TreeShape, frame: &str, 
     let sig = shape.signature(&name).unwrap_or_default();
     let (n, robot) = (Literal::usize_unsuffixed(shape.dof), &model.robot.name);
     let (statements, outputs, _) = emit(model, kinematics);
-    let (pose, columns) = (pose_tokens(&outputs[..12]), matrix_tokens(&outputs[12..], 6, shape.dof));
+    let zero = zero_outputs(kinematics);
+    let (pose, columns) = (pose_tokens(&outputs[..12]), zeroed_matrices_tokens(&outputs[12..], &zero[12..], 6, shape.dof, None));
     let kinematics = quote!(|q: &[T; #n]| { #statements (#pose, #columns) });
     let joints = super::joint_kinds(model.robot);
     let tokens = quote! {
