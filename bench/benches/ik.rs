@@ -225,6 +225,12 @@ fn run<R: IkRobot<f64, N> + jacobian::Kinematics<f64, N>, const N: usize>(name: 
     Row { name, solved, mean, tracking_solved, tracking_mean, tracking_iterations, k_solved, k_mean }
 }
 
+/// A tree frame's pose at (base, q).
+type Forward<'a, const N: usize> = &'a dyn Fn(&IsometryMatrix3<f64>, &[f64; N]) -> IsometryMatrix3<f64>;
+/// A tree frame's solver at (base, target, seed, options).
+type Solve<'a, const N: usize> = &'a dyn Fn(&IsometryMatrix3<f64>, &IsometryMatrix3<f64>, &[f64; N], &IkOptions<f64>) -> Answer<N>;
+type Answer<const N: usize> = Result<IkSolution<f64, N>, IkError<f64, N>>;
+
 /// One frame of a tree: its forward kinematics and its solver, both given the base's pose
 /// (which a fixed-base tree ignores).
 struct TreeFrame<'a, const N: usize> {
@@ -235,8 +241,8 @@ struct TreeFrame<'a, const N: usize> {
     joints: &'a [&'static str; N],
     limits: &'a [Option<(f64, f64)>],
     floating: bool,
-    forward: &'a dyn Fn(&IsometryMatrix3<f64>, &[f64; N]) -> IsometryMatrix3<f64>,
-    solve: &'a dyn Fn(&IsometryMatrix3<f64>, &IsometryMatrix3<f64>, &[f64; N], &IkOptions<f64>) -> Result<IkSolution<f64, N>, IkError<f64, N>>,
+    forward: Forward<'a, N>,
+    solve: Solve<'a, N>,
 }
 
 /// A random base pose (rotation by a vector in the unit ball times pi, translation in [-2, 2]^3).
@@ -316,7 +322,7 @@ fn run_tree<const N: usize>(f: &TreeFrame<N>) -> Row {
     Row { name: f.name, solved, mean, tracking_solved, tracking_mean, tracking_iterations, k_solved: 0, k_mean: Duration::ZERO }
 }
 
-fn iterations<const N: usize>(a: &Result<IkSolution<f64, N>, IkError<f64, N>>) -> usize {
+fn iterations<const N: usize>(a: &Answer<N>) -> usize {
     match a {
         Ok(s) => s.iterations,
         Err(IkError::NotConverged(s)) => s.iterations,
@@ -332,6 +338,8 @@ fn micros(d: Duration) -> String {
     format!("{:.2} us", d.as_secs_f64() * 1e6)
 }
 
+// `IkError::NotConverged` carries the best answer found, as the solver returns it.
+#[allow(clippy::result_large_err)]
 fn main() {
     if std::env::args().any(|a| a == "--list") {
         println!("ik: bench");
