@@ -43,6 +43,9 @@ pub fn sin_cos_all<T: Real, const M: usize>(x: [T; M]) -> [(T, T); M] {
     #[cfg(target_arch = "x86_64")]
     {
         use core::any::Any;
+        if let Some(out) = many_f64(&x) {
+            return out;
+        }
         let mut out = x.map(|x| (x, x));
         let f64_lanes = M >= F64_LANES_FROM;
         if let (true, Some(&v), Some(o)) = (f64_lanes, (&x as &dyn Any).downcast_ref::<[f64; M]>(), (&mut out as &mut dyn Any).downcast_mut::<[(f64, f64); M]>()) {
@@ -55,6 +58,26 @@ pub fn sin_cos_all<T: Real, const M: usize>(x: [T; M]) -> [(T, T); M] {
         }
     }
     x.map(sin_cos)
+}
+
+/// [`sin_cos_all`] of [`crate::trig::AVX2_FROM`] or more f64 angles, the lanes' result handed
+/// back as T's by moving it out of an `Option` seen as T's type (the type tests fold away).
+/// There `sin_cos_all`'s output array, made first and then overwritten, stayed a call of its
+/// own and a copy (a tree's 29 angles); fewer angles keep that path, where it folds away.
+#[inline(always)]
+fn many_f64<T: Real, const M: usize>(x: &[T; M]) -> Option<[(T, T); M]> {
+    #[cfg(all(target_arch = "x86_64", feature = "std", not(target_feature = "avx2")))]
+    {
+        use core::any::Any;
+        let v = (x as &dyn Any).downcast_ref::<[f64; M]>().filter(|_| M >= crate::trig::AVX2_FROM)?;
+        let mut lanes = Some(crate::trig::sin_cos_f64(*v));
+        return (&mut lanes as &mut dyn Any).downcast_mut::<Option<[(T, T); M]>>().and_then(Option::take);
+    }
+    #[allow(unreachable_code)]
+    {
+        let _ = x;
+        None
+    }
 }
 
 /// (sin, cos) of `terms[0] + terms[1] + ...` from (sin, cos) of that sum as rounded left to

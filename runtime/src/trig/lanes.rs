@@ -112,9 +112,10 @@ fn lanes<P: Pair, const M: usize>(x: [f64; M]) -> [(f64, f64); M] {
         let lane = |j: usize| if j < width && i + j < M { x[i + j] } else { 0.0 };
         let (s, c) = reduced(P::new([lane(0), lane(1), lane(2), lane(3)]));
         let pairs = P::pairs(s, c);
-        for (j, &[s, c]) in pairs.iter().enumerate().take(width) {
+        #[allow(clippy::needless_range_loop)] // the loop SSE2's lanes were measured with
+        for j in 0..width {
             if i + j < M {
-                out[i + j] = (s, c);
+                out[i + j] = (pairs[j][0], pairs[j][1]);
             }
         }
         i += width;

@@ -19,5 +19,7 @@ mod quads;
 pub(crate) mod single;
 
 pub use lanes::{sin_cos_f64, REDUCED as REDUCED_F64};
+#[cfg(all(target_arch = "x86_64", feature = "std", not(target_feature = "avx2")))]
+pub use lanes::AVX2_FROM;
 pub use quads::sin_cos_f32s;
 pub use single::{sin_cos_f32, REDUCED};
