@@ -312,6 +312,12 @@ fn main() {
         .measurement_time(Duration::from_secs(2))
         .sample_size(30)
         .configure_from_args();
+    // `TREES_PASSES_ONLY=1` (bench/trees/alternate.sh): only the C++ harness's statistic, with
+    // criterion's benchmarks filtered out.
+    let passes_only = std::env::var_os("TREES_PASSES_ONLY").is_some();
+    if passes_only {
+        c = c.with_filter("^$");
+    }
     let mut robots: Vec<&str> = Vec::new();
     let mut passes: Vec<(&str, [f64; 3])> = Vec::new();
     robot_bench!(c, robots, passes, Solo, "solo12", "solo12.urdf", ["FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT"]);
@@ -323,7 +329,7 @@ fn main() {
         ["left_ankle_roll_link", "right_ankle_roll_link", "left_rubber_hand", "right_rubber_hand"]);
     c.final_summary();
 
-    if std::env::args().any(|a| a == "--bench") {
+    if std::env::args().any(|a| a == "--bench") && !passes_only {
         println!("\ncriterion medians [ns]");
         println!("{:<9} {:>12} {:>12} {:>12} {:>12}", "robot", "limbs/ours", "limbs/k", "com_jac/ours", "gravity/ours");
         for r in robots {

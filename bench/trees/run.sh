@@ -9,6 +9,7 @@
 #              outside the repository)
 #   PYTHON     the interpreter that creates the venv (default python3)
 #   OUT        where the binaries go (default <repo>/target/trees-bench, ignored by git)
+#   BUILD_ONLY if set, build the two binaries and stop
 set -euo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -48,6 +49,8 @@ common=(-std=c++17 -O3 -DNDEBUG
 echo "compiling against $prefix" >&2
 g++ "${common[@]}" -DPINOCCHIO_ENABLE_TEMPLATE_INSTANTIATION -o "$out/pinocchio_bench_lib"
 g++ "${common[@]}" -o "$out/pinocchio_bench_inline"
+
+[ -n "${BUILD_ONLY:-}" ] && exit 0
 
 # (c) Run.
 echo "## lib (algorithms from libpinocchio_default.so)"
