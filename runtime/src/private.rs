@@ -64,6 +64,7 @@ pub fn sin_cos_all<T: Real, const M: usize>(x: [T; M]) -> [(T, T); M] {
 /// back as T's by moving it out of an `Option` seen as T's type (the type tests fold away).
 /// There `sin_cos_all`'s output array, made first and then overwritten, stayed a call of its
 /// own and a copy (a tree's 29 angles); fewer angles keep that path, where it folds away.
+#[cfg(target_arch = "x86_64")]
 #[inline(always)]
 fn many_f64<T: Real, const M: usize>(x: &[T; M]) -> Option<[(T, T); M]> {
     #[cfg(all(target_arch = "x86_64", feature = "std", not(target_feature = "avx2")))]

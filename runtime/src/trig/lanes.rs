@@ -70,7 +70,7 @@ pub fn sin_cos_f64<const M: usize>(x: [f64; M]) -> [(f64, f64); M] {
         // SAFETY: the processor has AVX2, just detected.
         return unsafe { sin_cos_f64_avx2(&x) };
     }
-    lanes::<Native, M>(x)
+    lanes::<Native, M>(x, false)
 }
 
 /// How many angles make the call to [`sin_cos_f64_avx2`] worth it. Its result comes back
@@ -98,24 +98,34 @@ pub unsafe fn sin_cos_f64_avx2<const M: usize>(x: &[f64; M]) -> [(f64, f64); M] 
         // SAFETY: `x` is a reference, so valid and aligned for the read.
         *a = unsafe { core::ptr::read_volatile(x) };
     }
-    lanes::<avx2::Avx2, M>(angles)
+    lanes::<avx2::Avx2, M>(angles, true)
 }
 
 /// Every angle through [`reduced`] in `P`'s lanes (the last group padded with zeros), and
-/// libm beyond the reduced range.
+/// libm beyond the reduced range. `paired`: each (sin, cos) from [`Pair::pairs`], for a
+/// caller that reads the result from memory ([`sin_cos_f64_avx2`]); otherwise lane by lane,
+/// as the inlined lanes were measured with.
 #[inline(always)]
-fn lanes<P: Pair, const M: usize>(x: [f64; M]) -> [(f64, f64); M] {
+fn lanes<P: Pair, const M: usize>(x: [f64; M], paired: bool) -> [(f64, f64); M] {
     let mut out = [(0.0, 0.0); M];
     let width = P::WIDTH;
     let mut i = 0;
     while i < M {
         let lane = |j: usize| if j < width && i + j < M { x[i + j] } else { 0.0 };
         let (s, c) = reduced(P::new([lane(0), lane(1), lane(2), lane(3)]));
-        let pairs = P::pairs(s, c);
-        #[allow(clippy::needless_range_loop)] // the loop SSE2's lanes were measured with
-        for j in 0..width {
-            if i + j < M {
-                out[i + j] = (pairs[j][0], pairs[j][1]);
+        if paired {
+            let pairs = P::pairs(s, c);
+            for (j, &[s, c]) in pairs.iter().enumerate().take(width) {
+                if i + j < M {
+                    out[i + j] = (s, c);
+                }
+            }
+        } else {
+            let (s, c) = (s.get(), c.get());
+            for j in 0..width {
+                if i + j < M {
+                    out[i + j] = (s[j], c[j]);
+                }
             }
         }
         i += width;
@@ -540,7 +550,7 @@ mod tests {
             a[..x.len()].copy_from_slice(x);
             // SAFETY: AVX2 detected above.
             let wide = unsafe { sin_cos_f64_avx2(&a) };
-            assert_eq!(bits(&wide), bits(&lanes::<Native, 11>(a)), "x = {a:?}");
+            assert_eq!(bits(&wide), bits(&lanes::<Native, 11>(a, false)), "x = {a:?}");
         }
     }
 
