@@ -61,7 +61,7 @@ const C6: f64 = -1.13596475577881948265e-11;
 /// forward, and the PUMA's `jacobian` took 106 ns instead of 82.
 ///
 /// With std, in a build without AVX2, at least [`AVX2_FROM`] angles go through
-/// [`sin_cos_f64_avx2`] when the processor has AVX2 (detected once, then a load and a
+/// `sin_cos_f64_avx2` when the processor has AVX2 (detected once, then a load and a
 /// branch): the same arithmetic four lanes at a time, so the same results bit for bit.
 #[inline(always)]
 pub fn sin_cos_f64<const M: usize>(x: [f64; M]) -> [(f64, f64); M] {
@@ -73,7 +73,7 @@ pub fn sin_cos_f64<const M: usize>(x: [f64; M]) -> [(f64, f64); M] {
     lanes::<Native, M>(x, false)
 }
 
-/// How many angles make the call to [`sin_cos_f64_avx2`] worth it. Its result comes back
+/// How many angles make the call to `sin_cos_f64_avx2` worth it. Its result comes back
 /// through memory, read in pieces the size its lanes stored them in; below this the SSE2
 /// lanes inline in the caller are as fast.
 #[cfg(all(target_arch = "x86_64", feature = "std", not(target_feature = "avx2")))]
@@ -103,7 +103,7 @@ pub unsafe fn sin_cos_f64_avx2<const M: usize>(x: &[f64; M]) -> [(f64, f64); M] 
 
 /// Every angle through [`reduced`] in `P`'s lanes (the last group padded with zeros), and
 /// libm beyond the reduced range. `paired`: each (sin, cos) from [`Pair::pairs`], for a
-/// caller that reads the result from memory ([`sin_cos_f64_avx2`]); otherwise lane by lane,
+/// caller that reads the result from memory (`sin_cos_f64_avx2`); otherwise lane by lane,
 /// as the inlined lanes were measured with.
 #[inline(always)]
 fn lanes<P: Pair, const M: usize>(x: [f64; M], paired: bool) -> [(f64, f64); M] {
@@ -298,7 +298,7 @@ mod sse2 {
 }
 
 /// Four f64 lanes in one AVX register: the lanes of a build that enables AVX2 (`-C
-/// target-cpu=...` on any x86-64 from 2013 on), and of [`sin_cos_f64_avx2`] otherwise, into
+/// target-cpu=...` on any x86-64 from 2013 on), and of `sin_cos_f64_avx2` otherwise, into
 /// which these functions inline. The same operations as [`sse2`], so the same results.
 #[cfg(all(target_arch = "x86_64", any(target_feature = "avx2", feature = "std")))]
 #[allow(unused_unsafe)] // the intrinsics are safe to call from Rust 1.87, unsafe before
