@@ -67,36 +67,9 @@ jacobian::robot! {
     generate: ;
 }
 
-jacobian::robot! {
-    /// Rethink Baxter: two 7-joint arms on a fixed torso.
-    pub struct Baxter;
-    urdf: "../tests/trees/baxter.urdf", base: "base";
-    tips: [left = "left_gripper", right = "right_gripper"];
-}
-
-jacobian::robot! {
-    /// Solo-12, a quadruped: 3 joints a leg, floating base.
-    pub struct Solo;
-    urdf: "../tests/trees/solo12.urdf", base: "base_link";
-    tips: [fl = "FL_FOOT", fr = "FR_FOOT", hl = "HL_FOOT", hr = "HR_FOOT"];
-    floating_base;
-}
-
-jacobian::robot! {
-    /// Unitree G1 (29 joints), floating base: a hand is 3 waist joints and 7 arm joints away.
-    pub struct G1;
-    urdf: "../tests/trees/g1_29dof.urdf", base: "pelvis";
-    tips: [left_foot = "left_ankle_roll_link", right_foot = "right_ankle_roll_link", left_hand = "left_rubber_hand", right_hand = "right_rubber_hand"];
-    floating_base;
-}
-
-jacobian::robot! {
-    /// PAL TIAGo++: a wheeled base, a lift and two 7-joint arms.
-    pub struct TiagoDual;
-    urdf: "../tests/trees/tiago_dual.urdf", base: "base_footprint";
-    tips: [left_hand = "hand_left_grasping_frame", right_hand = "hand_right_grasping_frame"];
-    floating_base;
-}
+#[path = "robots/trees.rs"]
+mod tree_robots;
+use tree_robots::{Baxter, Solo, TiagoDual, G1};
 
 const POSES: usize = 10_000;
 const K_POSES: usize = 1_000;

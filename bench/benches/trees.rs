@@ -21,8 +21,8 @@
 //! configurations, which the column order does not change) for comparing with the harness's,
 //! and checks that k's Jacobians equal the matching columns of ours (1e-9).
 //!
-//! At the end it prints criterion's median for each benchmark, and our three methods timed
-//! with the C++ harness's own statistic (`pass_ns`), in ns.
+//! At the end it prints criterion's median for each benchmark, and our three methods and k's
+//! limbs timed with the C++ harness's own statistic (`pass_ns`), in ns.
 
 use std::f64::consts::PI;
 use std::hint::black_box;
@@ -34,44 +34,13 @@ use jacobian::nalgebra::{
     IsometryMatrix3, Matrix3, Rotation3, SMatrix, SVector, Translation3, UnitQuaternion,
 };
 
+#[path = "robots/trees.rs"]
+mod tree_robots;
+use tree_robots::{Anymal, Go1, Solo, Talos, G1};
+
 const N_CONF: usize = 256;
 const SEED: u64 = 20240607;
 const TIPS: usize = 4;
-
-jacobian::robot! {
-    pub struct Solo;
-    urdf: "../tests/trees/solo12.urdf", base: "base_link";
-    tips: [fl = "FL_FOOT", fr = "FR_FOOT", hl = "HL_FOOT", hr = "HR_FOOT"];
-    floating_base;
-}
-
-jacobian::robot! {
-    pub struct Anymal;
-    urdf: "../tests/trees/anymal_b.urdf", base: "base";
-    tips: [lf = "LF_FOOT", rf = "RF_FOOT", lh = "LH_FOOT", rh = "RH_FOOT"];
-    floating_base;
-}
-
-jacobian::robot! {
-    pub struct Go1;
-    urdf: "../tests/trees/go1.urdf", base: "base";
-    tips: [fr = "FR_foot", fl = "FL_foot", rr = "RR_foot", rl = "RL_foot"];
-    floating_base;
-}
-
-jacobian::robot! {
-    pub struct Talos;
-    urdf: "../tests/trees/talos_reduced.urdf", base: "base_link";
-    tips: [left_sole = "left_sole_link", right_sole = "right_sole_link", left_gripper = "gripper_left_base_link", right_gripper = "gripper_right_base_link"];
-    floating_base;
-}
-
-jacobian::robot! {
-    pub struct G1;
-    urdf: "../tests/trees/g1_29dof.urdf", base: "pelvis";
-    tips: [left_foot = "left_ankle_roll_link", right_foot = "right_ankle_roll_link", left_hand = "left_rubber_hand", right_hand = "right_rubber_hand"];
-    floating_base;
-}
 
 /// SplitMix64's output function.
 fn mix(mut z: u64) -> u64 {
@@ -258,7 +227,10 @@ macro_rules! robot_bench {
                 let t = robot.gravity_torques(black_box(&bases[i]), black_box(&qs[i]), black_box(&g));
                 black_box(&t);
             });
-            $passes.push(($name, [limbs, com, gravity]));
+            let k_limbs = pass_ns(|i| {
+                black_box(kt.jacobians(black_box(i)));
+            });
+            $passes.push(($name, [limbs, com, gravity, k_limbs]));
         }
     }};
 }
@@ -319,7 +291,7 @@ fn main() {
         c = c.with_filter("^$");
     }
     let mut robots: Vec<&str> = Vec::new();
-    let mut passes: Vec<(&str, [f64; 3])> = Vec::new();
+    let mut passes: Vec<(&str, [f64; 4])> = Vec::new();
     robot_bench!(c, robots, passes, Solo, "solo12", "solo12.urdf", ["FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT"]);
     robot_bench!(c, robots, passes, Anymal, "anymal_b", "anymal_b.urdf", ["LF_FOOT", "RF_FOOT", "LH_FOOT", "RH_FOOT"]);
     robot_bench!(c, robots, passes, Go1, "go1", "go1.urdf", ["FR_foot", "FL_foot", "RR_foot", "RL_foot"]);
@@ -339,8 +311,8 @@ fn main() {
         }
     }
     println!("\nours, the C++ harness's statistic (best of {ROUNDS} rounds of the median of {PASSES} passes) [ns]");
-    println!("{:<9} {:>12} {:>12} {:>12}", "robot", "limbs", "com_jac", "gravity");
-    for (r, [limbs, com, gravity]) in passes {
-        println!("{r:<9} {limbs:>12.1} {com:>12.1} {gravity:>12.1}");
+    println!("{:<9} {:>12} {:>12} {:>12} {:>12}", "robot", "limbs", "com_jac", "gravity", "k_limbs");
+    for (r, [limbs, com, gravity, k_limbs]) in passes {
+        println!("{r:<9} {limbs:>12.1} {com:>12.1} {gravity:>12.1} {k_limbs:>12.1}");
     }
 }
