@@ -67,7 +67,7 @@ pub fn sin_cos_all<T: Real, const M: usize>(x: [T; M]) -> [(T, T); M] {
 #[cfg(target_arch = "x86_64")]
 #[inline(always)]
 fn many_f64<T: Real, const M: usize>(x: &[T; M]) -> Option<[(T, T); M]> {
-    #[cfg(all(target_arch = "x86_64", feature = "std", not(target_feature = "avx2")))]
+    #[cfg(all(feature = "std", not(target_feature = "avx2")))]
     {
         use core::any::Any;
         let v = (x as &dyn Any).downcast_ref::<[f64; M]>().filter(|_| M >= crate::trig::AVX2_FROM)?;

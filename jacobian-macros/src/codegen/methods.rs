@@ -34,7 +34,8 @@ pub(super) fn matrix_tokens(outputs: &[TokenStream], rows: usize, cols: usize) -
 /// On bare metal (`target_os = "none"`) the value is built whole as before: there `memset` is
 /// a loop of word stores, and zeroing first and then writing cost Solo-12's four feet 10% more
 /// instructions on the Cortex-M4F. A result with fewer than a quarter of its entries zero (a
-/// floating base's CoM Jacobian) gains nothing from zeroing and is built whole everywhere.
+/// floating base's CoM Jacobian, a single frame's Jacobians) gains nothing from zeroing and is
+/// built whole everywhere.
 pub(super) fn zeroed_matrices_tokens(outputs: &[TokenStream], zero: &[bool], rows: usize, cols: usize, count: Option<usize>) -> TokenStream {
     let size = rows * cols;
     let whole = match count {
@@ -44,7 +45,7 @@ pub(super) fn zeroed_matrices_tokens(outputs: &[TokenStream], zero: &[bool], row
         }
         None => matrix_tokens(outputs, rows, cols),
     };
-    if count.is_none() && 4 * zero.iter().filter(|z| **z).count() < size {
+    if 4 * zero.iter().filter(|z| **z).count() < size * count.unwrap_or(1) {
         return whole;
     }
     let writes = (0..count.unwrap_or(1)).flat_map(|k| {
@@ -587,7 +588,8 @@ mod tests {
         assert!(!code.contains("x0") && !code.contains("x2 "), "{code}");
     }
 
-    /// A single matrix with few zeros is written whole, as `matrix_tokens` writes it.
+    /// A matrix, or an array of them, with few zeros is written whole, as `matrix_tokens`
+    /// writes it.
     #[test]
     fn a_dense_matrix_is_written_whole() {
         let mut zero = vec![false; 6];
@@ -598,5 +600,11 @@ mod tests {
         zero[0] = true;
         let code = zeroed_matrices_tokens(&outputs, &zero, 2, 3, None).to_string();
         assert!(code.contains("zeros ()") && code.contains(&matrix_tokens(&outputs, 2, 3).to_string()), "{code}");
+        // Two matrices with two zeros between them: fewer than a quarter of 12.
+        let (outputs, mut zero) = (names(12), vec![false; 12]);
+        zero[0] = true;
+        zero[7] = true;
+        let whole = [matrix_tokens(&outputs[..6], 2, 3), matrix_tokens(&outputs[6..], 2, 3)];
+        assert_eq!(zeroed_matrices_tokens(&outputs, &zero, 2, 3, Some(2)).to_string(), quote!([#(#whole),*]).to_string());
     }
 }
