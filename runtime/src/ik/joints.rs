@@ -105,6 +105,11 @@ impl<T: Real> Range<T> {
 
 /// `q` in (-pi, pi] \[rad\], by whole turns.
 pub(crate) fn wrap<T: Real>(q: T) -> T {
+    // Most positions already are: without SSE4.1 `round` is a call into libm, which for the
+    // continuous joints of a Kinova Gen3 was 3% of a tracked pose.
+    if -T::pi() < q && q <= T::pi() {
+        return q;
+    }
     let w = q - T::two_pi() * (q / T::two_pi()).round();
     // Rounding to even at exactly +-pi, and the subtraction's own rounding, can leave w a hair
     // outside the half-open range.

@@ -58,15 +58,16 @@ pub(crate) fn log_rotation<T: Real>(r: &Matrix3<T>) -> Vector3<T> {
     let half = T::lit(0.5);
     let skew = Vector3::new(r.m32 - r.m23, r.m13 - r.m31, r.m21 - r.m12) * half;
     let cos = ((r.m11 + r.m22 + r.m33 - T::one()) * half).clamp(-T::one(), T::one());
-    let sin = skew.norm();
-    if cos >= T::zero() && sin < T::lit(0.05) {
-        // angle / sin = asin(s) / s by its series, to 3e-15 relative below 0.05: the last
-        // iterations of every solve are here, and spare the arctangent.
-        let s2 = sin * sin;
+    let s2 = skew.norm_squared();
+    if cos >= T::zero() && s2 < T::lit(0.05 * 0.05) {
+        // angle / sin = asin(s) / s by its series in s^2, to 3e-15 relative below 0.05: the
+        // last iterations of every solve are here, and spare the arctangent and the square
+        // root, whose latency is on the solver's critical path (error, step, next pose).
         let tail = T::lit(5.0 / 112.0) + s2 * T::lit(35.0 / 1152.0);
         let ratio = T::one() + s2 * (T::lit(1.0 / 6.0) + s2 * (T::lit(3.0 / 40.0) + s2 * tail));
         return skew * ratio;
     }
+    let sin = s2.sqrt();
     let angle = sin.atan2(cos);
     if cos >= T::zero() {
         return skew * (angle / sin);
