@@ -657,3 +657,36 @@ fn a_frame_ik_refuses_bad_input_and_reports_an_unreachable_pose() {
     let nan = IsometryMatrix3::translation(f64::NAN, 0.0, 0.0);
     assert!(matches!(robot.inverse_kinematics_left(&nan, &seed, &options), Err(IkError::InvalidInput)));
 }
+
+#[test]
+fn a_frame_ik_steps_over_its_path_as_the_solver_over_every_column_would() {
+    // `inverse_kinematics_left` solves over the left arm's 7 joints; the runtime's solver on
+    // `forward_left` and `jacobian_left` (14 columns, the right arm's zero) must agree, and the
+    // right arm keeps its seed, moved within its limits where it was outside them.
+    let (robot, options) = (Baxter::new(), IkOptions::default());
+    let limits = Baxter::JOINT_LIMITS;
+    let every_column = jacobian::ik::Frame::new(|q: &[f64; 14]| (robot.forward_left(q), robot.jacobian_left(q)), [jacobian::Joint::Revolute; 14], &limits);
+    let right: Vec<usize> = (0..14).filter(|&i| Baxter::JOINTS[i].starts_with("right")).collect();
+    assert_eq!(right.len(), 7);
+    let mut rng = Rng::new(0x1d);
+    for sample in 0..20 {
+        let goal: [f64; 14] = std::array::from_fn(|i| limits[i].map_or(0.0, |(lo, hi)| rng.uniform(lo, hi)));
+        let target = robot.forward_left(&goal);
+        let seed: [f64; 14] = std::array::from_fn(|i| if right.contains(&i) { rng.uniform(-4.0, 4.0) } else { goal[i] + 0.1 });
+        let (path, all) = (robot.inverse_kinematics_left(&target, &seed, &options), jacobian::ik::solve(&every_column, &target, &seed, &options));
+        let (path, all) = (path.unwrap_or_else(|e| panic!("sample {sample}: {e:?}")), all.unwrap_or_else(|e| panic!("sample {sample}: {e:?}")));
+        for i in 0..14 {
+            assert!((path.q[i] - all.q[i]).abs() < 1e-9, "sample {sample}, joint {i}: {} against {}", path.q[i], all.q[i]);
+            if let (true, Some((lo, hi))) = (right.contains(&i), limits[i]) {
+                // The seed, by whole turns if that brings it within the limits, else clamped.
+                let (x, turns) = (path.q[i], (path.q[i] - seed[i]) / (2.0 * PI));
+                let kept = (turns - turns.round()).abs() < 1e-12 || x == seed[i].clamp(lo, hi);
+                assert!(kept && lo <= x && x <= hi, "sample {sample}: joint {i}, off the path, went from {} to {x}", seed[i]);
+            }
+        }
+        assert_eq!((path.iterations, path.restarts), (all.iterations, all.restarts));
+    }
+    let mut nan = [0.0; 14];
+    nan[right[0]] = f64::NAN;
+    assert!(matches!(robot.inverse_kinematics_left(&robot.forward_left(&[0.0; 14]), &nan, &options), Err(IkError::InvalidInput)));
+}

@@ -4,7 +4,8 @@
 //!
 //! [`solve`] is written once for every robot that implements [`IkRobot`]: [`DhChain`] here, and
 //! each `robot!` struct, whose `inverse_kinematics` method calls it; a tree's (or a table's
-//! named frames') `inverse_kinematics_<frame>` solves each frame through [`Frame`]. It runs on the stack,
+//! named frames') `inverse_kinematics_<frame>` solves each frame through [`Frame`], or through
+//! [`PathFrame`] over the joints of the frame's path. It runs on the stack,
 //! allocates nothing and does not panic, in `f32` and `f64`.
 //!
 //! Frames and units as in [`crate::chain`]: {B} the fixed base frame, {T} the tool frame;
@@ -217,6 +218,122 @@ where
 
     fn joint_limits(&self) -> &[Option<(f64, f64)>] {
         self.limits
+    }
+}
+
+/// One frame of a tree whose pose depends on P of the robot's N joints, its path: as
+/// [`Frame`], but `kinematics(q)` gives the Jacobian's P columns of the path's joints
+/// (`path[k]` is column k's joint) and [`solve_path`] steps over those joints only.
+///
+/// The other joints have zero columns, so [`solve`] on a [`Frame`] leaves them at the seed
+/// too; but it pays for them in every step: G1's hand has 10 joints on its path of the
+/// humanoid's 29. A generated `inverse_kinematics_<frame>` solves through this when the
+/// frame's path is not every joint.
+pub struct PathFrame<'a, F, const N: usize, const P: usize> {
+    kinematics: F,
+    path: [usize; P],
+    joints: [Joint; N],
+    limits: &'a [Option<(f64, f64)>],
+}
+
+impl<'a, F, const N: usize, const P: usize> PathFrame<'a, F, N, P> {
+    /// `kinematics(q)` gives the frame's pose and the 6 x P Jacobian of its path's joints at
+    /// the N joint positions `q`; `path` names each column's joint, `joints` and `limits` are
+    /// all N joints' (as [`IkRobot::joints`] and [`IkRobot::joint_limits`]).
+    pub fn new(kinematics: F, path: [usize; P], joints: [Joint; N], limits: &'a [Option<(f64, f64)>]) -> Self {
+        PathFrame { kinematics, path, joints, limits }
+    }
+}
+
+/// The path's joints as a robot of their own: the other joints held at `held`.
+struct OnPath<'f, 'a, T, F, const N: usize, const P: usize> {
+    frame: &'f PathFrame<'a, F, N, P>,
+    held: [T; N],
+    limits: [Option<(f64, f64)>; P],
+}
+
+impl<T: Real, F, const N: usize, const P: usize> IkRobot<T, P> for OnPath<'_, '_, T, F, N, P>
+where
+    F: Fn(&[T; N]) -> (IsometryMatrix3<T>, SMatrix<T, 6, P>),
+{
+    fn forward_and_jacobian(&self, q: &[T; P]) -> (IsometryMatrix3<T>, SMatrix<T, 6, P>) {
+        (self.frame.kinematics)(&self.frame.joined(&self.held, q))
+    }
+
+    fn joints(&self) -> [Joint; P] {
+        let mut kinds = [Joint::Revolute; P];
+        for (kind, &i) in kinds.iter_mut().zip(&self.frame.path) {
+            *kind = self.frame.joints.get(i).copied().unwrap_or(Joint::Revolute);
+        }
+        kinds
+    }
+
+    fn joint_limits(&self) -> &[Option<(f64, f64)>] {
+        &self.limits
+    }
+}
+
+impl<F, const N: usize, const P: usize> PathFrame<'_, F, N, P> {
+    /// `held` with the path's joints at `q`.
+    fn joined<T: Copy>(&self, held: &[T; N], q: &[T; P]) -> [T; N] {
+        let mut all = *held;
+        for (&i, &x) in self.path.iter().zip(q) {
+            if let Some(slot) = all.get_mut(i) {
+                *slot = x;
+            }
+        }
+        all
+    }
+
+    /// Whether every column names a joint, and no joint twice.
+    fn path_is_valid(&self) -> bool {
+        let mut seen = [false; N];
+        self.path.iter().all(|&i| seen.get_mut(i).is_some_and(|s| !core::mem::replace(s, true)))
+    }
+}
+
+/// Joint positions that put `frame` at `target`, starting from `seed`: [`solve`] over the
+/// path's joints, every other joint kept at its seed (moved within its limits if it is
+/// outside them, by whole turns where that is enough, else to the nearer limit, and a
+/// continuous joint wrapped: as [`solve`] does with the seed). The answer, its
+/// errors and its counts are those of [`solve`] on the [`Frame`] of all N columns, whose other
+/// columns are zero. A path that names a joint beyond N, or one twice, is
+/// [`IkError::InvalidInput`].
+pub fn solve_path<T: Real, F, const N: usize, const P: usize>(
+    frame: &PathFrame<'_, F, N, P>,
+    target: &IsometryMatrix3<T>,
+    seed: &[T; N],
+    options: &IkOptions<T>,
+) -> Result<IkSolution<T, N>, IkError<T, N>>
+where
+    F: Fn(&[T; N]) -> (IsometryMatrix3<T>, SMatrix<T, 6, P>),
+{
+    if !frame.path_is_valid() || !seed.iter().all(|x| x.is_finite()) {
+        return Err(IkError::InvalidInput);
+    }
+    let mut held = *seed;
+    for (i, (q, &joint)) in held.iter_mut().zip(&frame.joints).enumerate() {
+        let range = joints::Range::new(joint, frame.limits.get(i).copied().flatten()).ok_or(IkError::InvalidInput)?;
+        *q = range.project(*q);
+    }
+    let mut limits = [None; P];
+    let mut path_seed = [T::zero(); P];
+    for ((limit, q), &i) in limits.iter_mut().zip(&mut path_seed).zip(&frame.path) {
+        *limit = frame.limits.get(i).copied().flatten();
+        *q = seed.get(i).copied().unwrap_or_else(T::zero);
+    }
+    let robot = OnPath { frame, held, limits };
+    let widen = |s: IkSolution<T, P>| IkSolution {
+        q: frame.joined(&held, &s.q),
+        iterations: s.iterations,
+        restarts: s.restarts,
+        position_error: s.position_error,
+        orientation_error: s.orientation_error,
+    };
+    match solve(&robot, target, &path_seed, options) {
+        Ok(s) => Ok(widen(s)),
+        Err(IkError::NotConverged(s)) => Err(IkError::NotConverged(widen(s))),
+        Err(IkError::InvalidInput) => Err(IkError::InvalidInput),
     }
 }
 
@@ -473,6 +590,76 @@ mod tests {
             solve(&fixed, &elsewhere, &[], &options),
             Err(IkError::NotConverged(_))
         ));
+    }
+
+    /// The PUMA's six joints as columns 1, 2, 4, 5, 6, 7 of a robot of nine.
+    const PATH: [usize; 6] = [1, 2, 4, 5, 6, 7];
+
+    /// The pose and the full 6 x 9 Jacobian of [`PATH`]'s robot (zero columns off the path).
+    fn puma_in_nine(q: &[f64; 9]) -> (IsometryMatrix3<f64>, SMatrix<f64, 6, 9>) {
+        let (pose, j) = puma_on_path(q);
+        let mut wide = SMatrix::<f64, 6, 9>::zeros();
+        for (k, &i) in PATH.iter().enumerate() {
+            wide.set_column(i, &j.column(k));
+        }
+        (pose, wide)
+    }
+
+    /// The pose and the path's six columns.
+    fn puma_on_path(q: &[f64; 9]) -> (IsometryMatrix3<f64>, SMatrix<f64, 6, 6>) {
+        let (puma, own) = (fixtures::puma560(), PATH.map(|i| q[i]));
+        (puma.forward(&own), puma.jacobian(&own))
+    }
+
+    #[test]
+    fn a_path_frame_solves_as_the_frame_of_all_columns_does() {
+        let (joints, limits) = ([Joint::Revolute; 9], [Some((-1.0, 1.0)); 9]);
+        let (frame, on_path) = (Frame::new(puma_in_nine, joints, &limits), PathFrame::new(puma_on_path, PATH, joints, &limits));
+        let mut rng = Rng::new(64);
+        let options = IkOptions::default();
+        for _ in 0..30 {
+            let goal: [f64; 9] = core::array::from_fn(|_| rng.uniform(-1.0, 1.0));
+            let target = frame.forward_and_jacobian(&goal).0;
+            // The other joints' seeds outside their limits, as a caller may give them.
+            let seed: [f64; 9] = core::array::from_fn(|i| if PATH.contains(&i) { goal[i] * 0.8 } else { rng.uniform(-3.0, 3.0) });
+            let (a, b) = (solve(&frame, &target, &seed, &options), solve_path(&on_path, &target, &seed, &options));
+            let (a, b) = (a.unwrap(), b.unwrap());
+            for (i, ((x, y), s)) in a.q.iter().zip(&b.q).zip(&seed).enumerate() {
+                assert!((x - y).abs() < 1e-6, "joint {i}: {:?} against {:?}", a.q, b.q);
+                // No whole turn brings [-3, 3] within [-1, 1]: a seed outside is clamped.
+                assert!(PATH.contains(&i) || *y == s.clamp(-1.0, 1.0), "joint {i} is off the path");
+            }
+            let reached = frame.forward_and_jacobian(&b.q).0;
+            assert!((reached.translation.vector - target.translation.vector).norm() <= 1e-5);
+            assert_eq!((a.restarts, b.restarts), (0, 0));
+        }
+    }
+
+    #[test]
+    fn a_path_frame_refuses_a_bad_path_or_seed_and_widens_its_best_answer() {
+        let (path, columns) = (puma_on_path, PATH);
+        let (joints, limits) = ([Joint::Revolute; 9], [None; 9]);
+        let options = IkOptions::default();
+        let target = fixtures::puma560().forward(&[0.1; 6]);
+        let seed = [0.2; 9];
+        let mut nan = seed;
+        nan[0] = f64::NAN; // off the path
+        assert!(matches!(solve_path(&PathFrame::new(&path, columns, joints, &limits), &target, &nan, &options), Err(IkError::InvalidInput)));
+        for bad in [[1, 2, 4, 5, 6, 9], [1, 2, 4, 5, 6, 6]] {
+            assert!(matches!(solve_path(&PathFrame::new(&path, bad, joints, &limits), &target, &seed, &options), Err(IkError::InvalidInput)));
+        }
+        let far = IsometryMatrix3::translation(5.0, 0.0, 0.0);
+        let few = IkOptions { max_restarts: 2, ..options };
+        match solve_path(&PathFrame::new(&path, columns, joints, &limits), &far, &seed, &few) {
+            Err(IkError::NotConverged(best)) => {
+                assert!(best.position_error > 1.0);
+                // Continuous joints off the path are wrapped; these stay at the seed.
+                for i in [0, 3, 8] {
+                    assert_eq!(best.q[i], 0.2);
+                }
+            }
+            other => panic!("a pose 5 m away: {other:?}"),
+        }
     }
 
     #[test]

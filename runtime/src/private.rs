@@ -2,7 +2,7 @@
 //! may change with the macro in any release.
 
 pub use crate::chain::{Convention, DhChain, DhLink, Joint};
-pub use crate::ik::{solve as solve_ik, solve_outputs as solve_outputs_ik, Frame as IkFrameOf, IkError, IkOptions, IkRobot, IkSolution, Outputs as IkOutputs, TaskFrame as IkFrame};
+pub use crate::ik::{solve as solve_ik, solve_outputs as solve_outputs_ik, solve_path as solve_path_ik, Frame as IkFrameOf, IkError, IkOptions, IkRobot, IkSolution, Outputs as IkOutputs, PathFrame as IkPathOf, TaskFrame as IkFrame};
 pub use crate::symbolic::{Cost, Singularity, Symbolic, SymbolicFrame, SymbolicOutputs, SymbolicSingularity, SymbolicTask, SymbolicTree};
 pub use crate::{Kinematics, Real, RobotInfo};
 pub use nalgebra::{ArrayStorage, IsometryMatrix3, Matrix3, Rotation3, SMatrix, SVector, Translation3};

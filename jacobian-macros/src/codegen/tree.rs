@@ -124,20 +124,48 @@ fn inverse_kinematics_method(model: &TreeModel, shape: &TreeShape, frame: &str, 
     let (n, robot) = (Literal::usize_unsuffixed(shape.dof), &model.robot.name);
     let (statements, outputs, _) = emit(model, kinematics);
     let zero = zero_outputs(kinematics);
-    let (pose, columns) = (pose_tokens(&outputs[..12]), zeroed_matrices_tokens(&outputs[12..], &zero[12..], 6, shape.dof, None));
-    let kinematics = quote!(|q: &[T; #n]| { #statements (#pose, #columns) });
-    let joints = super::joint_kinds(model.robot);
-    let tokens = quote! {
-        #sig {
-            let frame = ::jacobian::__private::IkFrameOf::new(#kinematics, [#(#joints),*], &#robot::<f64>::JOINT_LIMITS);
-            ::jacobian::__private::solve_ik(&frame, target, seed, options)
+    let (dof, joints) = (shape.dof, super::joint_kinds(model.robot));
+    let limits = quote!(&#robot::<f64>::JOINT_LIMITS);
+    let path = path_columns(&zero[12..], dof);
+    let pose = pose_tokens(&outputs[..12]);
+    let tokens = if path.is_empty() || path.len() == dof {
+        let columns = zeroed_matrices_tokens(&outputs[12..], &zero[12..], 6, dof, None);
+        let kinematics = quote!(|q: &[T; #n]| { #statements (#pose, #columns) });
+        quote! {
+            #sig {
+                let frame = ::jacobian::__private::IkFrameOf::new(#kinematics, [#(#joints),*], #limits);
+                ::jacobian::__private::solve_ik(&frame, target, seed, options)
+            }
+        }
+    } else {
+        // The path's columns only: the solver steps over those joints (`IkPathOf`).
+        let (entries, zeros) = (path_entries(&outputs[12..], &path, dof), path_entries(&zero[12..], &path, dof));
+        let columns = zeroed_matrices_tokens(&entries, &zeros, 6, path.len(), None);
+        let kinematics = quote!(|q: &[T; #n]| { #statements (#pose, #columns) });
+        let path = path.iter().map(|&c| Literal::usize_unsuffixed(c));
+        quote! {
+            #sig {
+                let frame = ::jacobian::__private::IkPathOf::new(#kinematics, [#(#path),*], [#(#joints),*], #limits);
+                ::jacobian::__private::solve_path_ik(&frame, target, seed, options)
+            }
         }
     };
     let base = if shape.floating { ", with the base at `base`" } else { "" };
     let doc = format!(
-        "Joint positions that put frame `{frame}` (link `{link}`) at `target`{base}, starting from `seed`, within `JOINT_LIMITS`: the runtime's solver (`jacobian::ik::solve`) on the pose and Jacobian of `forward_{frame}` and `jacobian_{frame}`, computed together on each iteration. A joint off the frame's path has a zero column, so it keeps its seed's value. `Err(IkError::NotConverged)` holds the best answer found, `Err(IkError::InvalidInput)` a target or seed that is not finite or a rotation that is not orthonormal."
+        "Joint positions that put frame `{frame}` (link `{link}`) at `target`{base}, starting from `seed`, within `JOINT_LIMITS`: the runtime's solver (`jacobian::ik::solve`) on the pose and Jacobian of `forward_{frame}` and `jacobian_{frame}`, computed together on each iteration. The solver steps over the joints on the frame's path: every other joint keeps its seed's value (moved within its limits if it is outside them, by whole turns where that is enough, else to the nearer limit). `Err(IkError::NotConverged)` holds the best answer found, `Err(IkError::InvalidInput)` a target or seed that is not finite or a rotation that is not orthonormal."
     );
     Method { name, doc, tokens, ops: None }
+}
+
+/// The joint columns of a 6 x `dof` Jacobian (row-major `zero` flags) that are not all the
+/// constant zero: the joints on a frame's path (and the leaders of mimic joints on it).
+fn path_columns(zero: &[bool], dof: usize) -> Vec<usize> {
+    (0..dof).filter(|&c| (0..6).any(|r| !zero[r * dof + c])).collect()
+}
+
+/// The entries of `path`'s columns of a row-major 6 x `dof` matrix, row-major again.
+fn path_entries<X: Clone>(v: &[X], path: &[usize], dof: usize) -> Vec<X> {
+    (0..6).flat_map(|r| path.iter().map(move |&c| v[r * dof + c].clone())).collect()
 }
 
 fn mass_methods(model: &TreeModel, shape: &TreeShape, f: &TreeFormulas) -> Vec<Method> {
@@ -331,5 +359,21 @@ pub fn table_items(model: &TreeModel, f: &TreeFormulas) -> TokenStream {
             #[doc = #mass_doc]
             pub const TOTAL_MASS: f64 = #total;
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A 6 x 4 Jacobian (row-major) whose columns 0 and 2 are zero: the path is 1 and 3, and
+    /// its entries are those columns', row by row.
+    #[test]
+    fn a_path_is_the_columns_that_are_not_all_zero() {
+        let zero: Vec<bool> = (0..24).map(|i| i % 4 == 0 || i % 4 == 2 || i == 5).collect();
+        assert_eq!(path_columns(&zero, 4), [1, 3]);
+        let entries: Vec<usize> = (0..24).collect();
+        assert_eq!(path_entries(&entries, &[1, 3], 4), [1, 3, 5, 7, 9, 11, 13, 15, 17, 19, 21, 23]);
+        assert!(path_columns(&[true; 12], 2).is_empty());
     }
 }
