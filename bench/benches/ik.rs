@@ -16,7 +16,10 @@
 //! pose, and the seed is the middle of every joint's limits. k has no tree solver with a held
 //! base; each answer is checked by k's forward kinematics of the whole tree, base included.
 //!
-//! `cargo bench -p jacobian-bench --bench ik` prints the tables (release profile, one run).
+//! A mean time is per pose, failures included, over the median of 3 runs through the poses (5
+//! when tracking); k's is over one run.
+//!
+//! `cargo bench -p jacobian-bench --bench ik` prints the tables (release profile).
 
 use std::path::Path;
 use std::time::{Duration, Instant};
@@ -74,6 +77,9 @@ use tree_robots::{Baxter, Solo, TiagoDual, G1};
 const POSES: usize = 10_000;
 const K_POSES: usize = 1_000;
 const NOISE: f64 = 0.05;
+/// Runs over the poses, of which the median run's time is reported (see [`rounds`]).
+const COLD_ROUNDS: usize = 3;
+const TRACKING_ROUNDS: usize = 5;
 
 /// xorshift64*: the same poses on every run.
 struct Rng(u64);
@@ -163,9 +169,7 @@ fn run<R: IkRobot<f64, N> + jacobian::Kinematics<f64, N>, const N: usize>(name: 
         }
     };
     // Cold: from the middle of the limits.
-    let start = Instant::now();
-    let answers: Vec<_> = targets.iter().map(|t| jacobian::ik::solve(robot, t, &mid, &options)).collect();
-    let mean = start.elapsed() / POSES as u32;
+    let (answers, mean) = rounds(COLD_ROUNDS, || targets.iter().map(|t| jacobian::ik::solve(robot, t, &mid, &options)).collect());
     let solved = answers.iter().filter(|a| a.is_ok()).count();
     for (a, t) in answers.iter().zip(&targets) {
         if let Ok(s) = a {
@@ -174,9 +178,7 @@ fn run<R: IkRobot<f64, N> + jacobian::Kinematics<f64, N>, const N: usize>(name: 
     }
     // Tracking: from the answer plus noise.
     let seeds: Vec<[f64; N]> = goals.iter().map(|q| q.map(|x| x + NOISE * (2.0 * rng.uniform() - 1.0))).collect();
-    let start = Instant::now();
-    let tracked: Vec<_> = targets.iter().zip(&seeds).map(|(t, s)| jacobian::ik::solve(robot, t, s, &options)).collect();
-    let tracking_mean = start.elapsed() / POSES as u32;
+    let (tracked, tracking_mean) = rounds(TRACKING_ROUNDS, || targets.iter().zip(&seeds).map(|(t, s)| jacobian::ik::solve(robot, t, s, &options)).collect());
     let tracking_solved = tracked.iter().filter(|a| a.is_ok()).count();
     let tracking_iterations = tracked.iter().map(iterations).sum::<usize>() as f64 / POSES as f64;
     for (a, t) in tracked.iter().zip(&targets) {
@@ -275,10 +277,8 @@ fn run_tree<const N: usize>(f: &TreeFrame<N>) -> Row {
             }
         }
     };
-    let timed = |seeds: &dyn Fn(usize) -> [f64; N]| {
-        let start = Instant::now();
-        let answers: Vec<_> = (0..POSES).map(|i| (f.solve)(&bases[i], &targets[i], &seeds(i), &options)).collect();
-        let mean = start.elapsed() / POSES as u32;
+    let timed = |count: usize, seeds: &dyn Fn(usize) -> [f64; N]| {
+        let (answers, mean) = rounds(count, || (0..POSES).map(|i| (f.solve)(&bases[i], &targets[i], &seeds(i), &options)).collect());
         for (i, a) in answers.iter().enumerate() {
             if let Ok(s) = a {
                 check(&s.q, &bases[i], &targets[i]);
@@ -286,13 +286,29 @@ fn run_tree<const N: usize>(f: &TreeFrame<N>) -> Row {
         }
         (answers, mean)
     };
-    let (answers, mean) = timed(&|_| mid);
+    let (answers, mean) = timed(COLD_ROUNDS, &|_| mid);
     let solved = answers.iter().filter(|a| a.is_ok()).count();
     let seeds: Vec<[f64; N]> = goals.iter().map(|q| q.map(|x| x + NOISE * (2.0 * rng.uniform() - 1.0))).collect();
-    let (tracked, tracking_mean) = timed(&|i| seeds[i]);
+    let (tracked, tracking_mean) = timed(TRACKING_ROUNDS, &|i| seeds[i]);
     let tracking_solved = tracked.iter().filter(|a| a.is_ok()).count();
     let tracking_iterations = tracked.iter().map(iterations).sum::<usize>() as f64 / POSES as f64;
     Row { name: f.name, solved, mean, tracking_solved, tracking_mean, tracking_iterations, k_solved: 0, k_mean: Duration::ZERO }
+}
+
+/// The answers of `solve_all` (every pose once, the same answers each time: the solver is
+/// deterministic) and the mean time per pose of its median run of `count`. One run alone
+/// carries whatever the machine did meanwhile, and on these shared machines a first run
+/// has been 10-40% slower than the next ones.
+fn rounds<const N: usize>(count: usize, mut solve_all: impl FnMut() -> Vec<Answer<N>>) -> (Vec<Answer<N>>, Duration) {
+    let mut times = Vec::with_capacity(count);
+    let mut answers = Vec::new();
+    for _ in 0..count.max(1) {
+        let start = Instant::now();
+        answers = std::hint::black_box(solve_all());
+        times.push(start.elapsed() / POSES as u32);
+    }
+    times.sort();
+    (answers, times[times.len() / 2])
 }
 
 fn iterations<const N: usize>(a: &Answer<N>) -> usize {
