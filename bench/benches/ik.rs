@@ -19,6 +19,11 @@
 //! A mean time is per pose, failures included, over the median of 3 runs through the poses (5
 //! when tracking); k's is over one run.
 //!
+//! With `--features ik-geo` (which needs cmake, to build nlopt), the UR5's poses are also
+//! solved by IK-Geo's analytic solver (every solution of each pose), for scale; its model is
+//! read from the same URDF by k and checked against our forward kinematics first, and a pose
+//! counts as solved when one of its solutions is within the limits and, by k, the tolerances.
+//!
 //! `cargo bench -p jacobian-bench --bench ik` prints the tables (release profile).
 
 use std::path::Path;
@@ -151,12 +156,21 @@ struct Row {
     k_mean: Duration,
 }
 
-fn run<R: IkRobot<f64, N> + jacobian::Kinematics<f64, N>, const N: usize>(name: &'static str, robot: &R, limits: &[Option<(f64, f64)>], file: &str, tip: &str) -> Row {
+type ArmPoses<const N: usize> = ([(f64, f64); N], Rng, Vec<[f64; N]>, Vec<IsometryMatrix3<f64>>);
+
+/// An arm's joint ranges, its poses' generator (to draw the tracking seeds with next), the
+/// joint vectors drawn uniformly within the ranges and their poses.
+fn arm_poses<R: jacobian::Kinematics<f64, N>, const N: usize>(name: &str, robot: &R, limits: &[Option<(f64, f64)>]) -> ArmPoses<N> {
     let range = ranges::<N>(limits);
-    let mid: [f64; N] = range.map(|(lo, hi)| 0.5 * (lo + hi));
     let mut rng = Rng(0x1234_5678_9abc_def1 ^ name.len() as u64);
     let goals: Vec<[f64; N]> = (0..POSES).map(|_| range.map(|(lo, hi)| lo + (hi - lo) * rng.uniform())).collect();
-    let targets: Vec<IsometryMatrix3<f64>> = goals.iter().map(|q| robot.forward(q)).collect();
+    let targets = goals.iter().map(|q| robot.forward(q)).collect();
+    (range, rng, goals, targets)
+}
+
+fn run<R: IkRobot<f64, N> + jacobian::Kinematics<f64, N>, const N: usize>(name: &'static str, robot: &R, limits: &[Option<(f64, f64)>], file: &str, tip: &str) -> Row {
+    let (range, mut rng, goals, targets) = arm_poses(name, robot, limits);
+    let mid: [f64; N] = range.map(|(lo, hi)| 0.5 * (lo + hi));
     let options = IkOptions::default();
     let arm = k_arm(file, tip, N);
     let check = |q: &[f64; N], target: &IsometryMatrix3<f64>| {
@@ -198,6 +212,72 @@ fn run<R: IkRobot<f64, N> + jacobian::Kinematics<f64, N>, const N: usize>(name: 
     }
     let k_mean = start.elapsed() / K_POSES as u32;
     Row { name, solved, mean, tracking_solved, tracking_mean, tracking_iterations, k_solved, k_mean }
+}
+
+/// IK-Geo's analytic solver (Elias and Wen 2022; the `ik-geo` crate), for scale on the UR5:
+/// every pose's whole set of solutions, built from the same URDF as ours.
+#[cfg(feature = "ik-geo")]
+mod analytic {
+    use super::*;
+    use ik_geo::nalgebra as geo;
+    use ik_geo::robot::IKSolver;
+
+    /// The UR5 of `file` as IK-Geo's product of exponentials: each joint's axis `h_i` and the
+    /// offsets `p_i` between the joints' origins at zero, read from k's chain of the URDF
+    /// (not from our code); and the tool's rotation at zero, which IK-Geo's poses leave out.
+    pub fn ur5(file: &str, tip: &str) -> (ik_geo::robot::Robot, geo::Matrix3<f64>) {
+        let arm = k_arm(file, tip, 6);
+        arm.set_joint_positions_unchecked(&[0.0; 6]);
+        arm.update_transforms();
+        let (mut h, mut p) = (geo::Matrix3x6::zeros(), geo::SMatrix::<f64, 3, 7>::zeros());
+        let mut last = geo::Vector3::zeros();
+        let movable = arm.iter().filter(|n| n.joint().is_movable());
+        for (i, node) in movable.enumerate() {
+            let pose = node.world_transform().unwrap_or_else(|| panic!("{file}: no transform"));
+            let k::JointType::Rotational { axis } = node.joint().joint_type else { panic!("{file}: a joint that does not turn") };
+            let (axis, origin) = (pose.rotation * axis.into_inner(), pose.translation.vector);
+            h.set_column(i, &geo::Vector3::new(axis.x, axis.y, axis.z));
+            let origin = geo::Vector3::new(origin.x, origin.y, origin.z);
+            p.set_column(i, &(origin - last));
+            last = origin;
+        }
+        let end = arm.end_transform();
+        let t = end.translation.vector;
+        p.set_column(6, &(geo::Vector3::new(t.x, t.y, t.z) - last));
+        let r = end.rotation.to_rotation_matrix();
+        let home = geo::Matrix3::from_fn(|i, j| r[(i, j)]);
+        (ik_geo::robot::three_parallel_two_intersecting(h, p), home)
+    }
+
+    /// How many of `targets` IK-Geo solves (a solution that is not a least-squares
+    /// approximation, within `limits`, whose pose by k is within the tolerances), and its mean
+    /// time per pose.
+    pub fn solve_all(robot: &ik_geo::robot::Robot, home: &geo::Matrix3<f64>, targets: &[IsometryMatrix3<f64>], limits: &[(f64, f64); 6], k: &k::SerialChain<f64>) -> (usize, Duration) {
+        let (answers, mean) = super::rounds_of(COLD_ROUNDS, targets.len(), || {
+            targets
+                .iter()
+                .map(|t| {
+                    let m = t.rotation.matrix();
+                    let r = geo::Matrix3::from_fn(|i, j| m[(i, j)]) * home.transpose();
+                    let v = t.translation.vector;
+                    robot.ik(r, geo::Vector3::new(v.x, v.y, v.z))
+                })
+                .collect::<Vec<_>>()
+        });
+        let solved = answers
+            .iter()
+            .zip(targets)
+            .filter(|(solutions, target)| {
+                solutions.iter().any(|(q, least_squares)| {
+                    let q: [f64; 6] = std::array::from_fn(|i| q[i]);
+                    let within = q.iter().zip(limits).all(|(x, (lo, hi))| lo <= x && x <= hi);
+                    let (dp, angle) = k_error(k, &q, target);
+                    !least_squares && within && dp <= 1e-5 && angle <= 1e-5
+                })
+            })
+            .count();
+        (solved, mean)
+    }
 }
 
 /// A tree frame's pose at (base, q).
@@ -299,13 +379,18 @@ fn run_tree<const N: usize>(f: &TreeFrame<N>) -> Row {
 /// deterministic) and the mean time per pose of its median run of `count`. One run alone
 /// carries whatever the machine did meanwhile, and on these shared machines a first run
 /// has been 10-40% slower than the next ones.
-fn rounds<const N: usize>(count: usize, mut solve_all: impl FnMut() -> Vec<Answer<N>>) -> (Vec<Answer<N>>, Duration) {
+fn rounds<const N: usize>(count: usize, solve_all: impl FnMut() -> Vec<Answer<N>>) -> (Vec<Answer<N>>, Duration) {
+    rounds_of(count, POSES, solve_all)
+}
+
+/// [`rounds`] of any solver's answers to `poses` poses.
+fn rounds_of<A>(count: usize, poses: usize, mut solve_all: impl FnMut() -> Vec<A>) -> (Vec<A>, Duration) {
     let mut times = Vec::with_capacity(count);
     let mut answers = Vec::new();
     for _ in 0..count.max(1) {
         let start = Instant::now();
         answers = std::hint::black_box(solve_all());
-        times.push(start.elapsed() / POSES as u32);
+        times.push(start.elapsed() / poses.max(1) as u32);
     }
     times.sort();
     (answers, times[times.len() / 2])
@@ -356,6 +441,23 @@ fn main() {
             percent(r.k_solved, K_POSES),
             micros(r.k_mean)
         );
+    }
+    #[cfg(feature = "ik-geo")]
+    {
+        let ur5 = Ur5::new();
+        let (range, _, goals, targets) = arm_poses("UR5", &ur5, &Ur5::JOINT_LIMITS);
+        let (geo, home) = analytic::ur5("../tests/corpus/ur5.urdf", "ee_link");
+        // The model is IK-Geo's reading of the URDF: its forward kinematics must be ours.
+        for q in goals.iter().take(100) {
+            let (r, t) = geo.fk(q);
+            let ours = ur5.forward(q);
+            let rotation = (r * home).map(|x| x) - ik_geo::nalgebra::Matrix3::from_fn(|i, j| ours.rotation.matrix()[(i, j)]);
+            let v = ours.translation.vector;
+            assert!(rotation.norm() < 1e-9 && (t - ik_geo::nalgebra::Vector3::new(v.x, v.y, v.z)).norm() < 1e-9, "IK-Geo's UR5 is not the URDF's");
+        }
+        let (solved, mean) = analytic::solve_all(&geo, &home, &targets, &range, &k_arm("../tests/corpus/ur5.urdf", "ee_link", 6));
+        println!();
+        println!("IK-Geo (analytic: every solution of each pose) on the UR5's {POSES} poses: {} solved, {} mean", percent(solved, POSES), micros(mean));
     }
     let (baxter, solo, g1, tiago) = (Baxter::<f64>::new(), Solo::<f64>::new(), G1::<f64>::new(), TiagoDual::<f64>::new());
     let trees = [
