@@ -295,10 +295,10 @@ impl<F, const N: usize, const P: usize> PathFrame<'_, F, N, P> {
 /// Joint positions that put `frame` at `target`, starting from `seed`: [`solve`] over the
 /// path's joints, every other joint kept at its seed (moved within its limits if it is
 /// outside them, by whole turns where that is enough, else to the nearer limit, and a
-/// continuous joint wrapped: as [`solve`] does with the seed). The answer, its
-/// errors and its counts are those of [`solve`] on the [`Frame`] of all N columns, whose other
-/// columns are zero. A path that names a joint beyond N, or one twice, is
-/// [`IkError::InvalidInput`].
+/// continuous joint wrapped: as [`solve`] does with the seed). Its steps are those of
+/// [`solve`] on the [`Frame`] of all N columns, whose other columns are zero; a restart draws
+/// its configuration for the path's joints only, so once one has restarted the two may part.
+/// A path that names a joint beyond N, or one twice, is [`IkError::InvalidInput`].
 pub fn solve_path<T: Real, F, const N: usize, const P: usize>(
     frame: &PathFrame<'_, F, N, P>,
     target: &IsometryMatrix3<T>,
