@@ -3,7 +3,8 @@
 //!
 //! Counted as SymForce counts them ([`Cost::total`]: additions, multiplications, divisions,
 //! negations, and a sine and a cosine as one op each), so the targets compare with SymForce
-//! 0.12's generated Jacobians of the same tables: 88 ops for the PUMA 560, 172 for the Panda.
+//! 0.12's generated Jacobians of the same tables (`bench/symforce/`, the fewest of its five
+//! formulations): 92 ops for the PUMA 560, 169 for the Panda.
 //! Run with `--nocapture` to see every method's count.
 
 use jacobian::{Cost, Symbolic};
@@ -12,7 +13,7 @@ use jacobian_suite::*;
 /// The PUMA 560 (Craig's numbers): 6x6 base-frame Jacobian of the tool point.
 const PUMA_JACOBIAN_TARGET: usize = 72;
 /// The Panda to its flange: 6x7 base-frame Jacobian of the flange point. The goal for
-/// 160; the generator reaches 168 (SymForce 172), so this holds the line where it is: a change
+/// 160; the generator reaches 168 (SymForce 169), so this holds the line where it is: a change
 /// that makes it worse fails, one that reaches 160 should lower this bound.
 const PANDA_JACOBIAN_TARGET: usize = 168;
 /// The goal for the Panda, printed beside the achieved count.
@@ -63,7 +64,7 @@ fn puma_560_jacobian_costs_at_most_72_ops() {
     println!("Puma560Numeric::jacobian: {cost:?}, total {}", cost.total());
     assert!(
         cost.total() <= PUMA_JACOBIAN_TARGET,
-        "the PUMA 560's Jacobian costs {} ops ({cost:?}), the target is {PUMA_JACOBIAN_TARGET} (SymForce: 88)",
+        "the PUMA 560's Jacobian costs {} ops ({cost:?}), the target is {PUMA_JACOBIAN_TARGET} (SymForce: 92)",
         cost.total()
     );
 }
@@ -74,7 +75,7 @@ fn panda_jacobian_costs_no_more_than_it_does_now() {
     println!("Panda::jacobian: {cost:?}, total {} (goal {PANDA_JACOBIAN_GOAL})", cost.total());
     assert!(
         cost.total() <= PANDA_JACOBIAN_TARGET,
-        "the Panda's Jacobian costs {} ops ({cost:?}), the target is {PANDA_JACOBIAN_TARGET} (SymForce: 172)",
+        "the Panda's Jacobian costs {} ops ({cost:?}), the target is {PANDA_JACOBIAN_TARGET} (SymForce: 169)",
         cost.total()
     );
 }
