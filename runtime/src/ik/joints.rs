@@ -51,18 +51,23 @@ impl<T: Real> Range<T> {
     /// revolute joint's `q` moved by whole turns when that lands within its limits, else
     /// clamped; a continuous joint's wrapped to (-pi, pi].
     pub(crate) fn project(&self, q: T) -> T {
-        match *self {
-            Range::Limited { lo, hi, .. } => self.inside(q).unwrap_or_else(|| q.clamp(lo, hi)),
-            Range::Continuous => wrap(q),
-            Range::Free => q,
+        match self.admit(q) {
+            Ok(x) | Err(x) => x,
         }
     }
 
     /// The limit that stops a joint on its way to `q`, if no whole turn brings `q` inside.
     pub(crate) fn blocking(&self, q: T) -> Option<T> {
+        self.admit(q).err()
+    }
+
+    /// Both at once: `Ok` with the position the joint takes for `q` when `q` is allowed (as
+    /// [`Range::project`] gives it), `Err` with the limit that stops it otherwise.
+    pub(crate) fn admit(&self, q: T) -> Result<T, T> {
         match *self {
-            Range::Limited { lo, hi, .. } if self.inside(q).is_none() => Some(q.clamp(lo, hi)),
-            _ => None,
+            Range::Limited { lo, hi, .. } => self.inside(q).ok_or_else(|| q.clamp(lo, hi)),
+            Range::Continuous => Ok(wrap(q)),
+            Range::Free => Ok(q),
         }
     }
 

@@ -281,8 +281,8 @@ impl<'a, T: Real, R: IkRobot<T, N> + ?Sized, const N: usize> Problem<'a, T, R, N
             }
             counters.iterations = counters.iterations.saturating_add(1);
             let lambda = T::lit(ERROR_DAMPING) * state.at.cost + bias;
-            let stepped = self.limited_step(state, lambda, None).map(|dq| {
-                self.evaluate_into(trial, self.moved(&state.at.q, &dq));
+            let stepped = self.limited_step(state, lambda, None).map(|next| {
+                self.evaluate_into(trial, next);
             });
             if stepped.is_some() && trial.at.cost < state.at.cost {
                 pair.accept_trial();
@@ -338,10 +338,10 @@ impl<'a, T: Real, R: IkRobot<T, N> + ?Sized, const N: usize> Problem<'a, T, R, N
             }
             counters.iterations = counters.iterations.saturating_add(1);
             let lambda = T::lit(ERROR_DAMPING) * state.at.cost + bias;
-            let Some(dq) = self.limited_step(state, lambda, self.pull(&state.at.q)) else {
+            let Some(next) = self.limited_step(state, lambda, self.pull(&state.at.q)) else {
                 break;
             };
-            self.evaluate_into(trial, self.moved(&state.at.q, &dq));
+            self.evaluate_into(trial, next);
             pair.accept_trial();
         }
         let last = pair.current().at;
@@ -395,21 +395,23 @@ impl<'a, T: Real, R: IkRobot<T, N> + ?Sized, const N: usize> Problem<'a, T, R, N
         };
     }
 
-    /// The damped step from `state`, pulled by `pull` (see [`step::damped_step`]), with the
-    /// joints it would push beyond a limit held at
-    /// that limit and the step solved again for the others (an active set, as in Baerlocher
-    /// and Boulic's clamping loop). Projection alone spends the part of the step a blocked
-    /// joint cannot make, which the other joints then never make up: an arm reaching along a
-    /// limit would creep, or stall. `None` if no step could be solved.
+    /// The configuration the damped step from `state` reaches, pulled by `pull` (see
+    /// [`step::damped_step`]), with the joints it would push beyond a limit held at that limit
+    /// and the step solved again for the others (an active set, as in Baerlocher and Boulic's
+    /// clamping loop). Projection alone spends the part of the step a blocked joint cannot
+    /// make, which the other joints then never make up: an arm reaching along a limit would
+    /// creep, or stall. `None` if no step could be solved.
     fn limited_step(
         &self,
         state: &State<T, N>,
         lambda: T,
         mut pull: Option<SVector<T, N>>,
-    ) -> Option<SVector<T, N>> {
+    ) -> Option<[T; N]> {
         let mut dq = step::damped_step(&state.kinematics.1, &state.error, pull.as_ref(), lambda)?;
-        if self.blocking(&state.at.q, &dq).iter().all(Option::is_none) {
-            return Some(dq);
+        // Most steps stop at no limit: the step's configuration and that test in one pass.
+        let (next, blocked) = self.admitted(&state.at.q, &dq);
+        if !blocked {
+            return Some(next);
         }
         let (mut jacobian, mut error) = (state.kinematics.1, state.error);
         let mut held: [Option<T>; N] = [None; N];
@@ -452,7 +454,20 @@ impl<'a, T: Real, R: IkRobot<T, N> + ?Sized, const N: usize> Problem<'a, T, R, N
                 }
             }
         }
-        Some(dq)
+        Some(self.admitted(&state.at.q, &dq).0)
+    }
+
+    /// `q + dq` projected onto the limits, and whether a limit stopped a joint on the way.
+    fn admitted(&self, q: &[T; N], dq: &SVector<T, N>) -> ([T; N], bool) {
+        let mut next = *q;
+        let mut blocked = false;
+        for ((x, d), range) in next.iter_mut().zip(dq.iter()).zip(&self.ranges) {
+            *x = range.admit(*x + *d).unwrap_or_else(|limit| {
+                blocked = true;
+                limit
+            });
+        }
+        (next, blocked)
     }
 
     /// For each joint, the limit that `q + dq` would push it through, if any.
@@ -462,15 +477,6 @@ impl<'a, T: Real, R: IkRobot<T, N> + ?Sized, const N: usize> Problem<'a, T, R, N
             *slot = range.blocking(x + d);
         }
         out
-    }
-
-    /// `q + dq`, projected onto the limits.
-    fn moved(&self, q: &[T; N], dq: &SVector<T, N>) -> [T; N] {
-        let mut next = *q;
-        for ((x, d), range) in next.iter_mut().zip(dq.iter()).zip(&self.ranges) {
-            *x = range.project(*x + *d);
-        }
-        next
     }
 
     /// The null-space pull towards the seed at `q`, if there is one.
