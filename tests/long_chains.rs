@@ -32,6 +32,37 @@ jacobian::robot! {
     task: [vx, vy, wz] in base;
 }
 
+jacobian::robot! {
+    /// Sixteen parallel axes and the planar task: 560 minors of 3 x 3, whose manipulability is
+    /// too large a formula to emit, so it is computed at run time.
+    pub struct Planar16;
+    convention: modified;
+    links: [
+        (alpha, a,    d, theta),
+        (0,     0,    0, q1),
+        (0,     0.1,  0, q2),
+        (0,     0.15, 0, q3),
+        (0,     0.2,  0, q4),
+        (0,     0.25, 0, q5),
+        (0,     0.3,  0, q6),
+        (0,     0.35, 0, q7),
+        (0,     0.4,  0, q8),
+        (0,     0.45, 0, q9),
+        (0,     0.5,  0, q10),
+        (0,     0.55, 0, q11),
+        (0,     0.6,  0, q12),
+        (0,     0.65, 0, q13),
+        (0,     0.7,  0, q14),
+        (0,     0.75, 0, q15),
+        (0,     0.8,  0, q16),
+    ];
+    task: [vx, vy, wz] in base;
+}
+
+fn planar16_chain() -> DhChain<f64, 16> {
+    DhChain::new(Convention::Modified, std::array::from_fn(|i| revolute(0.0, if i == 0 { 0.0 } else { 0.05 + 0.05 * i as f64 }, 0.0, 0.0)))
+}
+
 fn planar10_chain() -> DhChain<f64, 10> {
     DhChain::new(Convention::Modified, std::array::from_fn(|i| revolute(0.0, 0.1 * i as f64, 0.0, 0.0)))
         .with_tool(IsometryMatrix3::translation(1.0, 0.0, 0.0))
@@ -229,5 +260,24 @@ fn a_task_with_permuted_rows_has_the_determinant_of_its_own_jacobian() {
         if let Some(inverse) = robot.inverse(&q) {
             assert!((inverse * j - SMatrix::<f64, 6, 6>::identity()).amax() < 1e-6);
         }
+    }
+}
+
+#[test]
+fn manipulability_is_closed_form_where_it_fits_and_computed_at_run_time_beyond() {
+    // Ten joints: a closed form (120 minors). Sixteen: none, and the run-time value. Both
+    // against sqrt(det(J J^T)) of the task Jacobian, which `agree` checks against the chain.
+    agree(&Planar16::new(), &planar16_chain(), &[], 23);
+    let closed = |s: &jacobian::Symbolic| s.task.as_ref().and_then(|t| t.manipulability).is_some();
+    assert!(closed(&Planar10::SYMBOLIC) && !closed(&Planar16::SYMBOLIC));
+    let mut rng = Rng::new(24);
+    for _ in 0..20 {
+        let q10: [f64; 10] = std::array::from_fn(|_| rng.uniform(-std::f64::consts::PI, std::f64::consts::PI));
+        let q16: [f64; 16] = std::array::from_fn(|_| rng.uniform(-std::f64::consts::PI, std::f64::consts::PI));
+        let (a, b) = (Planar10::new(), Planar16::new());
+        let w10 = jacobian::redundancy::manipulability(&a.task_jacobian(&q10));
+        let w16 = jacobian::redundancy::manipulability(&b.task_jacobian(&q16));
+        assert!((a.manipulability(&q10) - w10).abs() <= 1e-12 * (1.0 + w10), "{} against {w10}", a.manipulability(&q10));
+        assert!((b.manipulability(&q16) - w16).abs() <= 1e-12 * (1.0 + w16), "{} against {w16}", b.manipulability(&q16));
     }
 }

@@ -54,14 +54,28 @@ fn minor_gradients(robot: &Robot, minors: &[Factored], budget: &Budget) -> Resul
 /// Redundant tasks up to this many rows get a closed-form manipulability.
 pub const MAX_MANIPULABILITY_ROWS: usize = 3;
 
-/// The M x M minors of an M x N matrix, over column subsets in lexicographic order.
-fn minors(jacobian: &Matrix, n: usize, budget: &Budget) -> Result<Vec<Factored>, Spent> {
+/// How many minors are derived between two looks at their formula's size.
+const MINORS_PER_CHECK: usize = 16;
+
+/// The M x M minors of an M x N matrix, over column subsets in lexicographic order; `None`
+/// once their manipulability is beyond what the formulas stage emits
+/// ([`crate::formulas::MAX_FUNCTION_OPS`]), since nothing would use them then (the run-time
+/// manipulability takes over, and the closed-form gradient, larger still, is not built). A
+/// planar chain of 16 joints with a three-row task has 560 minors: deriving them all took a
+/// second of the build, and the formula was then refused.
+fn minors(jacobian: &Matrix, n: usize, budget: &Budget) -> Result<Option<Vec<Factored>>, Spent> {
     let m = jacobian.len();
     let mut out = Vec::new();
+    let mut formula = crate::formulas::Manipulability::default();
     let mut cols: Vec<usize> = (0..m).collect();
     loop {
         let sub: Matrix = jacobian.iter().map(|row| cols.iter().map(|&c| row[c].clone()).collect()).collect();
-        out.push(det_factored(&sub, budget)?);
+        let minor = det_factored(&sub, budget)?;
+        formula.push(&minor);
+        out.push(minor);
+        if out.len() % MINORS_PER_CHECK == 0 && formula.ops() > crate::formulas::MAX_FUNCTION_OPS {
+            return Ok(None);
+        }
         // next combination
         let Some(i) = (0..m).rev().find(|&i| cols[i] < n - m + i) else { break };
         cols[i] += 1;
@@ -69,7 +83,7 @@ fn minors(jacobian: &Matrix, n: usize, budget: &Budget) -> Result<Vec<Factored>,
             cols[j] = cols[j - 1] + 1;
         }
     }
-    Ok(out)
+    Ok(Some(out))
 }
 
 impl TaskAnalysis {
@@ -243,7 +257,7 @@ impl TaskAnalysis {
             .then(|| budget.attempt(TASK_WORK, |b| square_task(robot, derived, &jacobian, geometric, euler.as_ref(), &denoms, b)).ok())
             .flatten();
         let redundant = jacobian.len() < robot.dof() && jacobian.len() <= MAX_MANIPULABILITY_ROWS && geometric;
-        let minors = redundant.then(|| budget.attempt(TASK_WORK, |b| minors(&jacobian, robot.dof(), b)).ok()).flatten();
+        let minors = redundant.then(|| budget.attempt(TASK_WORK, |b| minors(&jacobian, robot.dof(), b)).ok().flatten()).flatten();
         // A square task whose determinant has no closed form within the budget gets det,
         // inverse and joint rates from LU at run time (`codegen/numeric.rs`).
         let wanted = robot.outputs.second_order.manipulability_gradient;

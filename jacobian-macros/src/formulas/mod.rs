@@ -21,6 +21,10 @@ pub mod staged;
 pub mod tree;
 mod task;
 
+/// Builds the manipulability a minor at a time: the derivation stops deriving minors whose
+/// formula could not be emitted (`derive::task`).
+pub use task::Manipulability;
+
 use crate::derive::Model;
 use crate::check::model::TaskFrame;
 use crate::symbolic::matrix::Matrix;

@@ -372,19 +372,47 @@ fn singular(model: &Model, sq: &SquareTask) -> Formula {
 /// Yoshikawa's manipulability sqrt(det(J J^T)) of a redundant task, as the root of the sum
 /// of the squared M x M minors (Cauchy-Binet), each in factored closed form.
 pub fn manipulability(minors: &[Factored]) -> Formula {
-    let mut dag = Dag::default();
-    let mut sum: Option<Id> = None;
-    for f in minors.iter().filter(|f| !f.is_zero()) {
-        let x = factored_node(&mut dag, f);
-        let sq = dag.mul(x, x);
-        sum = Some(match sum {
+    let mut m = Manipulability::default();
+    for f in minors {
+        m.push(f);
+    }
+    m.finish()
+}
+
+/// [`manipulability`] built one minor at a time, so that the derivation of the minors can
+/// stop once the formula is too large to emit: the formula of the first minors is part of the
+/// formula of them all, so its operation count only grows as minors are added.
+#[derive(Default)]
+pub struct Manipulability {
+    dag: Dag,
+    sum: Option<Id>,
+}
+
+impl Manipulability {
+    /// Adds `f`'s square to the sum (a zero minor adds nothing).
+    pub fn push(&mut self, f: &Factored) {
+        if f.is_zero() {
+            return;
+        }
+        let x = factored_node(&mut self.dag, f);
+        let sq = self.dag.mul(x, x);
+        self.sum = Some(match self.sum {
             None => sq,
-            Some(acc) => dag.add_node(Node::Add(acc, sq)),
+            Some(acc) => self.dag.add_node(Node::Add(acc, sq)),
         });
     }
-    let root = match sum {
-        Some(s) => dag.add_node(Node::Sqrt(s)),
-        None => dag.lit(Number::ZERO),
-    };
-    Formula { dag, guards: Vec::new(), outputs: vec![root], host: None }
+
+    /// The operations of the formula of the minors added so far (the sum and its root), as
+    /// [`super::MAX_FUNCTION_OPS`] counts them.
+    pub fn ops(&self) -> usize {
+        self.sum.map_or(0, |s| self.dag.count_ops(&self.dag.reachable(&[s])).total() + 1)
+    }
+
+    pub fn finish(mut self) -> Formula {
+        let root = match self.sum {
+            Some(s) => self.dag.add_node(Node::Sqrt(s)),
+            None => self.dag.lit(Number::ZERO),
+        };
+        Formula { dag: self.dag, guards: Vec::new(), outputs: vec![root], host: None }
+    }
 }
