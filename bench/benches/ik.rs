@@ -222,6 +222,20 @@ mod analytic {
     use ik_geo::nalgebra as geo;
     use ik_geo::robot::IKSolver;
 
+    /// Our nalgebra's 3 x 3 matrix and 3-vector as IK-Geo's (another version of the crate).
+    fn matrix(m: &jacobian::nalgebra::Matrix3<f64>) -> geo::Matrix3<f64> {
+        geo::Matrix3::from_fn(|i, j| m[(i, j)])
+    }
+
+    fn vector(v: &jacobian::nalgebra::Vector3<f64>) -> geo::Vector3<f64> {
+        geo::Vector3::new(v.x, v.y, v.z)
+    }
+
+    /// k's (a third version).
+    fn k_vector(v: &k::nalgebra::Vector3<f64>) -> geo::Vector3<f64> {
+        geo::Vector3::new(v.x, v.y, v.z)
+    }
+
     /// The UR5 of `file` as IK-Geo's product of exponentials: each joint's axis `h_i` and the
     /// offsets `p_i` between the joints' origins at zero, read from k's chain of the URDF
     /// (not from our code); and the tool's rotation at zero, which IK-Geo's poses leave out.
@@ -235,18 +249,25 @@ mod analytic {
         for (i, node) in movable.enumerate() {
             let pose = node.world_transform().unwrap_or_else(|| panic!("{file}: no transform"));
             let k::JointType::Rotational { axis } = node.joint().joint_type else { panic!("{file}: a joint that does not turn") };
-            let (axis, origin) = (pose.rotation * axis.into_inner(), pose.translation.vector);
-            h.set_column(i, &geo::Vector3::new(axis.x, axis.y, axis.z));
-            let origin = geo::Vector3::new(origin.x, origin.y, origin.z);
+            let (axis, origin) = (pose.rotation * axis.into_inner(), k_vector(&pose.translation.vector));
+            h.set_column(i, &k_vector(&axis));
             p.set_column(i, &(origin - last));
             last = origin;
         }
         let end = arm.end_transform();
-        let t = end.translation.vector;
-        p.set_column(6, &(geo::Vector3::new(t.x, t.y, t.z) - last));
+        p.set_column(6, &(k_vector(&end.translation.vector) - last));
         let r = end.rotation.to_rotation_matrix();
         let home = geo::Matrix3::from_fn(|i, j| r[(i, j)]);
         (ik_geo::robot::three_parallel_two_intersecting(h, p), home)
+    }
+
+    /// Panics unless IK-Geo's forward kinematics of `robot` is `forward` at each of `qs`.
+    pub fn check_model(robot: &ik_geo::robot::Robot, home: &geo::Matrix3<f64>, qs: &[[f64; 6]], forward: &dyn Fn(&[f64; 6]) -> IsometryMatrix3<f64>) {
+        for q in qs {
+            let ((r, t), ours) = (robot.fk(q), forward(q));
+            let rotation = r * home - matrix(ours.rotation.matrix());
+            assert!(rotation.norm() < 1e-9 && (t - vector(&ours.translation.vector)).norm() < 1e-9, "IK-Geo's model of the UR5 is not the URDF's");
+        }
     }
 
     /// How many of `targets` IK-Geo solves (a solution that is not a least-squares
@@ -256,12 +277,7 @@ mod analytic {
         let (answers, mean) = super::rounds_of(COLD_ROUNDS, targets.len(), || {
             targets
                 .iter()
-                .map(|t| {
-                    let m = t.rotation.matrix();
-                    let r = geo::Matrix3::from_fn(|i, j| m[(i, j)]) * home.transpose();
-                    let v = t.translation.vector;
-                    robot.ik(r, geo::Vector3::new(v.x, v.y, v.z))
-                })
+                .map(|t| robot.ik(matrix(t.rotation.matrix()) * home.transpose(), vector(&t.translation.vector)))
                 .collect::<Vec<_>>()
         });
         let solved = answers
@@ -389,8 +405,10 @@ fn rounds_of<A>(count: usize, poses: usize, mut solve_all: impl FnMut() -> Vec<A
     let mut answers = Vec::new();
     for _ in 0..count.max(1) {
         let start = Instant::now();
-        answers = std::hint::black_box(solve_all());
+        let run = std::hint::black_box(solve_all());
         times.push(start.elapsed() / poses.max(1) as u32);
+        // The last run's answers are freed here, outside the timing.
+        answers = run;
     }
     times.sort();
     (answers, times[times.len() / 2])
@@ -447,14 +465,8 @@ fn main() {
         let ur5 = Ur5::new();
         let (range, _, goals, targets) = arm_poses("UR5", &ur5, &Ur5::JOINT_LIMITS);
         let (geo, home) = analytic::ur5("../tests/corpus/ur5.urdf", "ee_link");
-        // The model is IK-Geo's reading of the URDF: its forward kinematics must be ours.
-        for q in goals.iter().take(100) {
-            let (r, t) = geo.fk(q);
-            let ours = ur5.forward(q);
-            let rotation = (r * home).map(|x| x) - ik_geo::nalgebra::Matrix3::from_fn(|i, j| ours.rotation.matrix()[(i, j)]);
-            let v = ours.translation.vector;
-            assert!(rotation.norm() < 1e-9 && (t - ik_geo::nalgebra::Vector3::new(v.x, v.y, v.z)).norm() < 1e-9, "IK-Geo's UR5 is not the URDF's");
-        }
+        // The model is k's reading of the URDF: its forward kinematics must be ours.
+        analytic::check_model(&geo, &home, &goals[..100], &|q| ur5.forward(q));
         let (solved, mean) = analytic::solve_all(&geo, &home, &targets, &range, &k_arm("../tests/corpus/ur5.urdf", "ee_link", 6));
         println!();
         println!("IK-Geo (analytic: every solution of each pose) on the UR5's {POSES} poses: {} solved, {} mean", percent(solved, POSES), micros(mean));
